@@ -1,0 +1,75 @@
+cmake_minimum_required(VERSION 3.10)
+project(assignment1)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp roslib rospy actionlib actionlib_msgs std_msgs std_srvs geometry_msgs sensor_msgs
+  nav_msgs rosgraph_msgs move_base_msgs visualization_msgs tf2 tf2_ros tf2_geometry_msgs
+  message_generation)
+find_package(PkgConfig REQUIRED)
+# Debian's BulletConfig.cmake carries relative paths; its pkg-config file is right.
+pkg_check_modules(BULLET REQUIRED bullet)
+find_package(yaml-cpp REQUIRED)
+find_package(Eigen3 REQUIRED)
+
+add_action_files(DIRECTORY action FILES Info.action)
+add_service_files(DIRECTORY srv FILES SetPose.srv)
+generate_messages(DEPENDENCIES actionlib_msgs std_msgs geometry_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES assignment1_sim
+  CATKIN_DEPENDS message_runtime actionlib_msgs std_msgs geometry_msgs)
+
+# ---- ROS-free core: no ros:: below this line until the nodes ----
+add_library(assignment1_sim
+  src/sim/world.cpp src/sim/scene.cpp src/sim/laser.cpp src/sim/unicycle.cpp
+  src/sim/simulation.cpp src/sim/occupancy_grid.cpp)
+target_include_directories(assignment1_sim PUBLIC include ${BULLET_INCLUDE_DIRS})
+target_link_libraries(assignment1_sim PUBLIC ${BULLET_LIBRARIES} yaml-cpp)
+
+# ---- nodes: translate messages and parameters ----
+include_directories(include ${catkin_INCLUDE_DIRS})
+
+add_executable(simulator src/nodes/simulator_node.cpp)
+target_link_libraries(simulator assignment1_sim ${catkin_LIBRARIES})
+add_dependencies(simulator ${PROJECT_NAME}_generate_messages_cpp)
+
+catkin_install_python(PROGRAMS scripts/sim_monitor
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+install(TARGETS assignment1_sim simulator
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/assignment1/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch worlds config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+# ---- benchmarks: figures, never pass/fail ----
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(sim_benchmark bench/sim_benchmark.cpp)
+  target_link_libraries(sim_benchmark assignment1_sim benchmark::benchmark)
+  target_compile_definitions(sim_benchmark PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+endif()
+
+# ---- tests ----
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  catkin_add_gtest(test_sim_core
+    test/unit/test_world.cpp test/unit/test_scene.cpp test/unit/test_kinematics.cpp
+    test/unit/test_simulation.cpp test/unit/main.cpp)
+  if(NOT TARGET test_sim_core)
+    message(FATAL_ERROR "gtest not found: install libgtest-dev (tests would be skipped silently)")
+  endif()
+  target_link_libraries(test_sim_core assignment1_sim)
+  target_compile_definitions(test_sim_core PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+
+  add_rostest(test/ros/simulator.test)
+endif()

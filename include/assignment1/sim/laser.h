@@ -1,0 +1,61 @@
+// A planar scanning laser (default: Tiago's SICK TiM571) cast into a Scene.
+#pragma once
+
+#include <random>
+#include <vector>
+
+#include "assignment1/common/geometry.h"
+#include "assignment1/sim/scene.h"
+
+namespace assignment1::sim {
+
+struct LaserConfig {
+  int beams = 666;
+  double angle_min = -1.9199;
+  double angle_max = 1.9199;
+  double range_min = 0.05;
+  double range_max = 25.0;
+  double rate = 10.0;            // scans per second
+  double mount_x = 0.202;        // laser origin in base_link
+  double mount_y = 0.0;
+  double height = 0.095;         // beam plane above the floor
+  double noise_stddev = 0.005;   // Gaussian range noise, metres
+  bool chassis_occlusion = true; // the outermost beams see the robot's own body
+  int chassis_beams = 20;        // how many beams at each end
+  double chassis_radius = 0.27;  // the body they see: a circle around base_link
+
+  double angleIncrement() const { return (angle_max - angle_min) / (beams - 1); }
+  /// A rotating mirror sweeps 2*pi per scan period; the field of view takes this long.
+  double sweepDuration() const { return (angle_max - angle_min) / (2.0 * kPi) / rate; }
+  double timeIncrement() const { return sweepDuration() / (beams - 1); }
+};
+
+/// Returns an empty string when the configuration is usable, or the reason it is not.
+std::string validate(const LaserConfig& c);
+
+class Laser {
+ public:
+  explicit Laser(LaserConfig config);
+  const LaserConfig& config() const { return config_; }
+
+  /// One scan while base_link moves from `start` to `end` (map frame) during the sweep:
+  /// beam i is cast from the pose interpolated at its own time, as a rotating laser does.
+  /// REP 117: +inf for no return within range_max, -inf for a return under range_min.
+  /// `rng` may be null for a noise-free scan.
+  void scan(const Scene& scene, const Pose2D& start, const Pose2D& end, std::mt19937* rng,
+            std::vector<float>* ranges) const;
+
+  /// The scan a laser sees from a standing robot at `pose`.
+  std::vector<float> scanAt(const Scene& scene, const Pose2D& pose, std::mt19937* rng = nullptr) const {
+    std::vector<float> r;
+    scan(scene, pose, pose, rng, &r);
+    return r;
+  }
+
+ private:
+  LaserConfig config_;
+  std::vector<Vec2> local_directions_;  // each beam's direction in the laser frame
+  std::vector<double> max_ranges_;      // range_max, or the chassis' rim for occluded beams
+};
+
+}  // namespace assignment1::sim

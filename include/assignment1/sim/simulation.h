@@ -1,0 +1,95 @@
+// The simulated robot in its world: kinematics, contact, odometry and laser timing, stepped
+// at a fixed rate. Time is counted in steps, so it never drifts.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "assignment1/sim/laser.h"
+#include "assignment1/sim/scene.h"
+#include "assignment1/sim/unicycle.h"
+#include "assignment1/sim/world.h"
+
+namespace assignment1::sim {
+
+struct SimulationConfig {
+  double step = 0.01;              // physics step, s
+  double robot_radius = 0.27;      // the base's disc
+  double cmd_timeout = 0.5;        // no command for this long: stop (sim time)
+  double contact_skin = 0.001;     // gap left at contact, so the next sweep starts free
+  double contact_clearance = 0.01; // a contact ends when the robot is this far from everything
+  double odom_scale_error_linear = 0.0;   // odometry drift: relative error of distance
+  double odom_scale_error_angular = 0.0;  // and of rotation
+  unsigned seed = 1;               // laser noise
+  UnicycleLimits limits;
+  LaserConfig laser;
+};
+
+std::string validate(const SimulationConfig& c);
+
+struct Scan {
+  double stamp = 0.0;  // time of the first beam
+  std::vector<float> ranges;
+};
+
+/// What one step brought: a new collision (its obstacle), a finished scan.
+struct StepEvents {
+  std::string collision;  // non-empty on the step a contact begins
+  bool scan_ready = false;
+};
+
+class Simulation {
+ public:
+  /// Throws WorldError when the configuration is unusable or the start pose touches an obstacle.
+  Simulation(World world, SimulationConfig config);
+
+  /// The velocity asked for from now on (the watchdog stops it after cmd_timeout).
+  void command(const Twist2D& cmd);
+  StepEvents step();
+
+  /// Moves the robot to `pose` at rest; returns "" or the reason it refused.
+  std::string teleport(const Pose2D& pose);
+  void reset() { teleport(world_.start); }
+
+  double time() const { return double(steps_) * config_.step; }
+  const Pose2D& pose() const { return pose_; }        // ground truth, map frame
+  const Twist2D& twist() const { return twist_; }     // actual, base frame
+  const Pose2D& odomPose() const { return odom_; }    // odom frame
+  Twist2D odomTwist() const;
+  uint32_t collisions() const { return collisions_; }
+  const Scan& lastScan() const { return scan_; }
+  const World& world() const { return world_; }
+  const Scene& scene() const { return *scene_; }
+  const Laser& laser() const { return laser_; }
+  const SimulationConfig& config() const { return config_; }
+
+  /// Why a disc at `pose` cannot stand there ("" when it can).
+  std::string poseProblem(const Pose2D& pose) const;
+
+ private:
+  void moveTo(const Pose2D& next);
+
+  World world_;
+  SimulationConfig config_;
+  std::unique_ptr<Scene> scene_;
+  Laser laser_;
+  std::mt19937 rng_;
+
+  int64_t steps_ = 0;
+  Pose2D pose_, odom_;
+  Twist2D twist_, command_;
+  int64_t command_step_ = -1;  // when the last command came; -1: none yet
+  bool in_contact_ = false;
+  uint32_t collisions_ = 0;
+
+  int64_t scan_period_steps_ = 1, sweep_steps_ = 1;
+  double sweep_fraction_last_step_ = 1.0;  // where the sweep ends inside its last step
+  Pose2D sweep_start_;
+  int64_t sweep_start_step_ = -1;  // -1: no sweep under way
+  Scan scan_;
+};
+
+}  // namespace assignment1::sim

@@ -1,0 +1,43 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>assignment1</name>
+  <version>0.1.0</version>
+  <description>
+    Tiago's corridor-and-tables mission (drive through a narrow corridor, reach Pose_B with
+    move_base, detect the cylindrical tables with the laser) reproduced without Gazebo:
+    a Bullet-backed stage-like 2D simulator, the mission's action server and client.
+  </description>
+  <maintainer email="assignment1@example.org">assignment1 maintainers</maintainer>
+  <license>BSD</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <build_depend>message_generation</build_depend>
+  <build_depend>pkg-config</build_depend>
+  <build_export_depend>message_runtime</build_export_depend>
+  <exec_depend>message_runtime</exec_depend>
+
+  <depend>roscpp</depend>
+  <depend>rospy</depend>
+  <depend>actionlib</depend>
+  <depend>actionlib_msgs</depend>
+  <depend>std_msgs</depend>
+  <depend>std_srvs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>move_base_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
+  <depend>tf2_geometry_msgs</depend>
+  <depend>bullet</depend>
+  <depend>eigen</depend>
+  <depend>yaml-cpp</depend>
+  <depend>opencv</depend>
+
+  <test_depend>rostest</test_depend>
+  <test_depend>rosunit</test_depend>
+  <test_depend>gtest</test_depend>
+  <test_depend>google-benchmark</test_depend>
+</package>

@@ -1,0 +1,66 @@
+// Reads private parameters with a default and a range check, collecting every problem so a
+// node can refuse to start with one line per bad parameter instead of misbehaving later.
+#pragma once
+
+#include <ros/ros.h>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace assignment1 {
+
+class ParamReader {
+ public:
+  explicit ParamReader(const ros::NodeHandle& nh) : nh_(nh) {}
+
+  /// A number in [lo, hi]; the default is used when the parameter is not set.
+  double number(const std::string& name, double fallback, double lo = -INFINITY, double hi = INFINITY) {
+    double v = fallback;
+    if (nh_.hasParam(name) && !nh_.getParam(name, v)) {
+      int i = 0;  // an integer literal in YAML is not a double to roscpp
+      if (nh_.getParam(name, i)) v = i;
+      else return problem(name, "expected a number"), fallback;
+    }
+    if (!(v >= lo && v <= hi)) {
+      std::ostringstream s;
+      s << "must be in [" << lo << ", " << hi << "], got " << v;
+      problem(name, s.str());
+    }
+    return v;
+  }
+
+  int integer(const std::string& name, int fallback, int lo, int hi) {
+    int v = fallback;
+    if (nh_.hasParam(name) && !nh_.getParam(name, v)) return problem(name, "expected an integer"), fallback;
+    if (v < lo || v > hi) problem(name, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(v));
+    return v;
+  }
+
+  bool flag(const std::string& name, bool fallback) {
+    bool v = fallback;
+    if (nh_.hasParam(name) && !nh_.getParam(name, v)) problem(name, "expected true or false");
+    return v;
+  }
+
+  std::string text(const std::string& name, const std::string& fallback) {
+    std::string v = fallback;
+    if (nh_.hasParam(name) && !nh_.getParam(name, v)) problem(name, "expected a string");
+    return v;
+  }
+
+  /// Whether the parameter is set at all (for optional overrides).
+  bool has(const std::string& name) const { return nh_.hasParam(name); }
+
+  void problem(const std::string& name, const std::string& what) {
+    problems_.push_back(nh_.resolveName(name) + ": " + what);
+  }
+  const std::vector<std::string>& problems() const { return problems_; }
+
+ private:
+  ros::NodeHandle nh_;
+  std::vector<std::string> problems_;
+};
+
+}  // namespace assignment1
