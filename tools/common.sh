@@ -10,8 +10,16 @@ export ROS_LOG_DIR="${ROS_LOG_DIR:-$ROS_HOME/log}"
 install_deps() { bash "$PKG_DIR/tools/install_deps"; }
 
 build_ws() {
-  mkdir -p "$WS/src" "$ROS_HOME"
-  [ -L "$WS/src/assignment1" ] || ln -sfn ../../.. "$WS/src/assignment1"
+  # The package in the workspace is a folder of links to the checkout's entries, never a link
+  # to the checkout itself: that would put build/ inside its own source space, a loop that
+  # rosrun's search and rospack's crawl both trip over.
+  local src="$WS/src/assignment1" entry name
+  mkdir -p "$src" "$ROS_HOME"
+  find "$src" -maxdepth 1 -type l ! -exec test -e {} \; -delete
+  for entry in "$PKG_DIR"/* "$PKG_DIR"/.ci; do
+    name=$(basename "$entry")
+    [ "$name" = build ] || [ ! -e "$entry" ] || ln -sfn "$entry" "$src/$name"
+  done
   local jobs; jobs=$(nproc)
   catkin_make -C "$WS" -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
     -j"$jobs" "$@" >"$WS/build.log" 2>&1 || { tail -40 "$WS/build.log"; echo "build failed (full log: build/ws/build.log)"; return 1; }

@@ -16,6 +16,7 @@
 #include <tf2_ros/transform_broadcaster.h>
 
 #include <cmath>
+#include <csignal>
 #include <memory>
 
 #include "assignment1/SetPose.h"
@@ -25,6 +26,8 @@
 
 namespace assignment1 {
 namespace {
+
+volatile std::sig_atomic_t g_stop = 0;  // set by SIGINT: finish the step, report, shut down
 
 struct Frames {
   std::string map, odom, base_footprint, base_link, laser;
@@ -137,7 +140,7 @@ class SimulatorNode {
     ros::WallTime anchor = wall0;
     ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
     int64_t step = 0;
-    while (ros::ok()) {
+    while (ros::ok() && !g_stop) {
       queue->callAvailable();
       const sim::StepEvents ev = sim_->step();
       ++step;
@@ -160,6 +163,7 @@ class SimulatorNode {
     const double wall = (ros::WallTime::now() - wall0).toSec();
     ROS_INFO("simulated %.1f s in %.1f s of wall time (%.1fx real time), %u collisions", sim_->time(), wall,
              wall > 0 ? sim_->time() / wall : 0.0, sim_->collisions());
+    ros::shutdown();
     return 0;
   }
 
@@ -291,7 +295,9 @@ class SimulatorNode {
 
 int main(int argc, char** argv) {
   using namespace assignment1;
-  ros::init(argc, argv, "simulator");
+  setvbuf(stdout, nullptr, _IOLBF, 0);  // log lines appear as they happen, also under roslaunch
+  ros::init(argc, argv, "simulator", ros::init_options::NoSigintHandler);
+  std::signal(SIGINT, [](int) { g_stop = 1; });
   ros::NodeHandle pnh("~");
   ParamReader params(pnh);
   NodeConfig cfg;

@@ -1,0 +1,50 @@
+# Parameters of the `simulator` node (private, ~name), with their defaults. The node's code
+# has the same defaults; this file is the one place they are documented.
+
+world: robotics_library     # a name in worlds/ or a path to a world file
+real_time_factor: 1.0       # 1 real time, N N times faster, 0 as fast as the machine allows
+physics_rate: 100.0         # Hz of sim time; /clock ticks at this rate
+odom_rate: 50.0             # Hz of sim time for /odom, /base_pose_ground_truth and tf
+seed: 1                     # laser noise generator
+
+# start_x, start_y, start_yaw: override the world file's start pose when set (m, m, rad)
+
+# robot base (Tiago's PMB2)
+robot_radius: 0.27          # m, the disc that collides
+base_link_height: 0.0985    # m, base_footprint -> base_link
+cmd_vel_timeout: 0.5        # s of sim time without cmd_vel before the base stops
+max_vel_x: 1.0              # m/s
+min_vel_x: -0.5             # m/s (reverse)
+max_vel_theta: 1.5          # rad/s
+acc_lim_x: 1.0              # m/s^2
+acc_lim_theta: 2.0          # rad/s^2
+
+# odometry
+odom_drift_linear: 0.0      # relative error of the distance odometry reports (0.01 = 1 %)
+odom_drift_angular: 0.0     # relative error of the rotation it reports
+odom_variance_xy: 1.0e-4    # m^2, on the pose and twist covariance diagonals
+odom_variance_yaw: 1.0e-3   # rad^2
+
+# base laser (SICK TiM571)
+laser_beams: 666
+laser_angle_min: -1.9199    # rad
+laser_angle_max: 1.9199     # rad
+laser_range_min: 0.05       # m
+laser_range_max: 25.0       # m
+laser_rate: 10.0            # Hz of sim time
+laser_x: 0.202              # m ahead of base_link
+laser_height: 0.095         # m above the floor
+laser_noise_stddev: 0.005   # m, Gaussian range noise
+chassis_occlusion: true     # the outermost beams see the robot's own body
+chassis_occluded_beams: 20  # at each end
+
+# map
+map_resolution: 0.05        # m per cell of /map
+map_margin: 0.5             # m of free space around the world's extent
+
+# frames
+map_frame: map
+odom_frame: odom
+base_frame: base_footprint
+base_link_frame: base_link
+laser_frame: base_laser_link

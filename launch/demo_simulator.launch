@@ -1,0 +1,14 @@
+<!-- Headless demo of the simulator: runs it faster than real time and prints, once per
+     simulated second, what it publishes; ends by itself after `duration` sim seconds. -->
+<launch>
+  <arg name="world" default="robotics_library"/>
+  <arg name="rtf" default="5.0"/>
+  <arg name="duration" default="10.0"/>
+  <include file="$(find assignment1)/launch/simulator.launch">
+    <arg name="world" value="$(arg world)"/>
+    <arg name="rtf" value="$(arg rtf)"/>
+  </include>
+  <node pkg="assignment1" type="sim_monitor" name="sim_monitor" required="true" output="screen">
+    <param name="duration" value="$(arg duration)"/>
+  </node>
+</launch>
