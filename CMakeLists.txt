@@ -24,7 +24,7 @@ generate_messages(DEPENDENCIES actionlib_msgs std_msgs geometry_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES assignment1_sim
+  LIBRARIES assignment1_sim assignment1_nav
   CATKIN_DEPENDS message_runtime actionlib_msgs std_msgs geometry_msgs)
 
 # ---- ROS-free core: no ros:: below this line until the nodes ----
@@ -33,6 +33,9 @@ add_library(assignment1_sim
   src/sim/simulation.cpp src/sim/occupancy_grid.cpp)
 target_include_directories(assignment1_sim PUBLIC include ${BULLET_INCLUDE_DIRS})
 target_link_libraries(assignment1_sim PUBLIC ${BULLET_LIBRARIES} yaml-cpp)
+
+add_library(assignment1_nav src/nav/costmap.cpp src/nav/planner.cpp src/nav/path_tracker.cpp)
+target_include_directories(assignment1_nav PUBLIC include)
 
 # ---- nodes: translate messages and parameters ----
 include_directories(include ${catkin_INCLUDE_DIRS})
@@ -44,7 +47,7 @@ add_dependencies(simulator ${PROJECT_NAME}_generate_messages_cpp)
 catkin_install_python(PROGRAMS scripts/sim_monitor
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-install(TARGETS assignment1_sim simulator
+install(TARGETS assignment1_sim assignment1_nav simulator
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -64,11 +67,11 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   catkin_add_gtest(test_sim_core
     test/unit/test_world.cpp test/unit/test_scene.cpp test/unit/test_kinematics.cpp
-    test/unit/test_simulation.cpp test/unit/main.cpp)
+    test/unit/test_simulation.cpp test/unit/test_nav.cpp test/unit/main.cpp)
   if(NOT TARGET test_sim_core)
     message(FATAL_ERROR "gtest not found: install libgtest-dev (tests would be skipped silently)")
   endif()
-  target_link_libraries(test_sim_core assignment1_sim)
+  target_link_libraries(test_sim_core assignment1_sim assignment1_nav)
   target_compile_definitions(test_sim_core PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
 
   add_rostest(test/ros/simulator.test)

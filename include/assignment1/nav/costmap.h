@@ -1,0 +1,80 @@
+// A 2D costmap in the spirit of costmap_2d: a static layer from /map, an obstacle layer from
+// the laser (what the map lacks, such as the tables), and inflation by the robot's radius.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "assignment1/common/geometry.h"
+
+namespace assignment1::nav {
+
+struct Cell {
+  int x = 0, y = 0;
+  bool operator==(const Cell& o) const { return x == o.x && y == o.y; }
+};
+
+struct CostmapConfig {
+  double robot_radius = 0.27;     // cells closer than this to an obstacle are lethal
+  double inflation_radius = 0.55; // cost decays to zero at this distance
+  double cost_scaling = 5.0;      // 1/m: how fast the cost falls beyond the robot's radius
+  double obstacle_range = 2.5;    // m: laser hits nearer than this are marked
+  double raytrace_range = 3.0;    // m: beams clear the cells they cross up to this far
+};
+
+/// Occupancy as /map gives it: row-major from `origin`, 0 free, 100 occupied, -1 unknown.
+struct StaticMap {
+  int width = 0, height = 0;
+  double resolution = 0.05;
+  Vec2 origin;
+  std::vector<int8_t> cells;
+};
+
+class Costmap {
+ public:
+  static constexpr uint8_t kLethal = 254;   // the robot's centre here means contact
+  static constexpr uint8_t kMaxInflated = 252;
+
+  Costmap(const StaticMap& map, const CostmapConfig& config);
+
+  int width() const { return map_.width; }
+  int height() const { return map_.height; }
+  double resolution() const { return map_.resolution; }
+  const CostmapConfig& config() const { return config_; }
+
+  bool contains(Cell c) const { return c.x >= 0 && c.y >= 0 && c.x < map_.width && c.y < map_.height; }
+  bool toCell(Vec2 p, Cell* c) const;
+  Vec2 toWorld(Cell c) const;  // the cell's centre
+
+  /// Distance from the cell's centre to the nearest obstacle (static or seen), metres.
+  double clearance(Cell c) const { return clearance_[index(c)]; }
+  /// 0 (free, far from obstacles) .. kMaxInflated (inflated) .. kLethal.
+  uint8_t cost(Cell c) const;
+  bool lethal(Cell c) const { return cost(c) >= kLethal; }
+  /// Whether the robot could stand with its centre at p: inside the map and not lethal.
+  bool freeAt(Vec2 p) const;
+
+  /// Obstacle layer from one scan in the map frame: each beam clears the cells it crosses from
+  /// `sensor` towards `ends[i]` (up to raytrace_range), and marks its end when `is_hit[i]` (a
+  /// return, not "nothing up to here") and it lies within obstacle_range. Returns off the
+  /// static map's obstacles are what gets marked.
+  void updateFromScan(Vec2 sensor, const std::vector<Vec2>& ends, const std::vector<bool>& is_hit);
+  void clearObstacleLayer();
+  int markedCells() const;
+
+ private:
+  size_t index(Cell c) const { return size_t(c.y) * size_t(map_.width) + size_t(c.x); }
+  void recomputeClearance();
+
+  StaticMap map_;
+  CostmapConfig config_;
+  std::vector<float> static_clearance_;  // from the static layer only, computed once
+  std::vector<float> clearance_;         // static and obstacle layers
+  std::vector<uint8_t> marked_;          // obstacle layer
+};
+
+/// Exact Euclidean distance (in cells) from every cell to the nearest cell with `occupied`
+/// set (Felzenszwalb-Huttenlocher), +inf-like large values where there is none.
+std::vector<float> distanceTransform(const std::vector<uint8_t>& occupied, int width, int height);
+
+}  // namespace assignment1::nav

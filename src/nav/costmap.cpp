@@ -1,0 +1,138 @@
+#include "assignment1/nav/costmap.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace assignment1::nav {
+
+namespace {
+constexpr float kFar = 1e9f;
+
+// 1D squared distance transform of f (Felzenszwalb & Huttenlocher 2012).
+void transform1d(const float* f, int n, float* d, int* v, float* z) {
+  int k = 0;
+  v[0] = 0;
+  z[0] = -kFar;
+  z[1] = kFar;
+  for (int q = 1; q < n; ++q) {
+    float s = ((f[q] + float(q) * q) - (f[v[k]] + float(v[k]) * v[k])) / (2.0f * (q - v[k]));
+    while (s <= z[k]) {
+      --k;
+      s = ((f[q] + float(q) * q) - (f[v[k]] + float(v[k]) * v[k])) / (2.0f * (q - v[k]));
+    }
+    ++k;
+    v[k] = q;
+    z[k] = s;
+    z[k + 1] = kFar;
+  }
+  k = 0;
+  for (int q = 0; q < n; ++q) {
+    while (z[k + 1] < q) ++k;
+    d[q] = float(q - v[k]) * float(q - v[k]) + f[v[k]];
+  }
+}
+}  // namespace
+
+std::vector<float> distanceTransform(const std::vector<uint8_t>& occupied, int width, int height) {
+  const int n = std::max(width, height);
+  std::vector<float> grid(occupied.size());
+  std::vector<float> f(static_cast<size_t>(n)), d(static_cast<size_t>(n)), z(static_cast<size_t>(n) + 1);
+  std::vector<int> v(static_cast<size_t>(n));
+  for (size_t i = 0; i < occupied.size(); ++i) grid[i] = occupied[i] ? 0.0f : kFar;
+  for (int x = 0; x < width; ++x) {
+    for (int y = 0; y < height; ++y) f[size_t(y)] = grid[size_t(y) * size_t(width) + size_t(x)];
+    transform1d(f.data(), height, d.data(), v.data(), z.data());
+    for (int y = 0; y < height; ++y) grid[size_t(y) * size_t(width) + size_t(x)] = d[size_t(y)];
+  }
+  for (int y = 0; y < height; ++y) {
+    float* row = &grid[size_t(y) * size_t(width)];
+    std::copy(row, row + width, f.begin());
+    transform1d(f.data(), width, d.data(), v.data(), z.data());
+    for (int x = 0; x < width; ++x) row[x] = std::sqrt(d[size_t(x)]);
+  }
+  return grid;
+}
+
+Costmap::Costmap(const StaticMap& map, const CostmapConfig& config) : map_(map), config_(config) {
+  std::vector<uint8_t> occupied(map_.cells.size());
+  for (size_t i = 0; i < occupied.size(); ++i) occupied[i] = map_.cells[i] > 50;  // -1 unknown counts as free
+  static_clearance_ = distanceTransform(occupied, map_.width, map_.height);
+  for (float& c : static_clearance_) c *= float(map_.resolution);
+  clearance_ = static_clearance_;
+  marked_.assign(map_.cells.size(), 0);
+}
+
+bool Costmap::toCell(Vec2 p, Cell* c) const {
+  *c = {int(std::floor((p.x - map_.origin.x) / map_.resolution)), int(std::floor((p.y - map_.origin.y) / map_.resolution))};
+  return contains(*c);
+}
+
+Vec2 Costmap::toWorld(Cell c) const {
+  return {map_.origin.x + (c.x + 0.5) * map_.resolution, map_.origin.y + (c.y + 0.5) * map_.resolution};
+}
+
+uint8_t Costmap::cost(Cell c) const {
+  // Clearance runs between cell centres; the surface can be half a cell nearer.
+  const double d = clearance(c) - 0.5 * map_.resolution;
+  if (d <= config_.robot_radius) return kLethal;
+  if (d >= config_.inflation_radius) return 0;
+  return uint8_t(std::lround(kMaxInflated * std::exp(-config_.cost_scaling * (d - config_.robot_radius))));
+}
+
+bool Costmap::freeAt(Vec2 p) const {
+  Cell c;
+  return toCell(p, &c) && !lethal(c);
+}
+
+void Costmap::updateFromScan(Vec2 sensor, const std::vector<Vec2>& ends, const std::vector<bool>& is_hit) {
+  Cell s;
+  const bool sensor_inside = toCell(sensor, &s);
+  for (size_t i = 0; i < ends.size(); ++i) {
+    const Vec2 d = ends[i] - sensor;
+    const double len = norm(d);
+    if (!(len > 0.0)) continue;
+    // Clear along the beam, stopping short of its end cell.
+    if (sensor_inside) {
+      const double clear_len = std::min(len, config_.raytrace_range);
+      const int steps = int(clear_len / (0.5 * map_.resolution));
+      for (int k = 0; k < steps; ++k) {
+        Cell c;
+        if (!toCell(sensor + ((k * 0.5 * map_.resolution) / len) * d, &c)) break;
+        marked_[index(c)] = 0;
+      }
+    }
+    if (!is_hit[i] || len > config_.obstacle_range) continue;
+    Cell c;
+    if (!toCell(ends[i], &c)) continue;
+    // A return on one of the map's own walls is already in the static layer.
+    if (static_clearance_[index(c)] <= 1.5 * map_.resolution) continue;
+    marked_[index(c)] = 1;
+  }
+  recomputeClearance();
+}
+
+void Costmap::clearObstacleLayer() {
+  std::fill(marked_.begin(), marked_.end(), 0);
+  recomputeClearance();
+}
+
+int Costmap::markedCells() const { return int(std::count(marked_.begin(), marked_.end(), 1)); }
+
+void Costmap::recomputeClearance() {
+  clearance_ = static_clearance_;
+  const int reach = int(std::ceil((config_.inflation_radius + map_.resolution) / map_.resolution));
+  for (int y = 0; y < map_.height; ++y)
+    for (int x = 0; x < map_.width; ++x) {
+      if (!marked_[index({x, y})]) continue;
+      for (int dy = -reach; dy <= reach; ++dy)
+        for (int dx = -reach; dx <= reach; ++dx) {
+          const Cell n{x + dx, y + dy};
+          if (!contains(n)) continue;
+          float& c = clearance_[index(n)];
+          c = std::min(c, float(std::hypot(dx, dy) * map_.resolution));
+        }
+    }
+}
+
+}  // namespace assignment1::nav

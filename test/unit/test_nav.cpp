@@ -1,0 +1,211 @@
+// The move_base stand-in's core: distance transform, costmap layers, A*, path tracking.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "assignment1/nav/costmap.h"
+#include "assignment1/nav/path_tracker.h"
+#include "assignment1/nav/planner.h"
+#include "assignment1/sim/occupancy_grid.h"
+#include "assignment1/sim/unicycle.h"
+
+using namespace assignment1;
+using namespace assignment1::nav;
+
+namespace {
+// An empty w x h map (metres) at 0.05 m with optional occupied rectangles [x0, x1) x [y0, y1).
+StaticMap emptyMap(double w, double h) {
+  StaticMap m;
+  m.resolution = 0.05;
+  m.width = int(std::lround(w / m.resolution));
+  m.height = int(std::lround(h / m.resolution));
+  m.cells.assign(size_t(m.width) * size_t(m.height), 0);
+  return m;
+}
+void block(StaticMap* m, double x0, double y0, double x1, double y1) {
+  for (int y = 0; y < m->height; ++y)
+    for (int x = 0; x < m->width; ++x) {
+      const double cx = (x + 0.5) * m->resolution, cy = (y + 0.5) * m->resolution;
+      if (cx >= x0 && cx < x1 && cy >= y0 && cy < y1) m->cells[size_t(y) * size_t(m->width) + size_t(x)] = 100;
+    }
+}
+double length(const std::vector<Vec2>& p) {
+  double l = 0;
+  for (size_t i = 1; i < p.size(); ++i) l += norm(p[i] - p[i - 1]);
+  return l;
+}
+StaticMap toStatic(const sim::Grid& g) {
+  StaticMap m;
+  m.width = g.width;
+  m.height = g.height;
+  m.resolution = g.resolution;
+  m.origin = g.origin;
+  m.cells = g.cells;
+  return m;
+}
+}  // namespace
+
+TEST(DistanceTransform, MatchesBruteForce) {
+  std::mt19937 rng(3);
+  const int w = 23, h = 17;
+  std::vector<uint8_t> occ(size_t(w * h), 0);
+  for (auto& o : occ) o = (rng() % 13) == 0;
+  const std::vector<float> d = distanceTransform(occ, w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      double best = 1e18;
+      for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i)
+          if (occ[size_t(j * w + i)]) best = std::min(best, std::hypot(i - x, j - y));
+      EXPECT_NEAR(d[size_t(y * w + x)], best, 1e-3) << x << "," << y;
+    }
+}
+
+TEST(Costmap, InflationMakesCellsNearObstaclesLethal) {
+  StaticMap m = emptyMap(4, 4);
+  block(&m, 2.0, 0.0, 2.1, 4.0);  // a wall at x in [2, 2.1)
+  const Costmap cm(m, CostmapConfig{});
+  EXPECT_TRUE(cm.freeAt({1.0, 2.0}));
+  EXPECT_FALSE(cm.freeAt({1.8, 2.0})) << "0.2 m from the wall, closer than the 0.27 m radius";
+  Cell near, mid, far;
+  cm.toCell({1.65, 2.0}, &near);
+  cm.toCell({1.5, 2.0}, &mid);
+  cm.toCell({1.0, 2.0}, &far);
+  EXPECT_GT(cm.cost(near), cm.cost(mid)) << "cost decays away from the wall";
+  EXPECT_EQ(cm.cost(far), 0);
+  EXPECT_FALSE(cm.freeAt({-1.0, 2.0})) << "outside the map";
+}
+
+TEST(Costmap, ObstacleLayerMarksAndClears) {
+  Costmap cm(emptyMap(6, 4), CostmapConfig{});
+  const Vec2 sensor{1.0, 2.0};
+  cm.updateFromScan(sensor, {{2.5, 2.0}}, {true});
+  EXPECT_GT(cm.markedCells(), 0);
+  EXPECT_FALSE(cm.freeAt({2.4, 2.0})) << "a seen table blocks like a wall";
+  // Later beams pass through where it was (it moved away): cleared.
+  cm.updateFromScan(sensor, {{3.5, 2.0}}, {false});
+  EXPECT_EQ(cm.markedCells(), 0);
+  EXPECT_TRUE(cm.freeAt({2.4, 2.0}));
+  // Hits beyond obstacle_range are not marked.
+  cm.updateFromScan(sensor, {{4.0, 2.0}}, {true});
+  EXPECT_EQ(cm.markedCells(), 0);
+}
+
+TEST(Planner, ShortestPathInTheOpen) {
+  const Costmap cm(emptyMap(5, 5), CostmapConfig{});
+  const PlanResult r = plan(cm, {0.6, 0.6}, {4.4, 4.4});
+  ASSERT_EQ(r.status, PlanResult::Status::kOk) << r.reason;
+  EXPECT_NEAR(length(r.path), std::hypot(3.8, 3.8), 0.1);
+  EXPECT_NEAR(r.path.front().x, 0.6, 1e-9);
+  EXPECT_NEAR(r.path.back().y, 4.4, 1e-9);
+}
+
+TEST(Planner, GoesAroundAWallAndThroughTheGap) {
+  StaticMap m = emptyMap(6, 6);
+  block(&m, 3.0, 0.0, 3.2, 4.5);  // the gap is y in [4.5, 6)
+  const Costmap cm(m, CostmapConfig{});
+  const PlanResult r = plan(cm, {1.0, 1.0}, {5.0, 1.0});
+  ASSERT_EQ(r.status, PlanResult::Status::kOk) << r.reason;
+  double max_y = 0;
+  for (const Vec2& p : r.path) {
+    max_y = std::max(max_y, p.y);
+    EXPECT_TRUE(cm.freeAt(p)) << p.x << "," << p.y;
+  }
+  EXPECT_GT(max_y, 4.5 + 0.27);
+}
+
+TEST(Planner, NoPathWhenSplit) {
+  StaticMap m = emptyMap(6, 4);
+  block(&m, 3.0, 0.0, 3.2, 4.0);
+  const Costmap cm(m, CostmapConfig{});
+  const PlanResult r = plan(cm, {1.0, 2.0}, {5.0, 2.0});
+  EXPECT_EQ(r.status, PlanResult::Status::kNoPath);
+  EXPECT_NE(r.reason.find("no path"), std::string::npos);
+}
+
+TEST(Planner, GoalInAnInflatedOrOccupiedCellOrOutside) {
+  StaticMap m = emptyMap(6, 4);
+  block(&m, 3.0, 0.0, 3.2, 2.0);
+  const Costmap cm(m, CostmapConfig{});
+  const PlanResult inflated = plan(cm, {1.0, 3.0}, {2.85, 1.0});
+  EXPECT_EQ(inflated.status, PlanResult::Status::kGoalBlocked);
+  EXPECT_NE(inflated.reason.find("too close to an obstacle"), std::string::npos) << inflated.reason;
+  const PlanResult occupied = plan(cm, {1.0, 3.0}, {3.1, 1.0});
+  EXPECT_NE(occupied.reason.find("occupied cell"), std::string::npos) << occupied.reason;
+  const PlanResult outside = plan(cm, {1.0, 3.0}, {7.0, 1.0});
+  EXPECT_EQ(outside.status, PlanResult::Status::kGoalOutsideMap);
+  EXPECT_NE(outside.reason.find("outside the map"), std::string::npos);
+}
+
+TEST(Planner, StartTooCloseToAWallStepsOut) {
+  StaticMap m = emptyMap(6, 4);
+  block(&m, 3.0, 0.0, 3.2, 4.0);
+  const Costmap cm(m, CostmapConfig{});
+  const PlanResult r = plan(cm, {2.8, 2.0}, {1.0, 2.0});  // 0.2 m from the wall
+  ASSERT_EQ(r.status, PlanResult::Status::kOk) << r.reason;
+  EXPECT_NEAR(r.path.front().x, 2.8, 1e-9);
+}
+
+TEST(Planner, DefaultWorldThroughTheCorridor) {
+  const sim::World w = sim::loadWorldFile(WORLDS_DIR "/robotics_library.yaml");
+  const Costmap cm(toStatic(sim::rasterise(w, 0.05, 0.5)), CostmapConfig{});
+  const PlanResult r = plan(cm, {0, 0}, {11, 0});
+  ASSERT_EQ(r.status, PlanResult::Status::kOk) << r.reason;
+  double min_y = 0;
+  for (const Vec2& p : r.path) {
+    if (p.x > 1.5 && p.x < 5.0) {
+      EXPECT_LT(std::abs(p.y), 0.2) << "keeps to the corridor's middle at x=" << p.x;
+    }
+    min_y = std::min(min_y, p.y);
+  }
+  // The gaps on either side of the low bookshelf (0.41 m and 0.50 m) are narrower than the
+  // 0.54 m robot: the way into the east half is round the partition's south end (y = -3.5).
+  EXPECT_LT(min_y, -3.5);
+  EXPECT_LT(length(r.path), 19.0);
+}
+
+namespace {
+// Follows a path on plain unicycle kinematics at 20 Hz; returns the sim seconds it took.
+double follow(const std::vector<Vec2>& path, double goal_yaw, Pose2D* pose) {
+  PathTracker tracker{TrackerConfig{}};
+  tracker.setPath(path, goal_yaw);
+  Twist cmd;
+  double t = 0;
+  for (; t < 60.0 && tracker.phase() != PathTracker::Phase::kReached; t += 0.05) {
+    cmd = tracker.update(*pose, cmd, 0.05);
+    *pose = sim::integrate(*pose, {cmd.v, cmd.w}, 0.05);
+  }
+  return t;
+}
+}  // namespace
+
+TEST(PathTracker, StraightPathReachesTheTolerances) {
+  std::vector<Vec2> path;
+  for (double x = 0; x <= 3.0 + 1e-9; x += 0.05) path.push_back({x, 0.0});
+  Pose2D pose{0, 0.05, 0.2};
+  const double t = follow(path, 1.0, &pose);
+  EXPECT_LT(t, 20.0);
+  EXPECT_LE(std::hypot(pose.x - 3.0, pose.y), TrackerConfig{}.xy_goal_tolerance);
+  EXPECT_LE(std::abs(normalizeAngle(pose.yaw - 1.0)), TrackerConfig{}.yaw_goal_tolerance);
+}
+
+TEST(PathTracker, LShapedPathReachesTheTolerances) {
+  std::vector<Vec2> path;
+  for (double x = 0; x <= 2.0 + 1e-9; x += 0.05) path.push_back({x, 0.0});
+  for (double y = 0.05; y <= 2.0 + 1e-9; y += 0.05) path.push_back({2.0, y});
+  Pose2D pose{0, 0, 0};
+  const double t = follow(path, -kPi / 2, &pose);
+  EXPECT_LT(t, 25.0);
+  EXPECT_LE(std::hypot(pose.x - 2.0, pose.y - 2.0), TrackerConfig{}.xy_goal_tolerance);
+  EXPECT_LE(std::abs(normalizeAngle(pose.yaw + kPi / 2)), TrackerConfig{}.yaw_goal_tolerance);
+}
+
+TEST(PathTracker, ArcCheckSeesObstaclesAhead) {
+  StaticMap m = emptyMap(6, 4);
+  block(&m, 3.0, 0.0, 3.2, 4.0);
+  const Costmap cm(m, CostmapConfig{});
+  EXPECT_TRUE(trajectoryIsFree(cm, {1.0, 2.0, 0.0}, {0.5, 0.0}, 1.0, 0.05));
+  EXPECT_FALSE(trajectoryIsFree(cm, {2.0, 2.0, 0.0}, {0.5, 0.0}, 1.6, 0.05));
+  EXPECT_TRUE(trajectoryIsFree(cm, {2.8, 2.0, kPi}, {0.3, 0.0}, 1.0, 0.05)) << "backing off a wall is allowed";
+}
