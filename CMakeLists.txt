@@ -44,10 +44,13 @@ add_executable(simulator src/nodes/simulator_node.cpp)
 target_link_libraries(simulator assignment1_sim ${catkin_LIBRARIES})
 add_dependencies(simulator ${PROJECT_NAME}_generate_messages_cpp)
 
+add_executable(move_base_lite src/nodes/move_base_lite_node.cpp)
+target_link_libraries(move_base_lite assignment1_nav ${catkin_LIBRARIES})
+
 catkin_install_python(PROGRAMS scripts/sim_monitor
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-install(TARGETS assignment1_sim assignment1_nav simulator
+install(TARGETS assignment1_sim assignment1_nav simulator move_base_lite
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -75,4 +78,5 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_sim_core PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
 
   add_rostest(test/ros/simulator.test)
+  add_rostest(test/ros/move_base_lite.test)
 endif()

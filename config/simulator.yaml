@@ -16,8 +16,8 @@ cmd_vel_timeout: 0.5        # s of sim time without cmd_vel before the base stop
 max_vel_x: 1.0              # m/s
 min_vel_x: -0.5             # m/s (reverse)
 max_vel_theta: 1.5          # rad/s
-acc_lim_x: 1.0              # m/s^2
-acc_lim_theta: 2.0          # rad/s^2
+acc_lim_x: 2.5              # m/s^2, the base's own limit (controllers ask for less)
+acc_lim_theta: 3.2          # rad/s^2
 
 # odometry
 odom_drift_linear: 0.0      # relative error of the distance odometry reports (0.01 = 1 %)

@@ -85,7 +85,8 @@ bool Costmap::freeAt(Vec2 p) const {
   return toCell(p, &c) && !lethal(c);
 }
 
-void Costmap::updateFromScan(Vec2 sensor, const std::vector<Vec2>& ends, const std::vector<bool>& is_hit) {
+void Costmap::updateFromScan(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& ends, const std::vector<bool>& is_hit) {
+  const double footprint = config_.robot_radius + map_.resolution;
   Cell s;
   const bool sensor_inside = toCell(sensor, &s);
   for (size_t i = 0; i < ends.size(); ++i) {
@@ -102,13 +103,21 @@ void Costmap::updateFromScan(Vec2 sensor, const std::vector<Vec2>& ends, const s
         marked_[index(c)] = 0;
       }
     }
-    if (!is_hit[i] || len > config_.obstacle_range) continue;
+    if (!is_hit[i] || len > config_.obstacle_range || norm(ends[i] - robot) <= footprint) continue;
     Cell c;
     if (!toCell(ends[i], &c)) continue;
     // A return on one of the map's own walls is already in the static layer.
     if (static_clearance_[index(c)] <= 1.5 * map_.resolution) continue;
     marked_[index(c)] = 1;
   }
+  const int reach = int(std::ceil(footprint / map_.resolution));
+  Cell rc;
+  toCell(robot, &rc);
+  for (int dy = -reach; dy <= reach; ++dy)
+    for (int dx = -reach; dx <= reach; ++dx) {
+      const Cell c{rc.x + dx, rc.y + dy};
+      if (contains(c) && norm(toWorld(c) - robot) <= footprint) marked_[index(c)] = 0;
+    }
   recomputeClearance();
 }
 

@@ -80,15 +80,19 @@ TEST(Costmap, InflationMakesCellsNearObstaclesLethal) {
 TEST(Costmap, ObstacleLayerMarksAndClears) {
   Costmap cm(emptyMap(6, 4), CostmapConfig{});
   const Vec2 sensor{1.0, 2.0};
-  cm.updateFromScan(sensor, {{2.5, 2.0}}, {true});
+  const Vec2 robot{0.8, 2.0};
+  cm.updateFromScan(sensor, robot, {{2.5, 2.0}}, {true});
   EXPECT_GT(cm.markedCells(), 0);
   EXPECT_FALSE(cm.freeAt({2.4, 2.0})) << "a seen table blocks like a wall";
   // Later beams pass through where it was (it moved away): cleared.
-  cm.updateFromScan(sensor, {{3.5, 2.0}}, {false});
+  cm.updateFromScan(sensor, robot, {{3.5, 2.0}}, {false});
   EXPECT_EQ(cm.markedCells(), 0);
   EXPECT_TRUE(cm.freeAt({2.4, 2.0}));
   // Hits beyond obstacle_range are not marked.
-  cm.updateFromScan(sensor, {{4.0, 2.0}}, {true});
+  cm.updateFromScan(sensor, robot, {{4.0, 2.0}}, {true});
+  EXPECT_EQ(cm.markedCells(), 0);
+  // Returns off the robot's own chassis are not obstacles.
+  cm.updateFromScan(sensor, robot, {{0.7, 2.2}, {0.75, 1.8}}, {true, true});
   EXPECT_EQ(cm.markedCells(), 0);
 }
 

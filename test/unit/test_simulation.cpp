@@ -44,7 +44,8 @@ TEST(Simulation, SlidingAlongAWallIsNotBlocked) {
   Simulation sim(parseWorld("walls:\n  - {from: [-5, 0.5], to: [5, 0.5]}\nrobot: {start: [0, 0, 0]}\n", "t"),
                  SimulationConfig{});
   for (int i = 0; i < 200; ++i) sim.command({0.5, 0.0}), sim.step();
-  EXPECT_NEAR(sim.pose().x, 0.5 * 2.0 - 0.5 * 0.5 * 0.5, 0.01);  // accelerates at 1 m/s^2 then cruises
+  const double a = sim.config().limits.acc_lim_x, ramp = 0.5 / a;  // accelerate, then cruise
+  EXPECT_NEAR(sim.pose().x, 0.5 * 2.0 - 0.5 * 0.5 * ramp, 0.01);
   EXPECT_EQ(sim.collisions(), 0u);
 }
 
@@ -53,7 +54,7 @@ TEST(Simulation, WatchdogStopsTheRobotWithoutCommands) {
   sim.command({0.5, 0.0});
   run(sim, 0.45);
   EXPECT_GT(sim.twist().v, 0.4) << "still commanded within the timeout";
-  run(sim, 0.6);  // past 0.5 s: decelerate at 1 m/s^2 from 0.45
+  run(sim, 0.6);  // past 0.5 s: decelerate from 0.5 m/s
   EXPECT_EQ(sim.twist().v, 0.0);
   const double x = sim.pose().x;
   run(sim, 1.0);

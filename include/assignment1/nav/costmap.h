@@ -57,8 +57,10 @@ class Costmap {
   /// Obstacle layer from one scan in the map frame: each beam clears the cells it crosses from
   /// `sensor` towards `ends[i]` (up to raytrace_range), and marks its end when `is_hit[i]` (a
   /// return, not "nothing up to here") and it lies within obstacle_range. Returns off the
-  /// static map's obstacles are what gets marked.
-  void updateFromScan(Vec2 sensor, const std::vector<Vec2>& ends, const std::vector<bool>& is_hit);
+  /// static map's obstacles are what gets marked. Returns inside the robot's own disc around
+  /// `robot` (its chassis, seen by the outermost beams) are never marked, and the disc is
+  /// cleared, as costmap_2d clears the footprint.
+  void updateFromScan(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& ends, const std::vector<bool>& is_hit);
   void clearObstacleLayer();
   int markedCells() const;
 

@@ -1,0 +1,39 @@
+# Parameters of `move_base_lite` (private, ~name), with their defaults; names and defaults are
+# move_base's (and its planners') where those exist. The code has the same defaults.
+
+controller_frequency: 20.0    # Hz: control loop and feedback
+planner_patience: 5.0         # s without a valid plan before the goal is aborted
+controller_patience: 15.0     # s without progress before the goal is aborted
+planner_frequency: 0.0        # Hz; 0 plans on a new goal and whenever the path is blocked
+global_frame: map
+robot_base_frame: base_footprint
+
+# goal tolerances (base_local_planner's defaults)
+xy_goal_tolerance: 0.10       # m
+yaw_goal_tolerance: 0.05      # rad
+
+# velocity and acceleration limits
+max_vel_x: 0.55               # m/s (the TiaGo navigation configuration's value)
+min_vel_x: 0.05               # m/s while following a path
+max_vel_theta: 1.0            # rad/s
+min_in_place_vel_theta: 0.2   # rad/s, the final turn's slowest speed
+acc_lim_x: 1.0                # m/s^2
+acc_lim_theta: 2.0            # rad/s^2
+
+# path following (pure pursuit)
+lookahead: 0.4                # m
+rotate_in_place_angle: 0.8    # rad: turn on the spot when the path is further off the heading
+arc_check_margin: 0.15        # m: the next command's arc must be clear for the stopping distance plus this
+blocked_path_lookahead: 2.0   # m of the plan checked against new obstacles every cycle
+
+# costmap
+robot_radius: 0.27            # m: cells nearer an obstacle than this are lethal
+inflation_radius: 0.55        # m: the cost decays to zero here
+cost_scaling_factor: 5.0      # 1/m: how fast it decays
+cost_factor: 3.0              # the planner pays (1 + cost_factor) per metre through the most inflated cells
+obstacle_range: 2.5           # m: laser hits nearer than this are marked (what the map lacks)
+raytrace_range: 3.0           # m: beams clear the cells they cross up to here
+
+# inputs
+scan_timeout: 1.0             # s: an older scan is stale; the robot stops until one arrives
+map_timeout: 10.0             # s a goal waits for the first map before it is aborted

@@ -1,0 +1,23 @@
+<!-- The simulated robot and its navigation: the simulator and move_base_lite (the node is
+     named move_base, so the action is /move_base as with the real navigation stack). -->
+<launch>
+  <arg name="world" default="robotics_library" doc="a name in worlds/ or a path to a world file"/>
+  <arg name="rtf" default="1.0" doc="real-time factor: 1 real time, N faster, 0 as fast as possible"/>
+  <arg name="rviz" default="false"/>
+  <arg name="start_x" default=""/>
+  <arg name="start_y" default=""/>
+  <arg name="start_yaw" default="" doc="(rad)"/>
+
+  <include file="$(find assignment1)/launch/simulator.launch">
+    <arg name="world" value="$(arg world)"/>
+    <arg name="rtf" value="$(arg rtf)"/>
+    <arg name="start_x" value="$(arg start_x)"/>
+    <arg name="start_y" value="$(arg start_y)"/>
+    <arg name="start_yaw" value="$(arg start_yaw)"/>
+  </include>
+  <node pkg="assignment1" type="move_base_lite" name="move_base" output="screen">
+    <rosparam file="$(find assignment1)/config/move_base_lite.yaml" command="load"/>
+    <remap from="collisions" to="simulator/collisions"/>
+  </node>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find assignment1)/rviz/mission.rviz"/>
+</launch>
