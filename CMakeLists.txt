@@ -34,7 +34,7 @@ add_library(assignment1_sim
 target_include_directories(assignment1_sim PUBLIC include ${BULLET_INCLUDE_DIRS})
 target_link_libraries(assignment1_sim PUBLIC ${BULLET_LIBRARIES} yaml-cpp)
 
-add_library(assignment1_nav src/nav/costmap.cpp src/nav/planner.cpp src/nav/path_tracker.cpp)
+add_library(assignment1_nav src/nav/costmap.cpp src/nav/planner.cpp src/nav/path_tracker.cpp src/nav/navigator.cpp)
 target_include_directories(assignment1_nav PUBLIC include)
 
 # ---- nodes: translate messages and parameters ----
@@ -63,6 +63,10 @@ if(benchmark_FOUND)
   add_executable(sim_benchmark bench/sim_benchmark.cpp)
   target_link_libraries(sim_benchmark assignment1_sim benchmark::benchmark)
   target_compile_definitions(sim_benchmark PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+  add_executable(nav_benchmark bench/nav_benchmark.cpp)
+  target_link_libraries(nav_benchmark assignment1_nav assignment1_sim benchmark::benchmark)
+  target_include_directories(nav_benchmark PRIVATE test)
+  target_compile_definitions(nav_benchmark PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
 endif()
 
 # ---- tests ----
@@ -71,6 +75,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_sim_core
     test/unit/test_world.cpp test/unit/test_scene.cpp test/unit/test_kinematics.cpp
     test/unit/test_simulation.cpp test/unit/test_nav.cpp test/unit/main.cpp)
+  target_include_directories(test_sim_core PRIVATE test)
   if(NOT TARGET test_sim_core)
     message(FATAL_ERROR "gtest not found: install libgtest-dev (tests would be skipped silently)")
   endif()

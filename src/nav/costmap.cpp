@@ -54,6 +54,20 @@ std::vector<float> distanceTransform(const std::vector<uint8_t>& occupied, int w
   return grid;
 }
 
+void scanToBeams(const Pose2D& laser, double angle_min, double angle_increment, const std::vector<float>& ranges,
+                 double range_min, double range_max, double clear_range, std::vector<Vec2>* ends,
+                 std::vector<bool>* is_hit) {
+  ends->clear();
+  is_hit->clear();
+  for (size_t i = 0; i < ranges.size(); ++i) {
+    const float r = ranges[i];
+    const bool hit = std::isfinite(r) && r >= range_min && r <= range_max;
+    if (!hit && !(std::isinf(r) && r > 0)) continue;
+    ends->push_back(laser.transform(polarToCartesian(hit ? r : clear_range, angle_min + double(i) * angle_increment)));
+    is_hit->push_back(hit);
+  }
+}
+
 Costmap::Costmap(const StaticMap& map, const CostmapConfig& config) : map_(map), config_(config) {
   std::vector<uint8_t> occupied(map_.cells.size());
   for (size_t i = 0; i < occupied.size(); ++i) occupied[i] = map_.cells[i] > 50;  // -1 unknown counts as free
@@ -87,20 +101,33 @@ bool Costmap::freeAt(Vec2 p) const {
 
 void Costmap::updateFromScan(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& ends, const std::vector<bool>& is_hit) {
   const double footprint = config_.robot_radius + map_.resolution;
+  bool changed = false;
   Cell s;
   const bool sensor_inside = toCell(sensor, &s);
+
   for (size_t i = 0; i < ends.size(); ++i) {
     const Vec2 d = ends[i] - sensor;
     const double len = norm(d);
     if (!(len > 0.0)) continue;
-    // Clear along the beam, stopping short of its end cell.
+    // Clear the cells the beam crosses (grid traversal, Amanatides & Woo), short of its end.
     if (sensor_inside) {
-      const double clear_len = std::min(len, config_.raytrace_range);
-      const int steps = int(clear_len / (0.5 * map_.resolution));
-      for (int k = 0; k < steps; ++k) {
-        Cell c;
-        if (!toCell(sensor + ((k * 0.5 * map_.resolution) / len) * d, &c)) break;
-        marked_[index(c)] = 0;
+      const double clear_len = std::min(len, config_.raytrace_range) - 0.5 * map_.resolution;
+      const Vec2 dir = (1.0 / len) * d;
+      int cx = s.x, cy = s.y;
+      const int step_x = dir.x > 0 ? 1 : -1, step_y = dir.y > 0 ? 1 : -1;
+      const double fx = (sensor.x - map_.origin.x) / map_.resolution - cx;  // position inside the cell
+      const double fy = (sensor.y - map_.origin.y) / map_.resolution - cy;
+      const double res = map_.resolution, inf = std::numeric_limits<double>::infinity();
+      const double delta_x = dir.x != 0 ? res / std::abs(dir.x) : inf, delta_y = dir.y != 0 ? res / std::abs(dir.y) : inf;
+      double next_x = dir.x != 0 ? (step_x > 0 ? 1.0 - fx : fx) * delta_x : inf;
+      double next_y = dir.y != 0 ? (step_y > 0 ? 1.0 - fy : fy) * delta_y : inf;
+      for (double t = 0.0; t < clear_len;) {
+        uint8_t& m = marked_[index({cx, cy})];
+        changed |= m != 0;
+        m = 0;
+        if (next_x < next_y) t = next_x, next_x += delta_x, cx += step_x;
+        else t = next_y, next_y += delta_y, cy += step_y;
+        if (!contains({cx, cy})) break;
       }
     }
     if (!is_hit[i] || len > config_.obstacle_range || norm(ends[i] - robot) <= footprint) continue;
@@ -108,6 +135,7 @@ void Costmap::updateFromScan(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& e
     if (!toCell(ends[i], &c)) continue;
     // A return on one of the map's own walls is already in the static layer.
     if (static_clearance_[index(c)] <= 1.5 * map_.resolution) continue;
+    changed |= marked_[index(c)] == 0;
     marked_[index(c)] = 1;
   }
   const int reach = int(std::ceil(footprint / map_.resolution));
@@ -116,9 +144,9 @@ void Costmap::updateFromScan(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& e
   for (int dy = -reach; dy <= reach; ++dy)
     for (int dx = -reach; dx <= reach; ++dx) {
       const Cell c{rc.x + dx, rc.y + dy};
-      if (contains(c) && norm(toWorld(c) - robot) <= footprint) marked_[index(c)] = 0;
+      if (contains(c) && norm(toWorld(c) - robot) <= footprint && marked_[index(c)]) marked_[index(c)] = 0, changed = true;
     }
-  recomputeClearance();
+  if (changed) recomputeClearance();
 }
 
 void Costmap::clearObstacleLayer() {
@@ -131,17 +159,23 @@ int Costmap::markedCells() const { return int(std::count(marked_.begin(), marked
 void Costmap::recomputeClearance() {
   clearance_ = static_clearance_;
   const int reach = int(std::ceil((config_.inflation_radius + map_.resolution) / map_.resolution));
-  for (int y = 0; y < map_.height; ++y)
-    for (int x = 0; x < map_.width; ++x) {
-      if (!marked_[index({x, y})]) continue;
-      for (int dy = -reach; dy <= reach; ++dy)
-        for (int dx = -reach; dx <= reach; ++dx) {
-          const Cell n{x + dx, y + dy};
-          if (!contains(n)) continue;
-          float& c = clearance_[index(n)];
-          c = std::min(c, float(std::hypot(dx, dy) * map_.resolution));
-        }
+  if (kernel_.empty()) {  // distances of a (2 reach + 1)^2 neighbourhood, computed once
+    for (int dy = -reach; dy <= reach; ++dy)
+      for (int dx = -reach; dx <= reach; ++dx) kernel_.push_back(float(std::hypot(dx, dy) * map_.resolution));
+  }
+  const int side = 2 * reach + 1;
+  for (size_t i = 0; i < marked_.size(); ++i) {
+    if (!marked_[i]) continue;
+    const int x = int(i % size_t(map_.width)), y = int(i / size_t(map_.width));
+    for (int dy = -reach; dy <= reach; ++dy) {
+      const int ny = y + dy;
+      if (ny < 0 || ny >= map_.height) continue;
+      const float* k = &kernel_[size_t((dy + reach) * side)];
+      float* row = &clearance_[size_t(ny) * size_t(map_.width)];
+      for (int dx = std::max(-reach, -x); dx <= std::min(reach, map_.width - 1 - x); ++dx)
+        row[x + dx] = std::min(row[x + dx], k[dx + reach]);
     }
+  }
 }
 
 }  // namespace assignment1::nav

@@ -22,8 +22,7 @@
 #include <mutex>
 
 #include "assignment1/nav/costmap.h"
-#include "assignment1/nav/path_tracker.h"
-#include "assignment1/nav/planner.h"
+#include "assignment1/nav/navigator.h"
 #include "param_reader.h"
 
 namespace assignment1 {
@@ -36,41 +35,34 @@ using Server = actionlib::SimpleActionServer<MoveBaseAction>;
 
 struct Config {
   double controller_frequency = 20.0;
-  double planner_patience = 5.0;
-  double controller_patience = 15.0;
-  double planner_frequency = 0.0;  // 0: plan on a new goal and when the path is blocked
-  double scan_timeout = 1.0;       // s: an older scan is stale, the robot stops
-  double map_timeout = 10.0;       // s: how long a goal waits for the first map
-  double blocked_path_lookahead = 2.0;  // m of path checked against new obstacles
-  double arc_check_margin = 0.15;  // m beyond the stopping distance that must stay clear
-  double progress_distance = 0.05; // m or
-  double progress_angle = 0.1;     // rad: moving this much counts as progress
+  double scan_timeout = 1.0;  // s: an older scan is stale, the robot stops
+  double map_timeout = 10.0;  // s: how long a goal waits for the first map
   std::string global_frame = "map", robot_base_frame = "base_footprint";
   nav::CostmapConfig costmap;
-  nav::PlannerConfig planner;
-  nav::TrackerConfig tracker;
+  nav::NavigatorConfig navigator;
 };
 
 Config readConfig(ParamReader& p) {
   Config c;
   c.controller_frequency = p.number("controller_frequency", c.controller_frequency, 1.0, 1000.0);
-  c.planner_patience = p.number("planner_patience", c.planner_patience, 0.0, 1e6);
-  c.controller_patience = p.number("controller_patience", c.controller_patience, 0.0, 1e6);
-  c.planner_frequency = p.number("planner_frequency", c.planner_frequency, 0.0, 100.0);
   c.scan_timeout = p.number("scan_timeout", c.scan_timeout, 0.01, 1e6);
   c.map_timeout = p.number("map_timeout", c.map_timeout, 0.0, 1e6);
-  c.blocked_path_lookahead = p.number("blocked_path_lookahead", c.blocked_path_lookahead, 0.0, 100.0);
-  c.arc_check_margin = p.number("arc_check_margin", c.arc_check_margin, 0.0, 10.0);
   c.global_frame = p.text("global_frame", c.global_frame);
   c.robot_base_frame = p.text("robot_base_frame", c.robot_base_frame);
+  nav::NavigatorConfig& n = c.navigator;
+  n.planner_patience = p.number("planner_patience", n.planner_patience, 0.0, 1e6);
+  n.controller_patience = p.number("controller_patience", n.controller_patience, 0.0, 1e6);
+  n.planner_frequency = p.number("planner_frequency", n.planner_frequency, 0.0, 100.0);
+  n.blocked_path_lookahead = p.number("blocked_path_lookahead", n.blocked_path_lookahead, 0.0, 100.0);
+  n.arc_check_margin = p.number("arc_check_margin", n.arc_check_margin, 0.0, 10.0);
+  n.planner.cost_factor = p.number("cost_factor", n.planner.cost_factor, 0.0, 1000.0);
   nav::CostmapConfig& m = c.costmap;
   m.robot_radius = p.number("robot_radius", m.robot_radius, 0.01, 10.0);
   m.inflation_radius = p.number("inflation_radius", m.inflation_radius, m.robot_radius, 20.0);
   m.cost_scaling = p.number("cost_scaling_factor", m.cost_scaling, 0.0, 1000.0);
   m.obstacle_range = p.number("obstacle_range", m.obstacle_range, 0.0, 100.0);
   m.raytrace_range = p.number("raytrace_range", m.raytrace_range, 0.0, 100.0);
-  c.planner.cost_factor = p.number("cost_factor", c.planner.cost_factor, 0.0, 1000.0);
-  nav::TrackerConfig& t = c.tracker;
+  nav::TrackerConfig& t = n.tracker;
   t.max_vel_x = p.number("max_vel_x", t.max_vel_x, 0.01, 10.0);
   t.min_vel_x = p.number("min_vel_x", t.min_vel_x, 0.0, t.max_vel_x);
   t.max_vel_theta = p.number("max_vel_theta", t.max_vel_theta, 0.01, 20.0);
@@ -140,6 +132,10 @@ class MoveBaseLite {
   }
 
   void onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
+    if (!std::isfinite(msg->angle_min) || !std::isfinite(msg->angle_increment)) {
+      ROS_WARN_THROTTLE(5.0, "ignoring a scan with non-finite angles");
+      return;
+    }
     std::lock_guard<std::mutex> lock(mutex_);
     pending_scan_ = msg;
     last_scan_time_ = ros::Time::now();
@@ -171,7 +167,7 @@ class MoveBaseLite {
       std::lock_guard<std::mutex> lock(mutex_);
       scan = pending_scan_;
     }
-    if (!scan || !costmap_) return;
+    if (!scan) return;
     geometry_msgs::TransformStamped t;
     try {
       t = tf_.lookupTransform(cfg_.global_frame, scan->header.frame_id, scan->header.stamp);
@@ -179,20 +175,10 @@ class MoveBaseLite {
       return;  // not yet: try again next cycle
     }
     const Pose2D laser{t.transform.translation.x, t.transform.translation.y, yawOf(t.transform.rotation)};
-    std::vector<Vec2> ends;
-    std::vector<bool> hits;
-    ends.reserve(scan->ranges.size());
-    for (size_t i = 0; i < scan->ranges.size(); ++i) {
-      const float r = scan->ranges[i];
-      const double bearing = scan->angle_min + double(i) * scan->angle_increment;
-      const bool hit = std::isfinite(r) && r >= scan->range_min && r <= scan->range_max;
-      if (!hit && !(std::isinf(r) && r > 0)) continue;  // NaN or too close: says nothing
-      const double reach = hit ? r : cfg_.costmap.raytrace_range;
-      ends.push_back(laser.transform(polarToCartesian(reach, bearing)));
-      hits.push_back(hit);
-    }
+    nav::scanToBeams(laser, scan->angle_min, scan->angle_increment, scan->ranges, scan->range_min, scan->range_max,
+                     cfg_.costmap.raytrace_range, &beam_ends_, &beam_hits_);
     std::lock_guard<std::mutex> lock(mutex_);
-    costmap_->updateFromScan(laser.position(), robot.position(), ends, hits);
+    costmap_->updateFromScan(laser.position(), robot.position(), beam_ends_, beam_hits_);
     if (pending_scan_ == scan) pending_scan_.reset();
   }
 
@@ -225,22 +211,14 @@ class MoveBaseLite {
   }
 
   // ---- one goal, from acceptance to its end ----
-  struct ActiveGoal {
-    Pose2D target;
-    ros::Time started, last_valid_plan, last_progress;
-    Pose2D progress_pose;
-    bool need_plan = true;
-    uint32_t collisions_at_start = 0;
-  };
-
   void abort(const std::string& why) {
     publishStop();
     ROS_WARN("goal aborted: %s", why.c_str());
     server_.setAborted(move_base_msgs::MoveBaseResult(), why);
   }
 
-  // Validates and converts a goal into the global frame; "" on success, else the reason.
-  std::string accept(const MoveBaseGoal& goal, ActiveGoal* active) {
+  // Validates a goal and brings it into the global frame; "" on success, else the reason.
+  std::string accept(const MoveBaseGoal& goal, Pose2D* target) {
     if (!isPlanarQuaternion(goal.target_pose.pose.orientation))
       return "Aborting on goal because it was sent with an invalid quaternion";
     if (!std::isfinite(goal.target_pose.pose.position.x) || !std::isfinite(goal.target_pose.pose.position.y))
@@ -252,31 +230,28 @@ class MoveBaseLite {
       return "Failed to transform the goal pose from '" + goal.target_pose.header.frame_id + "' into the '" +
              cfg_.global_frame + "' frame: " + e.what();
     }
-    active->target = {in_map.pose.position.x, in_map.pose.position.y, yawOf(in_map.pose.orientation)};
-    const ros::Time now = ros::Time::now();
-    active->started = active->last_valid_plan = active->last_progress = now;
-    active->need_plan = true;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      active->collisions_at_start = collisions_;
-    }
+    *target = {in_map.pose.position.x, in_map.pose.position.y, yawOf(in_map.pose.orientation)};
     goal_pub_.publish(in_map);
     return "";
   }
 
-  bool waitForMap(ActiveGoal* active) {
-    bool said = false;
+  // Waits for the first map; false when the goal ended meanwhile (aborted or preempted).
+  bool waitForMap() {
+    const ros::Time started = ros::Time::now();
     ros::Rate rate(cfg_.controller_frequency);
-    while (ros::ok()) {
+    for (bool said = false; ros::ok(); said = true) {
       {
         std::lock_guard<std::mutex> lock(mutex_);
         if (costmap_) return true;
       }
       if (!said) ROS_WARN("waiting for the map on %s", map_sub_.getTopic().c_str());
-      said = true;
-      if (server_.isPreemptRequested()) return false;
-      if ((ros::Time::now() - active->started).toSec() > cfg_.map_timeout) {
-        abort("No map received on " + map_sub_.getTopic() + " within " + std::to_string(int(cfg_.map_timeout)) + " s");
+      if (server_.isPreemptRequested()) {
+        publishStop();
+        server_.setPreempted();
+        return false;
+      }
+      if ((ros::Time::now() - started).toSec() > cfg_.map_timeout) {
+        abort("No map received on " + map_sub_.getTopic() + " within " + fixed(cfg_.map_timeout) + " s");
         return false;
       }
       rate.sleep();
@@ -284,153 +259,88 @@ class MoveBaseLite {
     return false;
   }
 
+  void publishFeedback(const Pose2D& pose, const ros::Time& now) {
+    move_base_msgs::MoveBaseFeedback feedback;
+    feedback.base_position.header.stamp = now;
+    feedback.base_position.header.frame_id = cfg_.global_frame;
+    feedback.base_position.pose.position.x = pose.x;
+    feedback.base_position.pose.position.y = pose.y;
+    feedback.base_position.pose.orientation.z = std::sin(0.5 * pose.yaw);
+    feedback.base_position.pose.orientation.w = std::cos(0.5 * pose.yaw);
+    server_.publishFeedback(feedback);
+  }
+
   void execute(const MoveBaseGoalConstPtr& first) {
-    ActiveGoal active;
-    if (std::string why = accept(*first, &active); !why.empty()) return abort(why);
-    if (!waitForMap(&active)) {
-      if (server_.isActive() && server_.isPreemptRequested()) {
-        publishStop();
-        server_.setPreempted();
-      }
-      return;
-    }
-    nav::PathTracker tracker(cfg_.tracker);
+    Pose2D target;
+    if (std::string why = accept(*first, &target); !why.empty()) return abort(why);
+    if (!waitForMap()) return;
+    nav::Navigator navigator(cfg_.navigator);
+    navigator.setGoal(target, ros::Time::now().toSec());
+    uint32_t collisions_at_start = collisionCount();
     const double dt = 1.0 / cfg_.controller_frequency;
     ros::Rate rate(cfg_.controller_frequency);
-    ros::Time last_plan_time;
     bool warned_stale = false;
 
-    while (ros::ok()) {
+    for (; ros::ok(); rate.sleep()) {
       if (server_.isPreemptRequested()) {
         if (!server_.isNewGoalAvailable()) {
           publishStop();
           server_.setPreempted(move_base_msgs::MoveBaseResult(), "Goal canceled");
           return;
         }
-        // A new goal replaces this one without stopping, as move_base does.
-        const MoveBaseGoalConstPtr next = server_.acceptNewGoal();
-        if (std::string why = accept(*next, &active); !why.empty()) return abort(why);
-        tracker = nav::PathTracker(cfg_.tracker);
+        // A new goal replaces this one without stopping, as with move_base.
+        if (std::string why = accept(*server_.acceptNewGoal(), &target); !why.empty()) return abort(why);
+        navigator.setGoal(target, ros::Time::now().toSec());
+        collisions_at_start = collisionCount();
       }
       const ros::Time now = ros::Time::now();
+      nav::Navigator::Step step;
       Pose2D pose;
       std::string why;
-      if (!robotPose(&pose, &why)) {
-        publishStop();
-        ROS_WARN_THROTTLE(2.0, "no robot pose from tf: %s", why.c_str());
-        if ((now - active.last_progress).toSec() > cfg_.controller_patience)
-          return abort("No robot pose from tf for " + std::to_string(int(cfg_.controller_patience)) + " s: " + why);
-        rate.sleep();
-        continue;
-      }
       nav::Twist measured;
-      uint32_t collisions;
       ros::Time last_scan;
       {
         std::lock_guard<std::mutex> lock(mutex_);
         measured = measured_;
-        collisions = collisions_;
         last_scan = last_scan_time_;
       }
-      if (collisions > active.collisions_at_start) return abort("The robot base reported a collision");
-      if (last_scan.isZero() || (now - last_scan).toSec() > cfg_.scan_timeout) {
-        publishStop();
-        tracker.stop();
-        if (!warned_stale) ROS_WARN("no fresh scan on %s: stopped until one arrives", scan_sub_.getTopic().c_str());
-        warned_stale = true;
-        if ((now - active.last_progress).toSec() > cfg_.controller_patience)
-          return abort("No laser scan for " + std::to_string(int(cfg_.controller_patience)) + " s (controller_patience)");
-        rate.sleep();
-        continue;
-      }
-      warned_stale = false;
-      updateCostmap(pose);
-
-      // Progress: moving or turning a little resets the controller's patience.
-      if (norm(pose.position() - active.progress_pose.position()) > cfg_.progress_distance ||
-          std::abs(normalizeAngle(pose.yaw - active.progress_pose.yaw)) > cfg_.progress_angle) {
-        active.progress_pose = pose;
-        active.last_progress = now;
-      }
-
-      {
+      if (collisionCount() > collisions_at_start) return abort("The robot base reported a collision");
+      const bool stale = last_scan.isZero() || (now - last_scan).toSec() > cfg_.scan_timeout;
+      if (stale && !warned_stale) ROS_WARN("no fresh scan on %s: stopped until one arrives", scan_sub_.getTopic().c_str());
+      warned_stale = stale;
+      const bool have_pose = robotPose(&pose, &why);
+      if (!have_pose) {
+        ROS_WARN_THROTTLE(2.0, "no robot pose from tf: %s", why.c_str());
+        step = navigator.hold(now.toSec(), "No robot pose from tf (" + why + ")");
+      } else if (stale) {
+        step = navigator.hold(now.toSec(), "No fresh laser scan on " + scan_sub_.getTopic());
+      } else {
+        updateCostmap(pose);
         std::lock_guard<std::mutex> lock(mutex_);
-        const nav::Costmap& cm = *costmap_;
-        if (!active.need_plan && !tracker.path().empty() &&
-            !nav::pathIsFree(cm, tracker.path(), tracker.progress(), cfg_.blocked_path_lookahead))
-          active.need_plan = true;
-        if (cfg_.planner_frequency > 0 && (now - last_plan_time).toSec() >= 1.0 / cfg_.planner_frequency)
-          active.need_plan = true;
-        if (active.need_plan) {
-          const nav::PlanResult plan = nav::plan(cm, pose.position(), active.target.position(), cfg_.planner);
-          last_plan_time = now;
-          if (plan.status == nav::PlanResult::Status::kOk) {
-            tracker.setPath(plan.path, active.target.yaw);
-            active.last_valid_plan = now;
-            active.need_plan = false;
-            publishPlan(plan.path);
-          } else if (plan.status == nav::PlanResult::Status::kGoalOutsideMap ||
-                     (plan.status == nav::PlanResult::Status::kGoalBlocked && tracker.path().empty())) {
-            // The map itself rules the goal out: no point in waiting.
-            return abort(capitalised(plan.reason));
-          } else if ((now - active.last_valid_plan).toSec() > cfg_.planner_patience) {
-            return abort("Failed to find a valid plan within planner_patience (" + fixed(cfg_.planner_patience) +
-                         " s): " + plan.reason);
-          } else {
-            publishStop();
-            tracker.stop();
-            rate.sleep();
-            continue;
-          }
-        }
+        step = navigator.step(*costmap_, pose, measured, now.toSec(), dt);
       }
-
-      nav::Twist cmd = tracker.update(pose, measured, dt);
-      if (tracker.phase() == nav::PathTracker::Phase::kReached) {
+      if (step.new_plan) publishPlan(navigator.path());
+      if (step.outcome == nav::Navigator::Outcome::kAborted) return abort(step.text);
+      if (step.outcome == nav::Navigator::Outcome::kSucceeded) {
         publishStop();
-        server_.setSucceeded(move_base_msgs::MoveBaseResult(), "Goal reached.");
+        server_.setSucceeded(move_base_msgs::MoveBaseResult(), step.text);
         return;
       }
-      bool clear;
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        // The arc must be clear for as far as the robot needs to stop, plus a margin: a longer
-        // look at a constant-curvature arc would leave the path it is following.
-        const double stop_distance = cmd.v * cmd.v / (2.0 * cfg_.tracker.acc_lim_x) + cfg_.arc_check_margin;
-        const double horizon = cmd.v > 1e-3 ? stop_distance / cmd.v : 0.0;
-        clear = nav::trajectoryIsFree(*costmap_, pose, cmd, horizon, 0.05);
-      }
-      if (!clear) {
-        // Something the plan did not know about is in the way: stop and plan around it.
-        cmd = {};
-        tracker.stop();
-        active.need_plan = true;
-      }
-      if ((now - active.last_progress).toSec() > cfg_.controller_patience)
-        return abort("The robot made no progress for " + fixed(cfg_.controller_patience) + " s (controller_patience)");
-
       geometry_msgs::Twist out;
-      out.linear.x = cmd.v;
-      out.angular.z = cmd.w;
+      out.linear.x = step.cmd.v;
+      out.angular.z = step.cmd.w;
       cmd_pub_.publish(out);
-      move_base_msgs::MoveBaseFeedback feedback;
-      feedback.base_position.header.stamp = now;
-      feedback.base_position.header.frame_id = cfg_.global_frame;
-      feedback.base_position.pose.position.x = pose.x;
-      feedback.base_position.pose.position.y = pose.y;
-      feedback.base_position.pose.orientation.z = std::sin(0.5 * pose.yaw);
-      feedback.base_position.pose.orientation.w = std::cos(0.5 * pose.yaw);
-      server_.publishFeedback(feedback);
-      rate.sleep();
+      if (have_pose) publishFeedback(pose, now);
     }
     publishStop();
     if (server_.isActive()) server_.setAborted(move_base_msgs::MoveBaseResult(), "move_base_lite is shutting down");
   }
 
-  static std::string capitalised(std::string s) {
-    if (!s.empty()) s[0] = char(std::toupper(static_cast<unsigned char>(s[0])));
-    return s;
+  uint32_t collisionCount() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return collisions_;
   }
+
   static std::string fixed(double v) {
     char text[32];
     std::snprintf(text, sizeof text, "%.1f", v);
@@ -451,6 +361,8 @@ class MoveBaseLite {
   ros::Time last_scan_time_;
   nav::Twist measured_;
   uint32_t collisions_ = 0;
+  std::vector<Vec2> beam_ends_;  // scratch for updateCostmap
+  std::vector<bool> beam_hits_;
 };
 
 }  // namespace

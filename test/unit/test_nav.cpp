@@ -9,6 +9,7 @@
 #include "assignment1/nav/planner.h"
 #include "assignment1/sim/occupancy_grid.h"
 #include "assignment1/sim/unicycle.h"
+#include "support/closed_loop.h"
 
 using namespace assignment1;
 using namespace assignment1::nav;
@@ -212,4 +213,34 @@ TEST(PathTracker, ArcCheckSeesObstaclesAhead) {
   EXPECT_TRUE(trajectoryIsFree(cm, {1.0, 2.0, 0.0}, {0.5, 0.0}, 1.0, 0.05));
   EXPECT_FALSE(trajectoryIsFree(cm, {2.0, 2.0, 0.0}, {0.5, 0.0}, 1.6, 0.05));
   EXPECT_TRUE(trajectoryIsFree(cm, {2.8, 2.0, kPi}, {0.3, 0.0}, 1.0, 0.05)) << "backing off a wall is allowed";
+}
+
+
+// The navigator closing the loop on the simulator core, as move_base_lite does on ROS.
+TEST(Navigator, DrivesThroughTheCorridorToPoseBWithoutCollisions) {
+  sim::Simulation s(sim::loadWorldFile(WORLDS_DIR "/robotics_library.yaml"), sim::SimulationConfig{});
+  const Pose2D goal{11.0, 0.0, -kPi / 4};
+  const closed_loop::DriveResult r = closed_loop::driveTo(s, goal);
+  ASSERT_EQ(r.outcome, Navigator::Outcome::kSucceeded) << r.text;
+  EXPECT_EQ(r.text, "Goal reached.");
+  EXPECT_EQ(r.collisions, 0u);
+  EXPECT_LE(std::hypot(s.pose().x - goal.x, s.pose().y - goal.y), TrackerConfig{}.xy_goal_tolerance);
+  EXPECT_LE(std::abs(normalizeAngle(s.pose().yaw - goal.yaw)), TrackerConfig{}.yaw_goal_tolerance);
+}
+
+TEST(Navigator, AbortsWithTheReason) {
+  sim::Simulation s(sim::loadWorldFile(WORLDS_DIR "/robotics_library.yaml"), sim::SimulationConfig{});
+  const closed_loop::DriveResult wall = closed_loop::driveTo(s, {9.69, -1.5, 0.0});
+  EXPECT_EQ(wall.outcome, Navigator::Outcome::kAborted);
+  EXPECT_NE(wall.text.find("occupied cell"), std::string::npos) << wall.text;
+  const closed_loop::DriveResult outside = closed_loop::driveTo(s, {40.0, 0.0, 0.0});
+  EXPECT_NE(outside.text.find("outside the map"), std::string::npos) << outside.text;
+  // A goal enclosed by the start room's walls and a closed door is unreachable: no plan
+  // within planner_patience.
+  sim::World closed = sim::loadWorldFile(WORLDS_DIR "/robotics_library.yaml");
+  closed.obstacles.push_back({"door", sim::Footprint::rectangle({0.8, 0.0}, 0.075, 0.6, 0.0), 2.5, true});
+  sim::Simulation boxed(closed, sim::SimulationConfig{});
+  const closed_loop::DriveResult none = closed_loop::driveTo(boxed, {3.0, 0.0, 0.0});
+  EXPECT_EQ(none.outcome, Navigator::Outcome::kAborted);
+  EXPECT_NE(none.text.find("no path"), std::string::npos) << none.text;
 }

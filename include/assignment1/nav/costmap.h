@@ -73,7 +73,15 @@ class Costmap {
   std::vector<float> static_clearance_;  // from the static layer only, computed once
   std::vector<float> clearance_;         // static and obstacle layers
   std::vector<uint8_t> marked_;          // obstacle layer
+  std::vector<float> kernel_;            // inflation neighbourhood distances
 };
+
+/// A laser scan as beam end points in the map frame, for Costmap::updateFromScan: a return
+/// within [range_min, range_max] is a hit; +inf (nothing in range) clears up to
+/// `clear_range`; NaN and -inf say nothing and are skipped.
+void scanToBeams(const Pose2D& laser, double angle_min, double angle_increment, const std::vector<float>& ranges,
+                 double range_min, double range_max, double clear_range, std::vector<Vec2>* ends,
+                 std::vector<bool>* is_hit);
 
 /// Exact Euclidean distance (in cells) from every cell to the nearest cell with `occupied`
 /// set (Felzenszwalb-Huttenlocher), +inf-like large values where there is none.

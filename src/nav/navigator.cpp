@@ -1,0 +1,98 @@
+#include "assignment1/nav/navigator.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+
+namespace assignment1::nav {
+
+namespace {
+std::string seconds(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f s", v);
+  return text;
+}
+std::string capitalised(std::string s) {
+  if (!s.empty()) s[0] = char(std::toupper(static_cast<unsigned char>(s[0])));
+  return s;
+}
+}  // namespace
+
+void Navigator::setGoal(const Pose2D& goal, double now) {
+  goal_ = goal;
+  tracker_ = PathTracker(config_.tracker);
+  last_valid_plan_ = last_progress_ = now;
+  have_progress_pose_ = false;
+  need_plan_ = true;
+}
+
+Navigator::Step Navigator::abort(std::string why) {
+  tracker_.stop();
+  Step s;
+  s.outcome = Outcome::kAborted;
+  s.text = std::move(why);
+  return s;
+}
+
+Navigator::Step Navigator::hold(double now, const std::string& why) {
+  tracker_.stop();
+  if (now - last_progress_ > config_.controller_patience)
+    return abort(why + " for " + seconds(config_.controller_patience) + " (controller_patience)");
+  return {};
+}
+
+Navigator::Step Navigator::step(const Costmap& cm, const Pose2D& pose, const Twist& measured, double now, double dt) {
+  Step out;
+  // Progress: moving or turning a little resets the controller's patience.
+  if (!have_progress_pose_ || norm(pose.position() - progress_pose_.position()) > config_.progress_distance ||
+      std::abs(normalizeAngle(pose.yaw - progress_pose_.yaw)) > config_.progress_angle) {
+    progress_pose_ = pose;
+    have_progress_pose_ = true;
+    last_progress_ = now;
+  }
+
+  if (!need_plan_ && !pathIsFree(cm, tracker_.path(), tracker_.progress(), config_.blocked_path_lookahead))
+    need_plan_ = true;
+  if (config_.planner_frequency > 0.0 && now - last_plan_time_ >= 1.0 / config_.planner_frequency) need_plan_ = true;
+  if (need_plan_) {
+    const PlanResult plan = nav::plan(cm, pose.position(), goal_.position(), config_.planner);
+    last_plan_time_ = now;
+    if (plan.status == PlanResult::Status::kOk) {
+      tracker_.setPath(plan.path, goal_.yaw);
+      last_valid_plan_ = now;
+      need_plan_ = false;
+      out.new_plan = true;
+    } else if (plan.status == PlanResult::Status::kGoalOutsideMap ||
+               (plan.status == PlanResult::Status::kGoalBlocked && tracker_.path().empty())) {
+      return abort(capitalised(plan.reason));  // the map itself rules the goal out
+    } else if (now - last_valid_plan_ > config_.planner_patience) {
+      return abort("Failed to find a valid plan within planner_patience (" + seconds(config_.planner_patience) +
+                   "): " + plan.reason);
+    } else {
+      tracker_.stop();  // wait for the obstacle layer to clear, within the patience
+      return out;
+    }
+  }
+
+  out.cmd = tracker_.update(pose, measured, dt);
+  if (tracker_.phase() == PathTracker::Phase::kReached) {
+    out.cmd = {};
+    out.outcome = Outcome::kSucceeded;
+    out.text = "Goal reached.";
+    return out;
+  }
+  // The arc must be clear for as far as the robot needs to stop, plus a margin; a longer look
+  // along a constant-curvature arc would leave the path it follows.
+  const double stop_distance = out.cmd.v * out.cmd.v / (2.0 * config_.tracker.acc_lim_x) + config_.arc_check_margin;
+  const double horizon = out.cmd.v > 1e-3 ? stop_distance / out.cmd.v : 0.0;
+  if (!trajectoryIsFree(cm, pose, out.cmd, horizon, 0.05)) {
+    out.cmd = {};  // something the plan did not know is in the way: stop, plan around it
+    tracker_.stop();
+    need_plan_ = true;
+  }
+  if (now - last_progress_ > config_.controller_patience)
+    return abort("The robot made no progress for " + seconds(config_.controller_patience) + " (controller_patience)");
+  return out;
+}
+
+}  // namespace assignment1::nav
