@@ -17,6 +17,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED bullet)
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
 add_action_files(DIRECTORY action FILES Info.action)
 add_service_files(DIRECTORY srv FILES SetPose.srv)
@@ -24,7 +25,7 @@ generate_messages(DEPENDENCIES actionlib_msgs std_msgs geometry_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES assignment1_sim assignment1_nav
+  LIBRARIES assignment1_sim assignment1_nav assignment1_mission
   CATKIN_DEPENDS message_runtime actionlib_msgs std_msgs geometry_msgs)
 
 # ---- ROS-free core: no ros:: below this line until the nodes ----
@@ -36,6 +37,10 @@ target_link_libraries(assignment1_sim PUBLIC ${BULLET_LIBRARIES} yaml-cpp)
 
 add_library(assignment1_nav src/nav/costmap.cpp src/nav/planner.cpp src/nav/path_tracker.cpp src/nav/navigator.cpp)
 target_include_directories(assignment1_nav PUBLIC include)
+
+add_library(assignment1_mission src/mission/corridor_law.cpp src/mission/table_detector.cpp src/mission/cluster_plot.cpp)
+target_include_directories(assignment1_mission PUBLIC include ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(assignment1_mission PUBLIC opencv_core opencv_imgproc)
 
 # ---- nodes: translate messages and parameters ----
 include_directories(include ${catkin_INCLUDE_DIRS})
@@ -50,7 +55,7 @@ target_link_libraries(move_base_lite assignment1_nav ${catkin_LIBRARIES})
 catkin_install_python(PROGRAMS scripts/sim_monitor
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-install(TARGETS assignment1_sim assignment1_nav simulator move_base_lite
+install(TARGETS assignment1_sim assignment1_nav assignment1_mission simulator move_base_lite
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -64,7 +69,7 @@ if(benchmark_FOUND)
   target_link_libraries(sim_benchmark assignment1_sim benchmark::benchmark)
   target_compile_definitions(sim_benchmark PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
   add_executable(nav_benchmark bench/nav_benchmark.cpp)
-  target_link_libraries(nav_benchmark assignment1_nav assignment1_sim benchmark::benchmark)
+  target_link_libraries(nav_benchmark assignment1_nav assignment1_sim assignment1_mission benchmark::benchmark)
   target_include_directories(nav_benchmark PRIVATE test)
   target_compile_definitions(nav_benchmark PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
 endif()
@@ -74,12 +79,12 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   catkin_add_gtest(test_sim_core
     test/unit/test_world.cpp test/unit/test_scene.cpp test/unit/test_kinematics.cpp
-    test/unit/test_simulation.cpp test/unit/test_nav.cpp test/unit/main.cpp)
+    test/unit/test_simulation.cpp test/unit/test_nav.cpp test/unit/test_mission.cpp test/unit/main.cpp)
   target_include_directories(test_sim_core PRIVATE test)
   if(NOT TARGET test_sim_core)
     message(FATAL_ERROR "gtest not found: install libgtest-dev (tests would be skipped silently)")
   endif()
-  target_link_libraries(test_sim_core assignment1_sim assignment1_nav)
+  target_link_libraries(test_sim_core assignment1_sim assignment1_nav assignment1_mission)
   target_compile_definitions(test_sim_core PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
 
   add_rostest(test/ros/simulator.test)

@@ -13,7 +13,7 @@ xy_goal_tolerance: 0.10       # m
 yaw_goal_tolerance: 0.05      # rad
 
 # velocity and acceleration limits
-max_vel_x: 0.55               # m/s (the TiaGo navigation configuration's value)
+max_vel_x: 0.55               # m/s (as in the Tiago navigation configuration)
 min_vel_x: 0.05               # m/s while following a path
 max_vel_theta: 1.0            # rad/s
 min_in_place_vel_theta: 0.2   # rad/s, the final turn's slowest speed

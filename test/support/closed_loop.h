@@ -76,3 +76,50 @@ inline DriveResult driveTo(sim::Simulation& sim, const Pose2D& goal, const nav::
 }
 
 }  // namespace assignment1::closed_loop
+
+#include "assignment1/mission/corridor_law.h"
+
+namespace assignment1::closed_loop {
+
+inline mission::Scan missionScan(const sim::Simulation& sim) {
+  const sim::LaserConfig& l = sim.config().laser;
+  mission::Scan s;
+  s.angle_min = l.angle_min;
+  s.angle_increment = l.angleIncrement();
+  s.range_min = l.range_min;
+  s.range_max = l.range_max;
+  s.ranges = sim.lastScan().ranges;
+  return s;
+}
+
+struct CorridorResult {
+  bool reached_end = false;
+  double seconds = 0.0;
+  uint32_t collisions = 0;
+  Pose2D end_pose;
+};
+
+/// Drives the simulated robot with the corridor law, one command per scan, until the end
+/// detector fires or `timeout` sim seconds pass.
+inline CorridorResult driveCorridor(sim::Simulation& sim, const mission::CorridorLawConfig& law_config,
+                                    const mission::CorridorEndConfig& end_config = {}, double timeout = 150.0) {
+  mission::CorridorLaw law(law_config);
+  mission::CorridorEndDetector end(end_config);
+  const double t0 = sim.time();
+  const uint32_t c0 = sim.collisions();
+  CorridorResult r;
+  while (sim.time() - t0 < timeout && !r.reached_end) {
+    if (!sim.step().scan_ready) continue;
+    const mission::Scan scan = missionScan(sim);
+    const mission::CorridorCommand cmd = law.update(scan);
+    sim.command({cmd.linear, cmd.angular});
+    r.reached_end = end.update(scan);
+  }
+  sim.command({});
+  r.seconds = sim.time() - t0;
+  r.collisions = sim.collisions() - c0;
+  r.end_pose = sim.pose();
+  return r;
+}
+
+}  // namespace assignment1::closed_loop

@@ -1,0 +1,84 @@
+// The laser-driven PD control law that takes the robot through the corridor (report, 1.4),
+// and the end-of-corridor detector.
+#pragma once
+
+#include <string>
+
+#include "assignment1/mission/scan.h"
+
+namespace assignment1::mission {
+
+struct CorridorLawConfig {
+  enum class Mode { kReport, kCentering };
+  Mode mode = Mode::kCentering;
+  double linear_velocity = 0.1;   // m/s, constant (report: 0.1)
+  double kp = 1.0;                // report: 1
+  double kd = 0.66;               // report: 0.66
+  int ignored_beams = 20;         // at each end of the scan (the chassis)
+  double collision_x = 0.7;       // m: a point with |x| below this and
+  double collision_y = 0.2;       // m: |y| below this is on the collision path
+  double avoidance_gain = 1.0;    // rad/s * m: a collision point turns by gain / distance
+  // centering mode
+  double centering_gain = 1.5;    // rad/s per metre of offset from the corridor's middle
+  double heading_gain = 1.0;      // rad/s per rad of the goal angle
+  double side_sector_min = 1.0;   // rad: the side walls are looked for between these
+  double side_sector_max = 1.8;   //   bearings (either side; the chassis beams begin past 1.8)
+  double max_goal_angle = 0.6;    // rad: the goal angle is clipped to this in centering mode
+  double max_angular_velocity = 1.0;  // rad/s, in centering mode
+};
+
+/// What the law computed on one scan, with its parts, so tests and logs can check them.
+struct CorridorCommand {
+  double linear = 0.0, angular = 0.0;
+  double goal_angle = 0.0;
+  double z_rot_clockwise = 0.0, z_rot_counterclockwise = 0.0;
+  double error = 0.0;
+  double left = 0.0, right = 0.0;  // lateral distances to the side walls (centering mode)
+  bool valid = false;              // false: the scan had no usable return
+};
+
+class CorridorLaw {
+ public:
+  explicit CorridorLaw(CorridorLawConfig config) : config_(config) {}
+  /// One scan in, one command out; keeps the previous error for the derivative term.
+  CorridorCommand update(const Scan& scan);
+  void reset() { prev_error_ = 0.0; }
+
+ private:
+  CorridorCommand report(const Scan& scan);
+  CorridorCommand centering(const Scan& scan);
+
+  CorridorLawConfig config_;
+  double prev_error_ = 0.0;  // as in the report: zero before the first scan
+};
+
+/// Lateral distance to the nearest return on each side, within the side sectors:
+/// left = min r sin(b) over b in [min, max], right the same mirrored; +inf when none.
+void sideDistances(const Scan& scan, int ignored_beams, double sector_min, double sector_max, double* left,
+                   double* right);
+
+struct CorridorEndConfig {
+  double near = 0.9;    // m: both side walls nearer than this: in the corridor
+  double far = 1.0;     // m: both farther than this (or gone) after being in it: the end
+  int confirm_scans = 3;  // scans in a row each condition must hold
+  int ignored_beams = 20;
+  double side_sector_min = 1.0;
+  double side_sector_max = 1.8;
+};
+
+/// Detects the end of the corridor from the laser alone: both side walls were near for a few
+/// scans, and then both are far (or gone) for a few scans.
+class CorridorEndDetector {
+ public:
+  explicit CorridorEndDetector(CorridorEndConfig config) : config_(config) {}
+  /// True once the end has been reached (and stays true).
+  bool update(const Scan& scan);
+  bool inCorridor() const { return in_corridor_; }
+
+ private:
+  CorridorEndConfig config_;
+  int near_count_ = 0, far_count_ = 0;
+  bool in_corridor_ = false, done_ = false;
+};
+
+}  // namespace assignment1::mission

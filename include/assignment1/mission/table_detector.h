@@ -1,0 +1,54 @@
+// Finding the cylindrical tables in a laser scan (report, 1.3): the report's DBSCAN +
+// variance + centroid method, and the default: segmentation + circle fitting.
+#pragma once
+
+#include <vector>
+
+#include "assignment1/mission/scan.h"
+
+namespace assignment1::mission {
+
+struct DetectorConfig {
+  enum class Mode { kReport, kCircleFit };
+  Mode mode = Mode::kCircleFit;
+  int ignored_beams = 20;            // at each end (the chassis)
+  // report mode
+  double eps = 0.5;                  // m, DBSCAN neighbourhood (report: 0.5)
+  int min_points = 1;                // DBSCAN core size: 1 links any two points closer than eps
+  double variance_threshold = 0.012; // m^2, clusters with variance up to this are tables
+  // circle-fit mode
+  double jump_distance = 0.1;        // m: consecutive returns further apart than this, or
+  double jump_ratio = 8.0;           //   than this many times the beam spacing at their range, split
+  int min_segment_points = 6;        // fewer returns: too little to fit
+  double table_radius = 0.1831;      // m, the expected radius
+  double radius_tolerance = 0.04;    // m: a fit whose free radius is off by more is not a table
+  double max_residual = 0.008;       // m, RMS distance of the points from the fitted circle
+  double max_range = 6.0;            // m: farther segments are too sparse to fit well
+};
+
+struct Cluster {
+  std::vector<Vec2> points;  // in the scan's frame
+  Vec2 centroid;
+  double variance = 0.0;     // mean squared distance to the centroid, m^2
+  bool is_table = false;
+  Vec2 center;               // the table's centre (centroid in report mode, circle centre else)
+  double radius = 0.0;       // fitted radius (circle-fit mode)
+  double residual = 0.0;     // RMS fit residual (circle-fit mode)
+};
+
+struct Detection {
+  std::vector<Cluster> clusters;  // every cluster or segment, tables flagged
+  std::vector<Vec2> tables;       // the centres of the tables, in the scan's frame
+};
+
+/// Detects tables in one scan (or in the per-beam mean of several, see averageScans).
+Detection detectTables(const Scan& scan, const DetectorConfig& config);
+
+/// The per-beam mean of scans taken at standstill (a beam valid in every scan), to cut noise.
+Scan averageScans(const std::vector<Scan>& scans);
+
+/// Geometric least-squares circle through points: algebraic (Kasa) start, Gauss-Newton
+/// refinement. With `fixed_radius` > 0 only the centre is fitted. Returns the RMS residual.
+double fitCircle(const std::vector<Vec2>& points, double fixed_radius, Vec2* center, double* radius);
+
+}  // namespace assignment1::mission

@@ -1,0 +1,271 @@
+// The mission's algorithms: the corridor control law (literally the report's), the end of the
+// corridor, and both table detectors on scans from the simulator's own ray caster.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "assignment1/mission/cluster_plot.h"
+#include "assignment1/mission/corridor_law.h"
+#include "assignment1/mission/table_detector.h"
+#include "support/closed_loop.h"
+
+using namespace assignment1;
+using namespace assignment1::mission;
+
+namespace {
+// n beams over [-pi/2, pi/2], all at `range`.
+Scan flatScan(int n, float range) {
+  Scan s;
+  s.angle_min = -kPi / 2;
+  s.angle_increment = kPi / (n - 1);
+  s.range_min = 0.05;
+  s.range_max = 25.0;
+  s.ranges.assign(size_t(n), range);
+  return s;
+}
+CorridorLawConfig reportLaw() {
+  CorridorLawConfig c;
+  c.mode = CorridorLawConfig::Mode::kReport;
+  return c;
+}
+}  // namespace
+
+TEST(CorridorLaw, ReportFormulaOnHandMadeScans) {
+  Scan s = flatScan(201, 3.0f);
+  s.ranges[130] = 5.0f;  // the farthest reading
+  s.ranges[95] = 0.4f;   // closest on the right half (beams 20..100), 0.4 m nearly ahead
+  CorridorLaw law(reportLaw());
+  const CorridorCommand a = law.update(s);
+  const double goal = s.bearing(130);
+  EXPECT_DOUBLE_EQ(a.goal_angle, goal);
+  const Vec2 right = s.point(95);
+  ASSERT_LT(std::abs(right.x), 0.7);
+  ASSERT_LT(std::abs(right.y), 0.2);
+  const double d_right = s.ranges[95], d_left = 0.5f;  // as the scan holds them (float)
+  EXPECT_DOUBLE_EQ(a.z_rot_counterclockwise, 1.0 / d_right);
+  EXPECT_DOUBLE_EQ(a.z_rot_clockwise, 0.0) << "the left half's closest point (3 m) is off the path";
+  const double e1 = goal + 1.0 / d_right;
+  EXPECT_DOUBLE_EQ(a.error, e1);
+  EXPECT_DOUBLE_EQ(a.angular, 1.0 * e1 - 0.66 * (e1 - 0.0)) << "prev_error starts at 0";
+  EXPECT_DOUBLE_EQ(a.linear, 0.1);
+
+  // Next scan: a left point on the collision path turns clockwise; the D term uses e1.
+  Scan t = flatScan(201, 3.0f);
+  t.ranges[40] = 6.0f;
+  t.ranges[104] = 0.5f;  // left half (beams 100..180)
+  const CorridorCommand b = law.update(t);
+  EXPECT_DOUBLE_EQ(b.z_rot_clockwise, -1.0 / d_left);
+  EXPECT_DOUBLE_EQ(b.z_rot_counterclockwise, 0.0);
+  const double e2 = t.bearing(40) - 1.0 / d_left;
+  EXPECT_DOUBLE_EQ(b.error, e2);
+  EXPECT_DOUBLE_EQ(b.angular, 1.0 * e2 - 0.66 * (e2 - e1));
+}
+
+TEST(CorridorLaw, IgnoresTheChassisBeamsAndPointsOffThePath) {
+  Scan s = flatScan(201, 3.0f);
+  s.ranges[5] = 20.0f;    // farthest, but among the first 20 beams: ignored
+  s.ranges[195] = 0.2f;   // closest, but among the last 20: ignored
+  s.ranges[150] = 4.0f;
+  s.ranges[60] = 0.5f;    // closest right point, at about -0.9 rad: y = -0.39, off the path
+  CorridorLaw law(reportLaw());
+  const CorridorCommand c = law.update(s);
+  EXPECT_DOUBLE_EQ(c.goal_angle, s.bearing(150));
+  EXPECT_DOUBLE_EQ(c.z_rot_counterclockwise, 0.0);
+  EXPECT_DOUBLE_EQ(c.z_rot_clockwise, 0.0);
+  Scan empty = flatScan(201, std::numeric_limits<float>::infinity());
+  EXPECT_FALSE(law.update(empty).valid);
+  EXPECT_EQ(law.update(empty).linear, 0.0) << "no returns: do not drive blind";
+}
+
+TEST(CorridorLaw, ParametersChangeTheGains) {
+  CorridorLawConfig c = reportLaw();
+  c.kp = 2.0;
+  c.kd = 0.0;
+  c.linear_velocity = 0.3;
+  Scan s = flatScan(201, 3.0f);
+  s.ranges[120] = 5.0f;
+  CorridorLaw law(c);
+  const CorridorCommand out = law.update(s);
+  EXPECT_DOUBLE_EQ(out.angular, 2.0 * s.bearing(120));
+  EXPECT_DOUBLE_EQ(out.linear, 0.3);
+}
+
+namespace {
+closed_loop::CorridorResult corridorFrom(const Pose2D& start, CorridorLawConfig::Mode mode) {
+  sim::World w = sim::loadWorldFile(WORLDS_DIR "/robotics_library.yaml");
+  w.start = start;
+  sim::Simulation s(w, sim::SimulationConfig{});
+  CorridorLawConfig c;
+  c.mode = mode;
+  return closed_loop::driveCorridor(s, c);
+}
+}  // namespace
+
+TEST(CorridorLaw, DefaultModeReachesTheEndFromTheWholeStartBox) {
+  // x and y within 0.3 m of the start pose, yaw within 20 degrees.
+  for (double dx : {-0.3, 0.0, 0.3})
+    for (double dy : {-0.3, 0.0, 0.3})
+      for (double deg : {-20.0, 0.0, 20.0}) {
+        const closed_loop::CorridorResult r = corridorFrom({dx, dy, deg * kPi / 180}, CorridorLawConfig::Mode::kCentering);
+        EXPECT_TRUE(r.reached_end) << dx << " " << dy << " " << deg;
+        EXPECT_EQ(r.collisions, 0u) << dx << " " << dy << " " << deg;
+        EXPECT_GT(r.end_pose.x, 6.0) << "past the corridor's end";
+        EXPECT_LT(r.end_pose.x, 7.2) << "detected soon after it";
+      }
+}
+
+TEST(CorridorLaw, ReportModeFromTheNominalStart) {
+  const closed_loop::CorridorResult r = corridorFrom({0, 0, 0}, CorridorLawConfig::Mode::kReport);
+  EXPECT_TRUE(r.reached_end);
+  EXPECT_EQ(r.collisions, 0u);
+  // ...but not from everywhere in the box: from 0.3 m left it meets the door's edge.
+  const closed_loop::CorridorResult off = corridorFrom({0, 0.3, 0}, CorridorLawConfig::Mode::kReport);
+  EXPECT_GT(off.collisions, 0u) << "if this passes, the report's law got better: update the README";
+}
+
+namespace {
+// A noisy scan from `pose` in `world`, as the simulator's laser sees it.
+Scan simScan(const sim::World& world, const Pose2D& pose, int scans = 1, unsigned seed = 7) {
+  sim::Simulation s(world, sim::SimulationConfig{});
+  std::mt19937 rng(seed);
+  const sim::LaserConfig& l = s.config().laser;
+  std::vector<Scan> all;
+  for (int i = 0; i < scans; ++i) {
+    Scan sc;
+    sc.angle_min = l.angle_min;
+    sc.angle_increment = l.angleIncrement();
+    sc.range_min = l.range_min;
+    sc.range_max = l.range_max;
+    sc.ranges = s.laser().scanAt(s.scene(), pose, &rng);
+    all.push_back(sc);
+  }
+  return averageScans(all);
+}
+Vec2 toMap(const Pose2D& robot, Vec2 in_laser) {
+  return robot.compose({0.202, 0.0, 0.0}).transform(in_laser);
+}
+sim::World worldOf(const std::string& entries) {
+  return sim::parseWorld(entries + "robot: {start: [0, 0, 0]}\n", "test");
+}
+DetectorConfig reportDetector() {
+  DetectorConfig c;
+  c.mode = DetectorConfig::Mode::kReport;
+  return c;
+}
+}  // namespace
+
+TEST(Detector, ReportModeFindsAnIsolatedTableAtItsArcsCentroid) {
+  const sim::World w = worldOf("cylinders:\n  - {center: [2.2, 0.5], radius: 0.1831}\n"
+                               "walls:\n  - {from: [5, -3], to: [5, 3]}\n");
+  const Pose2D robot{0, 0, 0};
+  const Detection d = detectTables(simScan(w, robot), reportDetector());
+  ASSERT_EQ(d.tables.size(), 1u);
+  // The centroid of the visible arc lies about 0.8 radii in front of the true centre.
+  const Vec2 c = toMap(robot, d.tables[0]);
+  const double err = norm(c - Vec2{2.2, 0.5});
+  EXPECT_GT(err, 0.5 * 0.1831);
+  EXPECT_LT(err, 1.0 * 0.1831);
+  EXPECT_LT(norm(c), norm(Vec2{2.2, 0.5})) << "biased towards the robot";
+  int walls = 0;  // the wall, cut in two by the table's shadow
+  for (const Cluster& cl : d.clusters)
+    if (!cl.is_table) {
+      ++walls;
+      EXPECT_GT(cl.variance, 0.012);
+    }
+  EXPECT_GE(walls, 1);
+}
+
+TEST(Detector, ReportModeMergesATableNearAWall) {
+  // 0.25 m between the table's surface and the wall: closer than eps = 0.5.
+  const sim::World w = worldOf("cylinders:\n  - {center: [2.5, 0.0], radius: 0.1831}\n"
+                               "walls:\n  - {from: [3.0081, -3], to: [3.0081, 3]}\n");
+  const Detection d = detectTables(simScan(w, {0, 0, 0}), reportDetector());
+  EXPECT_TRUE(d.tables.empty()) << "the table joins the wall's cluster, whose variance is a wall's";
+}
+
+TEST(Detector, CircleFitFindsATableNearAWallWithinThreeCentimetres) {
+  const sim::World w = worldOf("cylinders:\n  - {center: [2.5, 0.0], radius: 0.1831}\n"
+                               "walls:\n  - {from: [3.0081, -3], to: [3.0081, 3]}\n");
+  const Pose2D robot{0, 0.1, 0.05};
+  const Detection d = detectTables(simScan(w, robot), DetectorConfig{});
+  ASSERT_EQ(d.tables.size(), 1u);
+  EXPECT_LT(norm(toMap(robot, d.tables[0]) - Vec2{2.5, 0.0}), 0.03);
+}
+
+TEST(Detector, CircleFitIgnoresLegsCornersWallEndsAndShelves) {
+  const sim::World w = worldOf(
+      "walls:\n  - {from: [3, -2], to: [3, 2]}\n  - {from: [3, 2], to: [0, 2]}\n  - {from: [1.5, -1], to: [1.5, -0.2]}\n"
+      "boxes:\n  - {center: [2, 0.5], size: [0.05, 0.05]}\n  - {center: [2, 1.2], size: [0.05, 0.05]}\n"
+      "  - {center: [2.6, -1.2], size: [0.4, 0.9]}\n");
+  for (const Pose2D& robot : {Pose2D{0, 0, 0}, Pose2D{0.3, 0.5, 0.3}, Pose2D{0, -0.5, -0.3}}) {
+    const Detection d = detectTables(simScan(w, robot), DetectorConfig{});
+    EXPECT_TRUE(d.tables.empty()) << "a table reported at " << (d.tables.empty() ? 0 : d.tables[0].x);
+  }
+}
+
+TEST(Detector, CircleFitOnTheDefaultWorldFromEveryPoseB) {
+  const sim::World w = sim::loadWorldFile(WORLDS_DIR "/robotics_library.yaml");
+  std::vector<Vec2> truth;
+  for (const sim::Obstacle& o : w.obstacles)
+    if (o.footprint.kind == sim::Footprint::Kind::kCircle) truth.push_back(o.footprint.center);
+  sim::Simulation s(w, sim::SimulationConfig{});
+  const sim::LaserConfig& l = s.config().laser;
+  for (const Pose2D& pose : {Pose2D{11, 0, -kPi / 4}, Pose2D{12, -2, 0}, Pose2D{11, 1, -kPi / 2}, Pose2D{10.5, 1, 0.5},
+                             Pose2D{10.8, -0.2, -0.4}}) {
+    // In view: at least a fitting's worth of noise-free beams land on the table.
+    const std::vector<float> clean = s.laser().scanAt(s.scene(), pose);
+    std::vector<bool> in_view(truth.size(), false);
+    for (size_t k = 0; k < truth.size(); ++k) {
+      int hits = 0;
+      for (size_t i = size_t(l.chassis_beams); i + size_t(l.chassis_beams) < clean.size(); ++i)
+        if (std::isfinite(clean[i]) &&
+            norm(toMap(pose, polarToCartesian(clean[i], l.angle_min + double(i) * l.angleIncrement())) - truth[k]) < 0.2)
+          ++hits;
+      in_view[k] = hits >= DetectorConfig{}.min_segment_points;
+    }
+    const Detection d = detectTables(simScan(w, pose, 5), DetectorConfig{});
+    std::vector<bool> found(truth.size(), false);
+    for (const Vec2& t : d.tables) {
+      const Vec2 m = toMap(pose, t);
+      size_t best = 0;
+      for (size_t k = 1; k < truth.size(); ++k)
+        if (norm(m - truth[k]) < norm(m - truth[best])) best = k;
+      EXPECT_LT(norm(m - truth[best]), 0.03) << "pose " << pose.x << "," << pose.y << ": a false or poor table at "
+                                             << m.x << "," << m.y;
+      found[best] = true;
+    }
+    for (size_t k = 0; k < truth.size(); ++k)
+      EXPECT_TRUE(found[k] || !in_view[k]) << "pose " << pose.x << "," << pose.y << " missed table " << k + 1;
+  }
+}
+
+TEST(Detector, FitCircleIsExactOnAnArc) {
+  std::vector<Vec2> arc;
+  for (double a = 2.0; a <= 4.0; a += 0.05) arc.push_back({1.0 + 0.3 * std::cos(a), -2.0 + 0.3 * std::sin(a)});
+  Vec2 c;
+  double r;
+  EXPECT_LT(fitCircle(arc, 0.0, &c, &r), 1e-9);
+  EXPECT_NEAR(c.x, 1.0, 1e-9);
+  EXPECT_NEAR(c.y, -2.0, 1e-9);
+  EXPECT_NEAR(r, 0.3, 1e-9);
+}
+
+TEST(Detector, AverageScansKeepsOnlyBeamsValidInEveryScan) {
+  Scan a = flatScan(5, 1.0f), b = flatScan(5, 2.0f);
+  b.ranges[2] = std::numeric_limits<float>::infinity();
+  const Scan m = averageScans({a, b});
+  EXPECT_FLOAT_EQ(m.ranges[0], 1.5f);
+  EXPECT_TRUE(std::isinf(m.ranges[2]));
+}
+
+TEST(ClusterPlot, DrawsAnImageOfTheConfiguredSize) {
+  const sim::World w = worldOf("cylinders:\n  - {center: [2.2, 0.5], radius: 0.1831}\n");
+  const cv::Mat img = plotClusters(detectTables(simScan(w, {0, 0, 0}), DetectorConfig{}));
+  EXPECT_EQ(img.rows, 500);
+  EXPECT_EQ(img.cols, 500);
+  EXPECT_EQ(img.type(), CV_8UC3);
+  // The table (2.2 m ahead, 0.5 m left of the laser at 2.0 m) is drawn in colour, not white.
+  const double px = 250.0 / 6.0;
+  const cv::Vec3b at = img.at<cv::Vec3b>(int(250 - 2.0 * px), int(250 - 0.5 * px));
+  EXPECT_NE(at, cv::Vec3b(255, 255, 255));
+}
