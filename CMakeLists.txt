@@ -52,10 +52,14 @@ add_dependencies(simulator ${PROJECT_NAME}_generate_messages_cpp)
 add_executable(move_base_lite src/nodes/move_base_lite_node.cpp)
 target_link_libraries(move_base_lite assignment1_nav ${catkin_LIBRARIES})
 
+add_executable(server src/nodes/server_node.cpp)
+target_link_libraries(server assignment1_mission opencv_imgcodecs ${catkin_LIBRARIES})
+add_dependencies(server ${PROJECT_NAME}_generate_messages_cpp)
+
 catkin_install_python(PROGRAMS scripts/sim_monitor
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-install(TARGETS assignment1_sim assignment1_nav assignment1_mission simulator move_base_lite
+install(TARGETS assignment1_sim assignment1_nav assignment1_mission simulator move_base_lite server
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -89,4 +93,5 @@ if(CATKIN_ENABLE_TESTING)
 
   add_rostest(test/ros/simulator.test)
   add_rostest(test/ros/move_base_lite.test)
+  add_rostest(test/ros/mission.test)
 endif()

@@ -1,0 +1,54 @@
+# Parameters of the mission `server` (private, ~name), with their defaults. The report's
+# numbers are the defaults; the code has the same ones.
+
+# --- corridor control law (report, 1.4) ---
+control_law_mode: centering  # centering (default) | report (the report's law exactly)
+linear_velocity: 0.1         # m/s, constant (report)
+kp: 1.0                      # report
+kd: 0.66                     # report
+ignored_beams: 20            # at each end of the scan: they see the chassis (report)
+collision_x: 0.7             # m: a closest point with |x| < collision_x and
+collision_y: 0.2             # m:   |y| < collision_y is on the collision path (report)
+avoidance_gain: 1.0          # rad/s * m: such a point turns the robot by gain / distance
+# centering mode only
+centering_gain: 1.5          # rad/s per m of offset from the corridor's middle
+heading_gain: 1.0            # rad/s per rad of the (clipped) goal angle
+max_goal_angle: 0.6          # rad: the goal angle is clipped to this
+max_angular_velocity: 1.0    # rad/s
+side_sector_min: 1.0         # rad: side walls are looked for at bearings between these,
+side_sector_max: 1.8         #   on either side
+# end of the corridor, from the laser alone
+corridor_near: 0.9           # m: both side walls nearer than this: in the corridor
+corridor_far: 1.0            # m: then both farther than this: the end
+corridor_confirm_scans: 3    # scans in a row for either condition
+
+# --- table detection (report, 1.3) ---
+detector_mode: circle_fit    # circle_fit (default) | report (DBSCAN, variance, centroid)
+detection_scans: 5           # scans at standstill, averaged beam by beam
+# report mode
+eps: 0.5                     # m, DBSCAN neighbourhood (report)
+min_points: 1                # DBSCAN core size; 1 links any two points closer than eps
+variance_threshold: 0.012    # m^2 (report)
+# circle-fit mode
+jump_distance: 0.1           # m: neighbouring returns farther apart than this, and
+jump_ratio: 8.0              #   than this many beam spacings at their range, split a segment
+min_segment_points: 6
+table_radius: 0.1831         # m
+radius_tolerance: 0.04       # m: a free fit further off is not a table
+max_residual: 0.008          # m, RMS
+max_detection_range: 6.0     # m
+# results and pictures
+result_frame: base_link      # base_link (the report's robot frame) or map (through tf)
+global_frame: map            # Pose_B's frame
+# plot_path: $ROS_HOME/assignment1_clusters.png by default
+plot_size: 500               # px (report)
+plot_range: 6.0              # m from the robot to the image's edge
+
+# --- limits ---
+scan_timeout: 2.0            # s without a scan: abort
+move_base_timeout: 10.0      # s to wait for the move_base action server
+corridor_time_limit: 200.0   # s for the corridor stage
+navigation_time_limit: 300.0 # s for move_base to reach Pose_B
+detection_time_limit: 10.0   # s for the detection
+progress_period: 1.0         # s between "Distance to Pose_B" lines (at least 1)
+move_base_action: move_base

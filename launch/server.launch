@@ -1,0 +1,12 @@
+<!-- The mission's action server, at /assignment1, with its parameters from config/. -->
+<launch>
+  <arg name="result_frame" default="base_link" doc="base_link (the robot's frame) or map"/>
+  <arg name="control_law_mode" default="centering" doc="centering or report"/>
+  <arg name="detector_mode" default="circle_fit" doc="circle_fit or report"/>
+  <node pkg="assignment1" type="server" name="server" output="screen">
+    <rosparam file="$(find assignment1)/config/server.yaml" command="load"/>
+    <param name="result_frame" value="$(arg result_frame)"/>
+    <param name="control_law_mode" value="$(arg control_law_mode)"/>
+    <param name="detector_mode" value="$(arg detector_mode)"/>
+  </node>
+</launch>

@@ -1,0 +1,129 @@
+#!/usr/bin/python3
+"""The mission through its action, as a client sees it: feedback in the report's order, the
+tables where the world file has them, failures with their reasons, and cancel."""
+import math
+import os
+import unittest
+
+import actionlib
+import rospkg
+import rospy
+import rostest
+import yaml
+from actionlib_msgs.msg import GoalStatus
+from geometry_msgs.msg import Twist
+from nav_msgs.msg import Odometry
+from std_msgs.msg import UInt32
+from std_srvs.srv import Empty
+
+from assignment1.msg import InfoAction, InfoGoal
+from assignment1.srv import SetPose
+
+FIXED = ["The robot started moving using the motion control law",
+         "The robot has reached the end of the corridor",
+         "The robot started moving using move_base",
+         "The robot has arrived at the goal location and it stopped",
+         "The robot is starting the detection of the obstacles",
+         "The robot has finished the detection of the obstacles"]
+
+
+def world_tables():
+    path = os.path.join(rospkg.RosPack().get_path("assignment1"), "worlds", "robotics_library.yaml")
+    with open(path) as f:
+        return [tuple(c["center"]) for c in yaml.safe_load(f)["cylinders"]]
+
+
+class MissionTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_mission")
+        cls.client = actionlib.SimpleActionClient("assignment1", InfoAction)
+        assert cls.client.wait_for_server(rospy.Duration(60)), "no assignment1 action server"
+        rospy.wait_for_service("/simulator/set_pose", timeout=30)
+        cls.set_pose = rospy.ServiceProxy("/simulator/set_pose", SetPose)
+        cls.reset = rospy.ServiceProxy("/simulator/reset", Empty)
+        cls.tables = world_tables()
+
+    def collisions(self):
+        return rospy.wait_for_message("/simulator/collisions", UInt32, timeout=10).data
+
+    def run_mission(self, x, y, yaw, law, timeout=400.0):
+        feedback = []
+        goal = InfoGoal(pose_B_x=x, pose_B_y=y, pose_B_yaw=yaw, motion_control_law=1 if law else 0)
+        self.client.send_goal(goal, feedback_cb=lambda f: feedback.append(f.status))
+        self.assertTrue(self.client.wait_for_result(rospy.Duration(timeout)), "no result in time")
+        return self.client.get_state(), self.client.get_goal_status_text(), self.client.get_result(), feedback
+
+    def assert_tables_match(self, result, expected_count=None):
+        found = list(zip(result.obstacles_positions_x, result.obstacles_positions_y))
+        if expected_count is not None:
+            self.assertEqual(len(found), expected_count, found)
+        for fx, fy in found:
+            error = min(math.hypot(fx - tx, fy - ty) for tx, ty in self.tables)
+            self.assertLess(error, 0.05, "a reported table at (%.3f, %.3f) is %.3f m off" % (fx, fy, error))
+
+    def check_full_mission(self, law):
+        self.reset()
+        rospy.sleep(0.5)
+        before = self.collisions()
+        state, text, result, feedback = self.run_mission(11.0, 0.0, math.radians(-45), law)
+        self.assertEqual(state, GoalStatus.SUCCEEDED, text)
+        fixed = [f for f in feedback if not f.startswith("Distance to Pose_B")]
+        self.assertEqual(fixed, FIXED if law else FIXED[2:])
+        self.assertTrue(any(f.startswith("Distance to Pose_B") for f in feedback), "progress lines")
+        self.assert_tables_match(result, expected_count=4)  # all four are in view from (11, 0)
+        self.assertEqual(self.collisions(), before)
+        self.assertEqual(rospy.get_param("/assignment1/result_frame"), "map")
+
+    def test_1_full_mission_with_the_control_law(self):
+        self.check_full_mission(law=True)
+
+    def test_2_full_mission_with_move_base_only(self):
+        self.check_full_mission(law=False)
+
+    def test_3_start_sweep_over_the_start_box(self):
+        # Corners of the box the law must cope with: x, y within 0.3 m, yaw within 20 degrees.
+        for x, y, deg in [(0.3, 0.3, -20.0), (-0.3, -0.3, 20.0)]:
+            self.assertTrue(self.set_pose(x, y, math.radians(deg)).success)
+            rospy.sleep(0.5)
+            before = self.collisions()
+            state, text, result, feedback = self.run_mission(10.8, -0.2, -0.4, law=True)
+            self.assertEqual(state, GoalStatus.SUCCEEDED, "start (%g, %g, %g deg): %s" % (x, y, deg, text))
+            self.assertIn(FIXED[1], feedback)
+            self.assert_tables_match(result)
+            self.assertEqual(self.collisions(), before, "start (%g, %g, %g deg)" % (x, y, deg))
+
+    def test_4_pose_b_inside_a_wall_is_aborted_with_move_bases_reason(self):
+        self.reset()
+        rospy.sleep(0.5)
+        state, text, result, feedback = self.run_mission(9.69, -1.5, 0.0, law=False)
+        self.assertEqual(state, GoalStatus.ABORTED)
+        self.assertIn("move_base", text)
+        self.assertIn("occupied cell", text)
+
+    def test_5_nan_goal_is_refused_with_a_reason(self):
+        state, text, result, feedback = self.run_mission(float("nan"), 0.0, 0.0, law=False, timeout=10)
+        self.assertEqual(state, GoalStatus.ABORTED)
+        self.assertIn("pose_B_x", text)
+
+    def test_6_cancel_in_the_corridor_stops_the_robot(self):
+        self.reset()
+        rospy.sleep(0.5)
+        feedback = []
+        self.client.send_goal(InfoGoal(pose_B_x=11.0, pose_B_y=0.0, pose_B_yaw=0.0, motion_control_law=1),
+                              feedback_cb=lambda f: feedback.append(f.status))
+        rospy.sleep(15.0)
+        moving = rospy.wait_for_message("/base_pose_ground_truth", Odometry, timeout=10)
+        self.assertGreater(moving.twist.twist.linear.x, 0.05, "driving with the control law")
+        self.assertEqual(feedback, FIXED[:1])
+        self.client.cancel_goal()
+        self.assertTrue(self.client.wait_for_result(rospy.Duration(10)))
+        self.assertEqual(self.client.get_state(), GoalStatus.PREEMPTED)
+        rospy.sleep(1.0)
+        stopped = rospy.wait_for_message("/base_pose_ground_truth", Odometry, timeout=10)
+        self.assertEqual(stopped.twist.twist.linear.x, 0.0)
+        self.assertEqual(stopped.twist.twist.angular.z, 0.0)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("assignment1", "test_mission", MissionTest)
