@@ -76,6 +76,10 @@ if(benchmark_FOUND)
   target_link_libraries(nav_benchmark assignment1_nav assignment1_sim assignment1_mission benchmark::benchmark)
   target_include_directories(nav_benchmark PRIVATE test)
   target_compile_definitions(nav_benchmark PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+  add_executable(mission_benchmark bench/mission_benchmark.cpp)
+  target_link_libraries(mission_benchmark assignment1_mission assignment1_nav assignment1_sim benchmark::benchmark)
+  target_include_directories(mission_benchmark PRIVATE test)
+  target_compile_definitions(mission_benchmark PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
 endif()
 
 # ---- tests ----

@@ -19,35 +19,107 @@ void summarise(Cluster* c) {
   c->variance = v / double(c->points.size());
 }
 
-// DBSCAN over the points in scan order; min_points = 1 makes it single-linkage at eps.
-std::vector<Cluster> dbscan(const std::vector<Vec2>& pts, double eps, int min_points) {
-  const size_t n = pts.size();
-  std::vector<int> label(n, -1);  // -1 unvisited, -2 noise
-  std::vector<Cluster> clusters;
+// DBSCAN with min_points = 1 is single linkage at eps: clusters are the connected components
+// of "closer than eps". In a scan most links join neighbouring returns, so runs of linked
+// neighbours are built first in one pass; then only runs whose eps-grown bounds overlap are
+// compared, pair by pair, stopping at the first link. Same clusters, far fewer distances.
+std::vector<Cluster> singleLinkage(const std::vector<Vec2>& pts, double eps) {
   const double eps2 = eps * eps;
-  auto neighbours = [&](size_t i) {
-    std::vector<size_t> out;
-    for (size_t j = 0; j < n; ++j)
-      if (dot(pts[i] - pts[j], pts[i] - pts[j]) <= eps2) out.push_back(j);
-    return out;
+  auto close = [&](const Vec2& a, const Vec2& b) { return dot(a - b, a - b) <= eps2; };
+  struct Run {
+    size_t begin, end;
+    Vec2 lo, hi;
   };
+  std::vector<Run> runs;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    if (runs.empty() || !close(pts[i - 1], pts[i])) runs.push_back({i, i, pts[i], pts[i]});
+    Run& r = runs.back();
+    r.end = i + 1;
+    r.lo = {std::min(r.lo.x, pts[i].x), std::min(r.lo.y, pts[i].y)};
+    r.hi = {std::max(r.hi.x, pts[i].x), std::max(r.hi.y, pts[i].y)};
+  }
+  std::vector<size_t> parent(runs.size());
+  for (size_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  auto root = [&](size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (size_t a = 0; a < runs.size(); ++a)
+    for (size_t b = a + 1; b < runs.size(); ++b) {
+      const Run &ra = runs[a], &rb = runs[b];
+      if (ra.lo.x - eps > rb.hi.x || rb.lo.x - eps > ra.hi.x || ra.lo.y - eps > rb.hi.y || rb.lo.y - eps > ra.hi.y) continue;
+      if (root(a) == root(b)) continue;
+      bool linked = false;
+      for (size_t i = ra.begin; i < ra.end && !linked; ++i)
+        for (size_t j = rb.begin; j < rb.end && !linked; ++j) linked = close(pts[i], pts[j]);
+      if (linked) parent[root(a)] = root(b);
+    }
+  std::vector<int> cluster_of_root(runs.size(), -1);
+  std::vector<Cluster> clusters;
+  for (size_t r = 0; r < runs.size(); ++r) {
+    int& id = cluster_of_root[root(r)];
+    if (id < 0) id = int(clusters.size()), clusters.emplace_back();
+    Cluster& c = clusters[size_t(id)];
+    c.points.insert(c.points.end(), pts.begin() + long(runs[r].begin), pts.begin() + long(runs[r].end));
+  }
+  for (Cluster& c : clusters) summarise(&c);
+  return clusters;
+}
+
+// DBSCAN for min_points > 1. Neighbours come from a grid of eps-sized cells (the 3 x 3 cells
+// around a point), not from all n^2 pairs.
+std::vector<Cluster> gridDbscan(const std::vector<Vec2>& pts, double eps, int min_points) {
+  const size_t n = pts.size();
+  std::vector<Cluster> clusters;
+  if (n == 0) return clusters;
+  Vec2 lo = pts[0], hi = pts[0];
+  for (const Vec2& p : pts) lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)}, hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+  const int w = int((hi.x - lo.x) / eps) + 1, h = int((hi.y - lo.y) / eps) + 1;
+  std::vector<int> cell_of(n), start(size_t(w) * size_t(h) + 1, 0), order(n);
+  for (size_t i = 0; i < n; ++i) {
+    cell_of[i] = int((pts[i].y - lo.y) / eps) * w + int((pts[i].x - lo.x) / eps);
+    ++start[size_t(cell_of[i]) + 1];
+  }
+  for (size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (size_t i = 0; i < n; ++i) order[size_t(fill[size_t(cell_of[i])]++)] = int(i);
+  }
+  const double eps2 = eps * eps;
+  std::vector<int> found;
+  auto neighbours = [&](size_t i) {
+    found.clear();
+    const int cx = cell_of[i] % w, cy = cell_of[i] / w;
+    for (int y = std::max(0, cy - 1); y <= std::min(h - 1, cy + 1); ++y)
+      for (int x = std::max(0, cx - 1); x <= std::min(w - 1, cx + 1); ++x) {
+        const int c = y * w + x;
+        for (int k = start[size_t(c)]; k < start[size_t(c) + 1]; ++k) {
+          const Vec2 d = pts[size_t(order[size_t(k)])] - pts[i];
+          if (d.x * d.x + d.y * d.y <= eps2) found.push_back(order[size_t(k)]);
+        }
+      }
+  };
+  std::vector<int> label(n, -1);  // -1 unvisited, -2 noise, else the cluster
+  std::vector<int> queue;
   for (size_t i = 0; i < n; ++i) {
     if (label[i] != -1) continue;
-    std::vector<size_t> seeds = neighbours(i);
-    if (int(seeds.size()) < min_points) {
+    neighbours(i);
+    if (int(found.size()) < min_points) {
       label[i] = -2;
       continue;
     }
     const int id = int(clusters.size());
     clusters.emplace_back();
     label[i] = id;
-    for (size_t k = 0; k < seeds.size(); ++k) {
-      const size_t j = seeds[k];
-      if (label[j] == -2) label[j] = id;  // border point
+    queue.assign(found.begin(), found.end());
+    while (!queue.empty()) {
+      const size_t j = size_t(queue.back());
+      queue.pop_back();
+      if (label[j] == -2) label[j] = id;  // a border point
       if (label[j] != -1) continue;
       label[j] = id;
-      const std::vector<size_t> more = neighbours(j);
-      if (int(more.size()) >= min_points) seeds.insert(seeds.end(), more.begin(), more.end());
+      neighbours(j);
+      if (int(found.size()) >= min_points) queue.insert(queue.end(), found.begin(), found.end());
     }
   }
   for (size_t i = 0; i < n; ++i)
@@ -76,6 +148,7 @@ std::vector<Cluster> segment(const Scan& scan, const DetectorConfig& cfg) {
   std::vector<Cluster> segments;
   const int n = int(scan.ranges.size());
   Cluster current;
+  current.points.reserve(64);
   double last_range = 0.0;
   Vec2 last;
   auto flush = [&] {
@@ -84,13 +157,18 @@ std::vector<Cluster> segment(const Scan& scan, const DetectorConfig& cfg) {
       segments.push_back(std::move(current));
     }
     current = Cluster();
+    current.points.reserve(64);
   };
-  for (int i = cfg.ignored_beams; i < n - cfg.ignored_beams; ++i) {
+  // Beam directions by rotating the previous one (one sincos per scan, not per beam).
+  const int first = cfg.ignored_beams;
+  Vec2 dir{std::cos(scan.bearing(size_t(std::max(first, 0)))), std::sin(scan.bearing(size_t(std::max(first, 0))))};
+  const Vec2 turn{std::cos(scan.angle_increment), std::sin(scan.angle_increment)};
+  for (int i = first; i < n - cfg.ignored_beams; ++i, dir = {dir.x * turn.x - dir.y * turn.y, dir.x * turn.y + dir.y * turn.x}) {
     if (!scan.valid(size_t(i))) {
       flush();
       continue;
     }
-    const Vec2 p = scan.point(size_t(i));
+    const Vec2 p = double(scan.ranges[size_t(i)]) * dir;
     const double r = scan.ranges[size_t(i)];
     if (!current.points.empty()) {
       const double spacing = std::min(r, last_range) * scan.angle_increment;
@@ -109,6 +187,8 @@ Detection circleFitMode(const Scan& scan, const DetectorConfig& cfg) {
   d.clusters = segment(scan, cfg);
   for (Cluster& c : d.clusters) {
     if (int(c.points.size()) < cfg.min_segment_points || norm(c.centroid) > cfg.max_range) continue;
+    // A table's visible arc is never wider than its diameter: longer segments are walls.
+    if (norm(c.points.back() - c.points.front()) > 2.0 * (cfg.table_radius + cfg.radius_tolerance)) continue;
     Vec2 center;
     double radius = 0.0;
     const double residual = fitCircle(c.points, 0.0, &center, &radius);
@@ -127,6 +207,10 @@ Detection circleFitMode(const Scan& scan, const DetectorConfig& cfg) {
 
 }  // namespace
 
+std::vector<Cluster> dbscan(const std::vector<Vec2>& points, double eps, int min_points) {
+  return min_points <= 1 ? singleLinkage(points, eps) : gridDbscan(points, eps, min_points);
+}
+
 double fitCircle(const std::vector<Vec2>& pts, double fixed_radius, Vec2* center, double* radius) {
   const size_t n = pts.size();
   if (n < 3) {
@@ -134,39 +218,38 @@ double fitCircle(const std::vector<Vec2>& pts, double fixed_radius, Vec2* center
     *radius = 0.0;
     return std::numeric_limits<double>::infinity();
   }
-  // Algebraic start (Kasa): x^2 + y^2 + D x + E y + F = 0, in coordinates about the mean.
+  // Algebraic start (Kasa): x^2 + y^2 + D x + E y + F = 0, least squares in coordinates about
+  // the mean, through its 3 x 3 normal equations.
   Vec2 mean;
   for (const Vec2& p : pts) mean = mean + p;
   mean = (1.0 / double(n)) * mean;
-  Eigen::MatrixXd a(n, 3);
-  Eigen::VectorXd b(n);
-  for (size_t i = 0; i < n; ++i) {
-    const Vec2 q = pts[i] - mean;
-    a(Eigen::Index(i), 0) = q.x;
-    a(Eigen::Index(i), 1) = q.y;
-    a(Eigen::Index(i), 2) = 1.0;
-    b(Eigen::Index(i)) = -(q.x * q.x + q.y * q.y);
+  Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d atb = Eigen::Vector3d::Zero();
+  for (const Vec2& p : pts) {
+    const Vec2 q = p - mean;
+    const Eigen::Vector3d row(q.x, q.y, 1.0);
+    ata += row * row.transpose();
+    atb -= row * (q.x * q.x + q.y * q.y);
   }
-  const Eigen::Vector3d s = a.colPivHouseholderQr().solve(b);
+  const Eigen::Vector3d s = ata.ldlt().solve(atb);
   Eigen::Vector3d x(-0.5 * s(0), -0.5 * s(1), 0.0);  // centre (about the mean), radius
-  x(2) = std::sqrt(std::max(0.0, x(0) * x(0) + x(1) * x(1) - s(2)));
-  if (fixed_radius > 0.0) x(2) = fixed_radius;
-  // Geometric refinement: minimise sum (|p - c| - r)^2.
-  const int unknowns = fixed_radius > 0.0 ? 2 : 3;
+  x(2) = fixed_radius > 0.0 ? fixed_radius : std::sqrt(std::max(0.0, x(0) * x(0) + x(1) * x(1) - s(2)));
+  // Geometric refinement (Gauss-Newton): minimise sum (|p - c| - r)^2.
+  const bool free_radius = fixed_radius <= 0.0;
   for (int iter = 0; iter < 20; ++iter) {
-    Eigen::MatrixXd j(n, unknowns);
-    Eigen::VectorXd res(n);
-    for (size_t i = 0; i < n; ++i) {
-      const Vec2 q = pts[i] - mean;
-      const double dx = q.x - x(0), dy = q.y - x(1), dist = std::max(std::hypot(dx, dy), 1e-12);
-      res(Eigen::Index(i)) = dist - x(2);
-      j(Eigen::Index(i), 0) = -dx / dist;
-      j(Eigen::Index(i), 1) = -dy / dist;
-      if (unknowns == 3) j(Eigen::Index(i), 2) = -1.0;
+    Eigen::Matrix3d jtj = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d jtr = Eigen::Vector3d::Zero();
+    for (const Vec2& p : pts) {
+      const Vec2 q = p - mean;
+      const double dx = q.x - x(0), dy = q.y - x(1), dist = std::max(std::sqrt(dx * dx + dy * dy), 1e-12);
+      const Eigen::Vector3d j(-dx / dist, -dy / dist, free_radius ? -1.0 : 0.0);
+      jtj += j * j.transpose();
+      jtr += j * (dist - x(2));
     }
-    const Eigen::VectorXd step = (j.transpose() * j).ldlt().solve(-j.transpose() * res);
-    x.head(unknowns) += step;
-    if (step.norm() < 1e-9) break;
+    if (!free_radius) jtj(2, 2) = 1.0;  // keeps the system regular; the radius step is 0
+    const Eigen::Vector3d step = jtj.ldlt().solve(-jtr);
+    x += step;
+    if (step.squaredNorm() < 1e-14) break;  // steps under 0.1 um
   }
   *center = mean + Vec2{x(0), x(1)};
   *radius = x(2);

@@ -2,7 +2,9 @@
 // corridor, and both table detectors on scans from the simulator's own ray caster.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "assignment1/mission/cluster_plot.h"
 #include "assignment1/mission/corridor_law.h"
@@ -237,6 +239,37 @@ TEST(Detector, CircleFitOnTheDefaultWorldFromEveryPoseB) {
     for (size_t k = 0; k < truth.size(); ++k)
       EXPECT_TRUE(found[k] || !in_view[k]) << "pose " << pose.x << "," << pose.y << " missed table " << k + 1;
   }
+}
+
+TEST(Detector, DbscanMatchesBruteForceSingleLinkage) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 6.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<Vec2> pts(150);
+    for (Vec2& p : pts) p = {u(rng), u(rng) * 0.5};
+    // Brute force: label propagation over all pairs closer than eps.
+    const double eps = 0.3;
+    std::vector<int> label(pts.size());
+    for (size_t i = 0; i < pts.size(); ++i) label[i] = int(i);
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (size_t i = 0; i < pts.size(); ++i)
+        for (size_t j = 0; j < pts.size(); ++j)
+          if (norm(pts[i] - pts[j]) <= eps && label[j] < label[i]) label[i] = label[j], changed = true;
+    }
+    std::vector<int> sizes;
+    for (size_t i = 0; i < pts.size(); ++i)
+      if (label[i] == int(i)) sizes.push_back(int(std::count(label.begin(), label.end(), label[i])));
+    std::vector<int> got;
+    for (const Cluster& c : dbscan(pts, eps, 1)) got.push_back(int(c.points.size()));
+    std::sort(sizes.begin(), sizes.end());
+    std::sort(got.begin(), got.end());
+    EXPECT_EQ(got, sizes) << "trial " << trial;
+  }
+  // With min_points > 1 a lone point is noise.
+  const std::vector<Cluster> c = dbscan({{0, 0}, {0.1, 0}, {0.2, 0}, {5, 5}}, 0.15, 2);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].points.size(), 3u);
 }
 
 TEST(Detector, FitCircleIsExactOnAnArc) {

@@ -41,6 +41,9 @@ struct Detection {
   std::vector<Vec2> tables;       // the centres of the tables, in the scan's frame
 };
 
+/// DBSCAN of points into clusters (noise dropped); min_points = 1 is single linkage at eps.
+std::vector<Cluster> dbscan(const std::vector<Vec2>& points, double eps, int min_points);
+
 /// Detects tables in one scan (or in the per-beam mean of several, see averageScans).
 Detection detectTables(const Scan& scan, const DetectorConfig& config);
 

@@ -1,0 +1,96 @@
+// Figures for the mission's algorithms (README, "Benchmarks"): detection time per 666-beam
+// scan in both modes, the centre error of both modes on the default world, and the corridor
+// law's time per scan.
+#include <benchmark/benchmark.h>
+
+#include "assignment1/mission/corridor_law.h"
+#include "assignment1/mission/table_detector.h"
+#include "support/closed_loop.h"
+
+using namespace assignment1;
+using namespace assignment1::mission;
+
+namespace {
+const sim::World& defaultWorld() {
+  static const sim::World w = sim::loadWorldFile(WORLDS_DIR "/robotics_library.yaml");
+  return w;
+}
+const std::vector<Pose2D> kPoseB = {{11, 0, -kPi / 4}, {12, -2, 0}, {11, 1, -kPi / 2}, {10.5, 1, 0.5}, {10.8, -0.2, -0.4}};
+
+// `count` noisy scans from `pose`, with the simulator's laser.
+std::vector<Scan> scansAt(const Pose2D& pose, int count, unsigned seed) {
+  sim::Simulation s(defaultWorld(), sim::SimulationConfig{});
+  const sim::LaserConfig& l = s.config().laser;
+  std::mt19937 rng(seed);
+  std::vector<Scan> out;
+  for (int i = 0; i < count; ++i) {
+    Scan sc;
+    sc.angle_min = l.angle_min;
+    sc.angle_increment = l.angleIncrement();
+    sc.range_min = l.range_min;
+    sc.range_max = l.range_max;
+    sc.ranges = s.laser().scanAt(s.scene(), pose, &rng);
+    out.push_back(sc);
+  }
+  return out;
+}
+
+void detect(benchmark::State& state, DetectorConfig::Mode mode) {
+  const Scan scan = scansAt(kPoseB[0], 1, 3).front();
+  DetectorConfig cfg;
+  cfg.mode = mode;
+  for (auto _ : state) benchmark::DoNotOptimize(detectTables(scan, cfg).tables.size());
+}
+void BM_DetectReportMode(benchmark::State& state) { detect(state, DetectorConfig::Mode::kReport); }
+void BM_DetectCircleFitMode(benchmark::State& state) { detect(state, DetectorConfig::Mode::kCircleFit); }
+BENCHMARK(BM_DetectReportMode)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DetectCircleFitMode)->Unit(benchmark::kMicrosecond);
+
+// Centre error over the five Pose_B examples, as the server runs it (5 averaged scans),
+// against the world file; a detection farther than 0.4 m from every table is a false one.
+void accuracy(benchmark::State& state, DetectorConfig::Mode mode) {
+  std::vector<Vec2> truth;
+  for (const sim::Obstacle& o : defaultWorld().obstacles)
+    if (o.footprint.kind == sim::Footprint::Kind::kCircle) truth.push_back(o.footprint.center);
+  double sum = 0, worst = 0;
+  int found = 0, false_ones = 0;
+  for (auto _ : state) {
+    sum = worst = 0;
+    found = false_ones = 0;
+    for (size_t k = 0; k < kPoseB.size(); ++k) {
+      DetectorConfig cfg;
+      cfg.mode = mode;
+      const Detection d = detectTables(averageScans(scansAt(kPoseB[k], 5, unsigned(11 + k))), cfg);
+      const Pose2D laser = kPoseB[k].compose({0.202, 0.0, 0.0});
+      for (const Vec2& t : d.tables) {
+        double e = 1e9;
+        for (const Vec2& c : truth) e = std::min(e, norm(laser.transform(t) - c));
+        if (e > 0.4) {
+          ++false_ones;
+          continue;
+        }
+        ++found;
+        sum += e;
+        worst = std::max(worst, e);
+      }
+    }
+  }
+  state.counters["tables_found"] = found;
+  state.counters["false_detections"] = false_ones;
+  state.counters["mean_error_cm"] = found ? 100.0 * sum / found : 0.0;
+  state.counters["max_error_cm"] = 100.0 * worst;
+}
+void BM_AccuracyReportMode(benchmark::State& state) { accuracy(state, DetectorConfig::Mode::kReport); }
+void BM_AccuracyCircleFitMode(benchmark::State& state) { accuracy(state, DetectorConfig::Mode::kCircleFit); }
+BENCHMARK(BM_AccuracyReportMode)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_AccuracyCircleFitMode)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void BM_CorridorLawPerScan(benchmark::State& state) {
+  const Scan scan = scansAt({3.0, 0.1, 0.05}, 1, 5).front();
+  CorridorLaw law{CorridorLawConfig{}};
+  for (auto _ : state) benchmark::DoNotOptimize(law.update(scan).angular);
+}
+BENCHMARK(BM_CorridorLawPerScan)->Unit(benchmark::kMicrosecond);
+}  // namespace
+
+BENCHMARK_MAIN();
