@@ -228,7 +228,11 @@ class MissionServer {
     uint64_t seen = scanCount();
     while (ros::ok()) {
       const sensor_msgs::LaserScan::ConstPtr msg = nextScan(&seen);
-      if (!msg) return stopRobot(), *stop = noScan(), false;
+      if (!msg) {
+        stopRobot();
+        *stop = noScan();
+        return false;
+      }
       if ((ros::Time::now() - started).toSec() > cfg_.corridor_time_limit) {
         stopRobot();
         *stop = Stop::abort("The robot did not reach the end of the corridor within " + fixed(cfg_.corridor_time_limit) +
@@ -320,11 +324,15 @@ class MissionServer {
     uint64_t seen = scanCount();  // only scans taken after arrival, at standstill
     while (int(scans.size()) < cfg_.detection_scans) {
       const sensor_msgs::LaserScan::ConstPtr msg = nextScan(&seen);
-      if (!msg) return *stop = noScan(), false;
-      if ((ros::Time::now() - started).toSec() > cfg_.detection_time_limit)
-        return *stop = Stop::abort("The detection did not finish within " + fixed(cfg_.detection_time_limit) +
-                                   " s (detection_time_limit)"),
-               false;
+      if (!msg) {
+        *stop = noScan();
+        return false;
+      }
+      if ((ros::Time::now() - started).toSec() > cfg_.detection_time_limit) {
+        *stop = Stop::abort("The detection did not finish within " + fixed(cfg_.detection_time_limit) +
+                            " s (detection_time_limit)");
+        return false;
+      }
       if (first && (msg->ranges.size() != first->ranges.size() || msg->header.frame_id != first->header.frame_id))
         continue;  // a different laser: keep the scans comparable
       if (!first) first = msg;

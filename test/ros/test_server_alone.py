@@ -1,0 +1,48 @@
+#!/usr/bin/python3
+"""The mission server without its inputs: aborted goals with their reasons, never a crash."""
+import unittest
+
+import actionlib
+import rospy
+import rostest
+from actionlib_msgs.msg import GoalStatus
+
+from assignment1.msg import InfoAction, InfoGoal
+
+
+class ServerAloneTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_server_alone")
+        cls.client = actionlib.SimpleActionClient("assignment1", InfoAction)
+        assert cls.client.wait_for_server(rospy.Duration(30))
+
+    def run_goal(self, goal, timeout=20.0):
+        self.client.send_goal(goal)
+        self.assertTrue(self.client.wait_for_result(rospy.Duration(timeout)))
+        return self.client.get_state(), self.client.get_goal_status_text()
+
+    def test_no_scan_aborts_the_corridor_stage(self):
+        state, text = self.run_goal(InfoGoal(pose_B_x=11.0, pose_B_y=0.0, pose_B_yaw=0.0, motion_control_law=1))
+        self.assertEqual(state, GoalStatus.ABORTED)
+        self.assertIn("No laser scan on /scan for 2.0 s", text)
+
+    def test_no_move_base_aborts_the_navigation_stage(self):
+        state, text = self.run_goal(InfoGoal(pose_B_x=11.0, pose_B_y=0.0, pose_B_yaw=0.0, motion_control_law=0))
+        self.assertEqual(state, GoalStatus.ABORTED)
+        self.assertIn("No move_base action server at /move_base within 2.0 s", text)
+
+    def test_infinite_fields_are_refused_and_the_server_lives_on(self):
+        state, text = self.run_goal(InfoGoal(pose_B_x=1.0, pose_B_y=float("inf"), pose_B_yaw=0.0))
+        self.assertEqual(state, GoalStatus.ABORTED)
+        self.assertIn("pose_B_y", text)
+        state, text = self.run_goal(InfoGoal(pose_B_x=1.0, pose_B_y=0.0, pose_B_yaw=float("nan")))
+        self.assertIn("pose_B_yaw", text)
+        self.assertTrue(self.client.wait_for_server(rospy.Duration(1)), "still serving")
+
+    def test_result_frame_is_published_beside_the_action(self):
+        self.assertEqual(rospy.get_param("/assignment1/result_frame"), "base_link")
+
+
+if __name__ == "__main__":
+    rostest.rosrun("assignment1", "test_server_alone", ServerAloneTest)
