@@ -56,7 +56,7 @@ add_executable(server src/nodes/server_node.cpp)
 target_link_libraries(server assignment1_mission opencv_imgcodecs ${catkin_LIBRARIES})
 add_dependencies(server ${PROJECT_NAME}_generate_messages_cpp)
 
-catkin_install_python(PROGRAMS scripts/sim_monitor
+catkin_install_python(PROGRAMS scripts/client scripts/sim_monitor
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS assignment1_sim assignment1_nav assignment1_mission simulator move_base_lite server
@@ -64,7 +64,7 @@ install(TARGETS assignment1_sim assignment1_nav assignment1_mission simulator mo
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/assignment1/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY launch worlds config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch worlds config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # ---- benchmarks: figures, never pass/fail ----
 find_package(benchmark QUIET)
@@ -99,4 +99,6 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/move_base_lite.test)
   add_rostest(test/ros/mission.test)
   add_rostest(test/ros/server_alone.test)
+  add_rostest(test/ros/client.test)
+  add_rostest(test/ros/mission_launch.test)
 endif()

@@ -51,4 +51,6 @@ corridor_time_limit: 200.0   # s for the corridor stage
 navigation_time_limit: 300.0 # s for move_base to reach Pose_B
 detection_time_limit: 10.0   # s for the detection
 progress_period: 1.0         # s between "Distance to Pose_B" lines (at least 1)
+feedback_grace: 0.2          # wall s from the last feedback line to the result: clients drop
+                             #   feedback that arrives after the result
 move_base_action: move_base

@@ -3,7 +3,8 @@
   <arg name="result_frame" default="base_link" doc="base_link (the robot's frame) or map"/>
   <arg name="control_law_mode" default="centering" doc="centering or report"/>
   <arg name="detector_mode" default="circle_fit" doc="circle_fit or report"/>
-  <node pkg="assignment1" type="server" name="server" output="screen">
+  <arg name="output" default="screen" doc="where the node's log lines go: screen or log"/>
+  <node pkg="assignment1" type="server" name="server" output="$(arg output)">
     <rosparam file="$(find assignment1)/config/server.yaml" command="load"/>
     <param name="result_frame" value="$(arg result_frame)"/>
     <param name="control_law_mode" value="$(arg control_law_mode)"/>

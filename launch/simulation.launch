@@ -7,6 +7,7 @@
   <arg name="start_x" default=""/>
   <arg name="start_y" default=""/>
   <arg name="start_yaw" default="" doc="(rad)"/>
+  <arg name="output" default="screen" doc="where the nodes' log lines go: screen or log"/>
 
   <include file="$(find assignment1)/launch/simulator.launch">
     <arg name="world" value="$(arg world)"/>
@@ -14,8 +15,9 @@
     <arg name="start_x" value="$(arg start_x)"/>
     <arg name="start_y" value="$(arg start_y)"/>
     <arg name="start_yaw" value="$(arg start_yaw)"/>
+    <arg name="output" value="$(arg output)"/>
   </include>
-  <node pkg="assignment1" type="move_base_lite" name="move_base" output="screen">
+  <node pkg="assignment1" type="move_base_lite" name="move_base" output="$(arg output)">
     <rosparam file="$(find assignment1)/config/move_base_lite.yaml" command="load"/>
     <remap from="collisions" to="simulator/collisions"/>
   </node>

@@ -5,9 +5,10 @@
   <arg name="start_x" default="" doc="override the world's start pose (m)"/>
   <arg name="start_y" default=""/>
   <arg name="start_yaw" default="" doc="(rad)"/>
+  <arg name="output" default="screen" doc="where the node's log lines go: screen or log"/>
 
   <param name="use_sim_time" value="true"/>
-  <node pkg="assignment1" type="simulator" name="simulator" required="true" output="screen">
+  <node pkg="assignment1" type="simulator" name="simulator" required="true" output="$(arg output)">
     <rosparam file="$(find assignment1)/config/simulator.yaml" command="load"/>
     <param name="world" value="$(arg world)"/>
     <param name="real_time_factor" value="$(arg rtf)"/>

@@ -51,6 +51,7 @@ struct Config {
   double scan_timeout = 2.0, move_base_timeout = 10.0;
   double corridor_time_limit = 200.0, navigation_time_limit = 300.0, detection_time_limit = 10.0;
   double progress_period = 1.0;
+  double feedback_grace = 0.2;  // wall s between the last feedback line and the result
   std::string plot_path;
   mission::PlotConfig plot;
   std::string move_base_action = "move_base";
@@ -113,6 +114,7 @@ Config readConfig(ParamReader& p) {
   c.navigation_time_limit = p.number("navigation_time_limit", c.navigation_time_limit, 0.0, 1e6);
   c.detection_time_limit = p.number("detection_time_limit", c.detection_time_limit, 0.0, 1e6);
   c.progress_period = p.number("progress_period", c.progress_period, 1.0, 1e6);
+  c.feedback_grace = p.number("feedback_grace", c.feedback_grace, 0.0, 10.0);
   c.plot_path = p.text("plot_path", defaultPlotPath());
   c.plot.size = p.integer("plot_size", c.plot.size, 50, 5000);
   c.plot.range = p.number("plot_range", c.plot.range, 0.5, 100.0);
@@ -156,6 +158,7 @@ class MissionServer {
     scan_sub_ = nh_.subscribe("scan", 5, &MissionServer::onScan, this);
     // Clients print the frame of the positions they get: it lives beside the action.
     nh_.setParam("assignment1/result_frame", cfg_.result_frame);
+    nh_.setParam("assignment1/cluster_image", cfg_.plot_path);
     server_.start();
     ROS_INFO("mission server ready at %s (control law: %s, detector: %s, results in %s)",
              nh_.resolveName("assignment1").c_str(),
@@ -426,6 +429,9 @@ class MissionServer {
     InfoResult result;
     const bool ok = (!goal->motion_control_law || corridor(&stop)) && navigate(*goal, &stop) && detect(&result, &stop);
     if (ok) {
+      // Feedback and result travel on separate topics, and actionlib clients drop feedback
+      // that arrives after the result: give the last line time to get there first.
+      ros::WallDuration(cfg_.feedback_grace).sleep();
       server_.setSucceeded(result, "Found " + std::to_string(result.obstacles_positions_x.size()) + " tables (" +
                                        cfg_.result_frame + " frame)");
     } else if (stop.preempted) {

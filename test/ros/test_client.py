@@ -1,0 +1,103 @@
+#!/usr/bin/python3
+"""The client through the real script: argument errors, exit codes, JSON, Ctrl-C."""
+import os
+import signal
+import subprocess
+import sys
+import time
+import unittest
+
+import rospy
+import rostest
+from nav_msgs.msg import Odometry
+from std_srvs.srv import Empty
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from mission_common import FIXED, check_mission_json, json_line  # noqa: E402
+
+
+def client(*args, env=None, timeout=300):
+    return subprocess.run(["rosrun", "assignment1", "client"] + [str(a) for a in args], capture_output=True,
+                          text=True, timeout=timeout, env=env)
+
+
+class ClientTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_client")
+        rospy.wait_for_service("/simulator/reset", timeout=30)
+        cls.reset = rospy.ServiceProxy("/simulator/reset", Empty)
+
+    def assert_one_line_error(self, proc, code, *words):
+        self.assertEqual(proc.returncode, code, proc.stderr)
+        self.assertEqual(len(proc.stderr.strip().splitlines()), 1, proc.stderr)
+        for w in words:
+            self.assertIn(w, proc.stderr)
+
+    def test_bad_arguments_exit_2_with_one_line(self):
+        self.assert_one_line_error(client(1, 2, 3), 2, "required")
+        self.assert_one_line_error(client(1, "x", 0, 0, 0), 2, "Y must be a number, got 'x'")
+        self.assert_one_line_error(client(1, "nan", 0, 0, 0), 2, "finite")
+        self.assert_one_line_error(client(1, 2, 0, "inf", 0), 2, "finite")
+        self.assert_one_line_error(client(1, 2, 10, 0, 0), 2, "ROLL and PITCH must be 0")
+        self.assert_one_line_error(client(1, 2, 0, 0, 0, "--timeout", "-3"), 2, "--timeout")
+        self.assert_one_line_error(client(1, 2, 0, 0, 0, "--frobnicate"), 2, "unrecognized")
+
+    def test_help_explains_with_an_example(self):
+        proc = client("--help")
+        self.assertEqual(proc.returncode, 0)
+        for word in ("X", "ROLL", "YAW", "--no-control-law", "--timeout", "--json", "example: rosrun assignment1 client"):
+            self.assertIn(word, proc.stdout)
+
+    def test_no_server_exits_3_naming_the_action(self):
+        env = dict(os.environ, ROS_NAMESPACE="nowhere")
+        proc = client(11, 0, 0, 0, -45, "--timeout", 1, env=env, timeout=30)
+        self.assert_one_line_error(proc, 3, "/nowhere/assignment1", "roslaunch assignment1 mission.launch")
+        env = dict(os.environ, ROS_MASTER_URI="http://localhost:9")
+        self.assert_one_line_error(client(11, 0, 0, 0, -45, env=env, timeout=30), 3, "no ROS master")
+
+    def test_json_mission_with_move_base_only(self):
+        self.reset()
+        proc = client(11, 0, 0, 0, -45, "--no-control-law", "--json")
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+        check_mission_json(self, json_line(proc.stdout), law=False)
+        self.assertEqual(len(proc.stdout.strip().splitlines()), 1, "nothing but the JSON on stdout")
+
+    def test_text_mission_with_the_control_law(self):
+        self.reset()
+        proc = client(11, 0, 0, 0, -45)
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+        lines = proc.stdout.splitlines()
+        stamped = [l.split("] ", 1)[1] for l in lines if l.startswith("[") and " s] " in l]
+        self.assertEqual([l for l in stamped if not l.startswith("Distance")], FIXED)
+        self.assertIn("4 tables (frame map):", proc.stdout)
+        self.assertTrue(any(l.split() == ["index", "x", "[m]", "y", "[m]"] for l in lines), proc.stdout)
+        self.assertIn("final state: SUCCEEDED", proc.stdout)
+
+    def test_failed_mission_exits_1_with_the_reason(self):
+        self.reset()
+        proc = client(9.69, -1.5, 0, 0, 0, "--no-control-law")
+        self.assertEqual(proc.returncode, 1)
+        self.assertIn("ABORTED", proc.stderr)
+        self.assertIn("occupied cell", proc.stderr)
+
+    def test_ctrl_c_cancels_and_stops_the_robot(self):
+        self.reset()
+        proc = subprocess.Popen(["rosrun", "assignment1", "client", "11", "0", "0", "0", "-45"],
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        line = ""
+        deadline = time.time() + 60
+        while FIXED[0] not in line and time.time() < deadline:
+            line = proc.stdout.readline()
+        self.assertIn(FIXED[0], line)
+        time.sleep(2.0)
+        proc.send_signal(signal.SIGINT)
+        out, err = proc.communicate(timeout=30)
+        self.assertEqual(proc.returncode, 130, err)
+        self.assertIn("PREEMPTED", err)
+        twist = rospy.wait_for_message("/base_pose_ground_truth", Odometry, timeout=10).twist.twist
+        self.assertEqual((twist.linear.x, twist.angular.z), (0.0, 0.0))
+
+
+if __name__ == "__main__":
+    rostest.rosrun("assignment1", "test_client", ClientTest)
