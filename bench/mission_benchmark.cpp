@@ -17,22 +17,8 @@ const sim::World& defaultWorld() {
 }
 const std::vector<Pose2D> kPoseB = {{11, 0, -kPi / 4}, {12, -2, 0}, {11, 1, -kPi / 2}, {10.5, 1, 0.5}, {10.8, -0.2, -0.4}};
 
-// `count` noisy scans from `pose`, with the simulator's laser.
 std::vector<Scan> scansAt(const Pose2D& pose, int count, unsigned seed) {
-  sim::Simulation s(defaultWorld(), sim::SimulationConfig{});
-  const sim::LaserConfig& l = s.config().laser;
-  std::mt19937 rng(seed);
-  std::vector<Scan> out;
-  for (int i = 0; i < count; ++i) {
-    Scan sc;
-    sc.angle_min = l.angle_min;
-    sc.angle_increment = l.angleIncrement();
-    sc.range_min = l.range_min;
-    sc.range_max = l.range_max;
-    sc.ranges = s.laser().scanAt(s.scene(), pose, &rng);
-    out.push_back(sc);
-  }
-  return out;
+  return closed_loop::laserScans(defaultWorld(), pose, count, seed);
 }
 
 void detect(benchmark::State& state, DetectorConfig::Mode mode) {

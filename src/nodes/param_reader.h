@@ -58,6 +58,12 @@ class ParamReader {
   }
   const std::vector<std::string>& problems() const { return problems_; }
 
+  /// Logs every problem as a fatal line; true when there were any (the node should exit 1).
+  bool failed() const {
+    for (const std::string& p : problems_) ROS_FATAL("bad parameter %s", p.c_str());
+    return !problems_.empty();
+  }
+
  private:
   ros::NodeHandle nh_;
   std::vector<std::string> problems_;

@@ -468,10 +468,7 @@ int main(int argc, char** argv) {
   ros::NodeHandle pnh("~");
   assignment1::ParamReader params(pnh);
   const assignment1::Config cfg = assignment1::readConfig(params);
-  if (!params.problems().empty()) {
-    for (const std::string& p : params.problems()) ROS_FATAL("bad parameter %s", p.c_str());
-    return 1;
-  }
+  if (params.failed()) return 1;
   assignment1::MissionServer server(cfg);
   ros::AsyncSpinner spinner(2);  // callbacks keep flowing while a goal's thread waits
   spinner.start();

@@ -303,10 +303,7 @@ int main(int argc, char** argv) {
   NodeConfig cfg;
   sim::SimulationConfig sim_cfg;
   readConfig(params, &cfg, &sim_cfg);
-  if (!params.problems().empty()) {
-    for (const std::string& p : params.problems()) ROS_FATAL("bad parameter %s", p.c_str());
-    return 1;
-  }
+  if (params.failed()) return 1;
   std::unique_ptr<sim::Simulation> sim;
   try {
     sim::World world = sim::loadWorldFile(cfg.world_path);

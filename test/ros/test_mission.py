@@ -3,15 +3,13 @@
 tables where the world file has them, failures with their reasons, and cancel."""
 import math
 import os
+import sys
 import unittest
 
 import actionlib
-import rospkg
 import rospy
 import rostest
-import yaml
 from actionlib_msgs.msg import GoalStatus
-from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 from std_msgs.msg import UInt32
 from std_srvs.srv import Empty
@@ -19,19 +17,8 @@ from std_srvs.srv import Empty
 from assignment1.msg import InfoAction, InfoGoal
 from assignment1.srv import SetPose
 
-FIXED = ["The robot started moving using the motion control law",
-         "The robot has reached the end of the corridor",
-         "The robot started moving using move_base",
-         "The robot has arrived at the goal location and it stopped",
-         "The robot is starting the detection of the obstacles",
-         "The robot has finished the detection of the obstacles"]
-
-
-def world_tables():
-    path = os.path.join(rospkg.RosPack().get_path("assignment1"), "worlds", "robotics_library.yaml")
-    with open(path) as f:
-        return [tuple(c["center"]) for c in yaml.safe_load(f)["cylinders"]]
-
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from mission_common import FIXED, world_tables  # noqa: E402
 
 class MissionTest(unittest.TestCase):
     @classmethod

@@ -81,15 +81,24 @@ inline DriveResult driveTo(sim::Simulation& sim, const Pose2D& goal, const nav::
 
 namespace assignment1::closed_loop {
 
-inline mission::Scan missionScan(const sim::Simulation& sim) {
-  const sim::LaserConfig& l = sim.config().laser;
+/// Ranges from the simulated laser as the mission's algorithms take them.
+inline mission::Scan missionScan(const sim::LaserConfig& l, std::vector<float> ranges) {
   mission::Scan s;
   s.angle_min = l.angle_min;
   s.angle_increment = l.angleIncrement();
   s.range_min = l.range_min;
   s.range_max = l.range_max;
-  s.ranges = sim.lastScan().ranges;
+  s.ranges = std::move(ranges);
   return s;
+}
+
+/// `count` noisy scans that the simulator's laser takes from a robot standing at `pose`.
+inline std::vector<mission::Scan> laserScans(const sim::World& world, const Pose2D& pose, int count, unsigned seed) {
+  const sim::Simulation s(world, sim::SimulationConfig{});
+  std::mt19937 rng(seed);
+  std::vector<mission::Scan> out;
+  for (int i = 0; i < count; ++i) out.push_back(missionScan(s.config().laser, s.laser().scanAt(s.scene(), pose, &rng)));
+  return out;
 }
 
 struct CorridorResult {
@@ -110,7 +119,7 @@ inline CorridorResult driveCorridor(sim::Simulation& sim, const mission::Corrido
   CorridorResult r;
   while (sim.time() - t0 < timeout && !r.reached_end) {
     if (!sim.step().scan_ready) continue;
-    const mission::Scan scan = missionScan(sim);
+    const mission::Scan scan = missionScan(sim.config().laser, sim.lastScan().ranges);
     const mission::CorridorCommand cmd = law.update(scan);
     sim.command({cmd.linear, cmd.angular});
     r.reached_end = end.update(scan);

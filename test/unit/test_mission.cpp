@@ -126,22 +126,9 @@ TEST(CorridorLaw, ReportModeFromTheNominalStart) {
 }
 
 namespace {
-// A noisy scan from `pose` in `world`, as the simulator's laser sees it.
+// A noisy scan from `pose` in `world` (the mean of `scans`), as the simulator's laser sees it.
 Scan simScan(const sim::World& world, const Pose2D& pose, int scans = 1, unsigned seed = 7) {
-  sim::Simulation s(world, sim::SimulationConfig{});
-  std::mt19937 rng(seed);
-  const sim::LaserConfig& l = s.config().laser;
-  std::vector<Scan> all;
-  for (int i = 0; i < scans; ++i) {
-    Scan sc;
-    sc.angle_min = l.angle_min;
-    sc.angle_increment = l.angleIncrement();
-    sc.range_min = l.range_min;
-    sc.range_max = l.range_max;
-    sc.ranges = s.laser().scanAt(s.scene(), pose, &rng);
-    all.push_back(sc);
-  }
-  return averageScans(all);
+  return averageScans(closed_loop::laserScans(world, pose, scans, seed));
 }
 Vec2 toMap(const Pose2D& robot, Vec2 in_laser) {
   return robot.compose({0.202, 0.0, 0.0}).transform(in_laser);

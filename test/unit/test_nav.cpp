@@ -36,15 +36,6 @@ double length(const std::vector<Vec2>& p) {
   for (size_t i = 1; i < p.size(); ++i) l += norm(p[i] - p[i - 1]);
   return l;
 }
-StaticMap toStatic(const sim::Grid& g) {
-  StaticMap m;
-  m.width = g.width;
-  m.height = g.height;
-  m.resolution = g.resolution;
-  m.origin = g.origin;
-  m.cells = g.cells;
-  return m;
-}
 }  // namespace
 
 TEST(DistanceTransform, MatchesBruteForce) {
@@ -154,7 +145,7 @@ TEST(Planner, StartTooCloseToAWallStepsOut) {
 
 TEST(Planner, DefaultWorldThroughTheCorridor) {
   const sim::World w = sim::loadWorldFile(WORLDS_DIR "/robotics_library.yaml");
-  const Costmap cm(toStatic(sim::rasterise(w, 0.05, 0.5)), CostmapConfig{});
+  const Costmap cm(closed_loop::staticMapOf(w), CostmapConfig{});
   const PlanResult r = plan(cm, {0, 0}, {11, 0});
   ASSERT_EQ(r.status, PlanResult::Status::kOk) << r.reason;
   double min_y = 0;
