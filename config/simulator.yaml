@@ -13,6 +13,8 @@ seed: 1                     # laser noise generator
 robot_radius: 0.27          # m, the disc that collides
 base_link_height: 0.0985    # m, base_footprint -> base_link
 cmd_vel_timeout: 0.5        # s of sim time without cmd_vel before the base stops
+contact_skin: 0.001         # m: a blocked motion stops this far short of contact
+contact_clearance: 0.01     # m: a contact ends (and the next counts anew) this far from everything
 max_vel_x: 1.0              # m/s
 min_vel_x: -0.5             # m/s (reverse)
 max_vel_theta: 1.5          # rad/s

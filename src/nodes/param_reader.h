@@ -23,6 +23,7 @@ class ParamReader {
       if (nh_.getParam(name, i)) v = i;
       else return problem(name, "expected a number"), fallback;
     }
+    if (!nh_.hasParam(name) && std::isnan(fallback)) return fallback;  // optional, not given
     if (!(v >= lo && v <= hi)) {
       std::ostringstream s;
       s << "must be in [" << lo << ", " << hi << "], got " << v;
@@ -49,9 +50,6 @@ class ParamReader {
     if (nh_.hasParam(name) && !nh_.getParam(name, v)) problem(name, "expected a string");
     return v;
   }
-
-  /// Whether the parameter is set at all (for optional overrides).
-  bool has(const std::string& name) const { return nh_.hasParam(name); }
 
   void problem(const std::string& name, const std::string& what) {
     problems_.push_back(nh_.resolveName(name) + ": " + what);

@@ -41,8 +41,8 @@ struct NodeConfig {
   double map_resolution = 0.05, map_margin = 0.5;
   double variance_xy = 1e-4, variance_yaw = 1e-3;
   Frames frames;
-  bool has_start_override = false;
-  Pose2D start_override;
+  // ~start_x, ~start_y, ~start_yaw: each one given replaces that part of the world's start (NaN: not given)
+  double start_x = NAN, start_y = NAN, start_yaw = NAN;
 };
 
 // A name in worlds/ ("robotics_library") or a path to a world file.
@@ -64,11 +64,15 @@ void readConfig(ParamReader& p, NodeConfig* node, sim::SimulationConfig* sim) {
   node->frames = {p.text("map_frame", "map"), p.text("odom_frame", "odom"),
                   p.text("base_frame", "base_footprint"), p.text("base_link_frame", "base_link"),
                   p.text("laser_frame", "base_laser_link")};
-  node->has_start_override = p.has("start_x") || p.has("start_y") || p.has("start_yaw");
+  node->start_x = p.number("start_x", NAN, -1e6, 1e6);
+  node->start_y = p.number("start_y", NAN, -1e6, 1e6);
+  node->start_yaw = p.number("start_yaw", NAN, -1e3, 1e3);
 
   sim->step = 1.0 / p.number("physics_rate", 100.0, 1.0, 1e5);
   sim->robot_radius = p.number("robot_radius", 0.27, 1e-3, 10.0);
   sim->cmd_timeout = p.number("cmd_vel_timeout", 0.5, 1e-3, 1e6);
+  sim->contact_skin = p.number("contact_skin", sim->contact_skin, 0.0, 0.1);
+  sim->contact_clearance = p.number("contact_clearance", sim->contact_clearance, 0.0, 1.0);
   sim->odom_scale_error_linear = p.number("odom_drift_linear", 0.0, -0.5, 0.5);
   sim->odom_scale_error_angular = p.number("odom_drift_angular", 0.0, -0.5, 0.5);
   sim->seed = unsigned(p.integer("seed", 1, 0, 1 << 30));
@@ -157,7 +161,10 @@ class SimulatorNode {
         const ros::WallTime due = anchor + ros::WallDuration((sim_->time() - sim0) / cfg_.real_time_factor);
         const ros::WallTime now = ros::WallTime::now();
         if (due > now) (due - now).sleep();
-        else if ((now - due).toSec() > 1.0) anchor = now, sim0 = sim_->time();
+        else if ((now - due).toSec() > 1.0) {
+          anchor = now;
+          sim0 = sim_->time();
+        }
       }
     }
     const double wall = (ros::WallTime::now() - wall0).toSec();
@@ -307,9 +314,10 @@ int main(int argc, char** argv) {
   std::unique_ptr<sim::Simulation> sim;
   try {
     sim::World world = sim::loadWorldFile(cfg.world_path);
-    if (cfg.has_start_override) {
-      world.start = {params.number("start_x", world.start.x), params.number("start_y", world.start.y),
-                     params.number("start_yaw", world.start.yaw)};
+    if (!std::isnan(cfg.start_x) || !std::isnan(cfg.start_y) || !std::isnan(cfg.start_yaw)) {
+      if (!std::isnan(cfg.start_x)) world.start.x = cfg.start_x;
+      if (!std::isnan(cfg.start_y)) world.start.y = cfg.start_y;
+      if (!std::isnan(cfg.start_yaw)) world.start.yaw = normalizeAngle(cfg.start_yaw);
       world.source += " (start overridden by ~start_x/~start_y/~start_yaw)";
     }
     sim = std::make_unique<sim::Simulation>(std::move(world), sim_cfg);
