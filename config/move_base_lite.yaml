@@ -4,6 +4,8 @@
 controller_frequency: 20.0    # Hz: control loop and feedback
 planner_patience: 5.0         # s without a valid plan before the goal is aborted
 controller_patience: 15.0     # s without progress before the goal is aborted
+progress_distance: 0.05       # m moved, or
+progress_angle: 0.1           # rad turned, count as progress
 planner_frequency: 0.0        # Hz; 0 plans on a new goal and whenever the path is blocked
 global_frame: map
 robot_base_frame: base_footprint
@@ -11,6 +13,8 @@ robot_base_frame: base_footprint
 # goal tolerances (base_local_planner's defaults)
 xy_goal_tolerance: 0.10       # m
 yaw_goal_tolerance: 0.05      # rad
+stopped_vel_x: 0.01           # m/s and
+stopped_vel_theta: 0.02       # rad/s: below both (odom) the robot counts as stopped at the goal
 
 # velocity and acceleration limits
 max_vel_x: 0.55               # m/s (as in the Tiago navigation configuration)
@@ -22,6 +26,7 @@ acc_lim_theta: 2.0            # rad/s^2
 
 # path following (pure pursuit)
 lookahead: 0.4                # m
+slowdown_distance: 0.6        # m: the speed falls linearly within this distance of the goal
 rotate_in_place_angle: 0.8    # rad: turn on the spot when the path is further off the heading
 arc_check_margin: 0.15        # m: the next command's arc must be clear for the stopping distance plus this
 blocked_path_lookahead: 2.0   # m of the plan checked against new obstacles every cycle
@@ -31,6 +36,7 @@ robot_radius: 0.27            # m: cells nearer an obstacle than this are lethal
 inflation_radius: 0.55        # m: the cost decays to zero here
 cost_scaling_factor: 5.0      # 1/m: how fast it decays
 cost_factor: 3.0              # the planner pays (1 + cost_factor) per metre through the most inflated cells
+start_escape_radius: 0.5      # m: a robot too close to an obstacle may plan from a free cell this near
 obstacle_range: 2.5           # m: laser hits nearer than this are marked (what the map lacks)
 raytrace_range: 3.0           # m: beams clear the cells they cross up to here
 

@@ -35,6 +35,7 @@ laser_range_min: 0.05       # m
 laser_range_max: 25.0       # m
 laser_rate: 10.0            # Hz of sim time
 laser_x: 0.202              # m ahead of base_link
+laser_y: 0.0                # m to its left
 laser_height: 0.095         # m above the floor
 laser_noise_stddev: 0.005   # m, Gaussian range noise
 chassis_occlusion: true     # the outermost beams see the robot's own body

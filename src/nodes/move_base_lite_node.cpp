@@ -55,7 +55,10 @@ Config readConfig(ParamReader& p) {
   n.planner_frequency = p.number("planner_frequency", n.planner_frequency, 0.0, 100.0);
   n.blocked_path_lookahead = p.number("blocked_path_lookahead", n.blocked_path_lookahead, 0.0, 100.0);
   n.arc_check_margin = p.number("arc_check_margin", n.arc_check_margin, 0.0, 10.0);
+  n.progress_distance = p.number("progress_distance", n.progress_distance, 0.0, 10.0);
+  n.progress_angle = p.number("progress_angle", n.progress_angle, 0.0, kPi);
   n.planner.cost_factor = p.number("cost_factor", n.planner.cost_factor, 0.0, 1000.0);
+  n.planner.start_escape_radius = p.number("start_escape_radius", n.planner.start_escape_radius, 0.0, 10.0);
   nav::CostmapConfig& m = c.costmap;
   m.robot_radius = p.number("robot_radius", m.robot_radius, 0.01, 10.0);
   m.inflation_radius = p.number("inflation_radius", m.inflation_radius, m.robot_radius, 20.0);
@@ -71,6 +74,9 @@ Config readConfig(ParamReader& p) {
   t.acc_lim_theta = p.number("acc_lim_theta", t.acc_lim_theta, 0.01, 100.0);
   t.lookahead = p.number("lookahead", t.lookahead, 0.05, 10.0);
   t.rotate_in_place_angle = p.number("rotate_in_place_angle", t.rotate_in_place_angle, 0.0, kPi);
+  t.slowdown_distance = p.number("slowdown_distance", t.slowdown_distance, 0.01, 100.0);
+  t.stopped_vel_x = p.number("stopped_vel_x", t.stopped_vel_x, 0.0, 10.0);
+  t.stopped_vel_theta = p.number("stopped_vel_theta", t.stopped_vel_theta, 0.0, 10.0);
   t.xy_goal_tolerance = p.number("xy_goal_tolerance", t.xy_goal_tolerance, 0.001, 10.0);
   t.yaw_goal_tolerance = p.number("yaw_goal_tolerance", t.yaw_goal_tolerance, 0.001, kPi);
   return c;

@@ -90,6 +90,7 @@ void readConfig(ParamReader& p, NodeConfig* node, sim::SimulationConfig* sim) {
   s.range_max = p.number("laser_range_max", s.range_max, 0.0, 1e3);
   s.rate = p.number("laser_rate", s.rate, 1e-3, 1e3);
   s.mount_x = p.number("laser_x", s.mount_x, -10.0, 10.0);
+  s.mount_y = p.number("laser_y", s.mount_y, -10.0, 10.0);
   s.height = p.number("laser_height", s.height, 0.0, 10.0);
   s.noise_stddev = p.number("laser_noise_stddev", s.noise_stddev, 0.0, 10.0);
   s.chassis_occlusion = p.flag("chassis_occlusion", s.chassis_occlusion);

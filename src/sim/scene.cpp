@@ -107,8 +107,8 @@ struct Scene::Impl {
   btDbvtBroadphase broadphase;
   btCollisionWorld world{&dispatcher, &broadphase, &config};
 
-  std::vector<Obstacle> obstacles;
-  std::vector<RayTarget> targets;  // by obstacle index
+  std::vector<std::string> labels;  // by obstacle index
+  std::vector<RayTarget> targets;   // by obstacle index
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btCollisionObject>> objects;
 
@@ -117,16 +117,16 @@ struct Scene::Impl {
   }
 
   std::string labelOf(const btCollisionObject* obj) const {
-    return obj != nullptr && obj->getUserIndex() >= 0 ? obstacles[size_t(obj->getUserIndex())].label : "";
+    return obj != nullptr && obj->getUserIndex() >= 0 ? labels[size_t(obj->getUserIndex())] : "";
   }
 };
 
 Scene::Scene(const World& world) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
-  m.obstacles = world.obstacles;
   for (size_t i = 0; i < world.obstacles.size(); ++i) {
     const Obstacle& o = world.obstacles[i];
     const Footprint& f = o.footprint;
+    m.labels.push_back(o.label);
     m.targets.emplace_back(o);
     const btScalar half_z = btScalar(0.5 * o.height);
     std::unique_ptr<btConvexInternalShape> shape;
@@ -134,10 +134,10 @@ Scene::Scene(const World& world) : impl_(std::make_unique<Impl>()) {
       shape = std::make_unique<btBoxShape>(btVector3(btScalar(f.half_x), btScalar(f.half_y), half_z));
     else
       shape = std::make_unique<btCylinderShapeZ>(btVector3(btScalar(f.radius), btScalar(f.radius), half_z));
-    shape->setMargin(std::min(kShapeMargin, btScalar(0.5 * std::min({f.kind == Footprint::Kind::kRectangle
-                                                                         ? std::min(f.half_x, f.half_y)
-                                                                         : f.radius,
-                                                                     0.5 * o.height}))));
+    // The margin must fit inside the shape: thin desk legs and low boxes get a smaller one.
+    const double thinnest = std::min(f.kind == Footprint::Kind::kRectangle ? std::min(f.half_x, f.half_y) : f.radius,
+                                     0.5 * o.height);
+    shape->setMargin(std::min(kShapeMargin, btScalar(0.5 * thinnest)));
     btTransform pose(btQuaternion(btVector3(0, 0, 1), btScalar(f.yaw)), at(f.center, 0.5 * o.height));
     auto obj = std::make_unique<btCollisionObject>();
     obj->setCollisionShape(shape.get());
