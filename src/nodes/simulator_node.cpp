@@ -29,6 +29,23 @@ namespace {
 
 volatile std::sig_atomic_t g_stop = 0;  // set by SIGINT: finish the step, report, shut down
 
+// With use_sim_time, roscpp subscribes every node to /clock, this one too; handing each of
+// its own ticks back to itself costs 40 % of its speed at real_time_factor 0. So this node's
+// time subscription is remapped to a topic nobody publishes (unless the user remapped clock),
+// it sets its own time as it ticks, and its publisher keeps the real name.
+constexpr const char* kOwnClock = "/simulator_own_clock_unused";
+
+ros::M_string remappingsFrom(int argc, char** argv) {
+  ros::M_string remappings;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const size_t pos = arg.find(":=");
+    if (pos != std::string::npos) remappings[arg.substr(0, pos)] = arg.substr(pos + 2);
+  }
+  if (!remappings.count("clock") && !remappings.count("/clock")) remappings["/clock"] = kOwnClock;
+  return remappings;
+}
+
 struct Frames {
   std::string map, odom, base_footprint, base_link, laser;
 };
@@ -122,7 +139,9 @@ class SimulatorNode {
  public:
   SimulatorNode(NodeConfig config, std::unique_ptr<sim::Simulation> sim)
       : cfg_(std::move(config)), sim_(std::move(sim)), pnh_("~") {
-    clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("clock", 10);
+    // The real /clock, past the global remapping that keeps this node off its own ticks (main).
+    clock_pub_ = ros::NodeHandle("", {{ros::names::resolve(kOwnClock, false), "/clock"}})
+                     .advertise<rosgraph_msgs::Clock>(kOwnClock, 10);
     scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 10);
     odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 10);
     truth_pub_ = nh_.advertise<nav_msgs::Odometry>("base_pose_ground_truth", 10);
@@ -210,6 +229,7 @@ class SimulatorNode {
     rosgraph_msgs::Clock c;
     c.clock = now();
     clock_pub_.publish(c);
+    if (ros::Time::isSimTime()) ros::Time::setNow(c.clock);  // this node's own time, without a round trip
   }
 
   void publishStatic() {
@@ -304,7 +324,7 @@ class SimulatorNode {
 int main(int argc, char** argv) {
   using namespace assignment1;
   setvbuf(stdout, nullptr, _IOLBF, 0);  // log lines appear as they happen, also under roslaunch
-  ros::init(argc, argv, "simulator", ros::init_options::NoSigintHandler);
+  ros::init(remappingsFrom(argc, argv), "simulator", ros::init_options::NoSigintHandler);
   std::signal(SIGINT, [](int) { g_stop = 1; });
   ros::NodeHandle pnh("~");
   ParamReader params(pnh);
