@@ -27,20 +27,22 @@ def cases(path):
 def main(results_dir):
     passed = failed = skipped = 0
     for path in sorted(glob.glob(os.path.join(results_dir, "**", "*.xml"), recursive=True)):
-        kind = os.path.basename(path).split("-", 1)[0]
-        for name, problem, was_skipped in cases(path):
-            if kind == "rostest":  # one case per test node; its own cases are in rosunit-*
-                if problem:
-                    failed += 1
-                    print("FAILED %s: %s" % (name, problem.splitlines()[0][:300]))
-                continue
-            if was_skipped:
-                skipped += 1
-            elif problem:
-                failed += 1
-                print("FAILED %s: %s" % (name, problem.splitlines()[0][:300]))
+        kind, _, name = os.path.basename(path)[:-4].partition("-")
+        counts = [0, 0, 0]  # passed, failed, skipped in this file
+        for case, problem, was_skipped in cases(path):
+            if kind == "rostest" and not problem:
+                continue  # one case per test node; its own cases are in rosunit-*
+            if problem:
+                counts[1] += 1
+                print("    FAILED %s: %s" % (case, problem.splitlines()[0][:300]))
+            elif was_skipped:
+                counts[2] += 1
             else:
-                passed += 1
+                counts[0] += 1
+        if kind != "rostest" or counts[1]:
+            print("  %-28s %3d passed, %d failed%s" % ("%s (%s)" % (name, kind), counts[0], counts[1],
+                                                      ", %d skipped" % counts[2] if counts[2] else ""))
+        passed, failed, skipped = passed + counts[0], failed + counts[1], skipped + counts[2]
     if passed + failed == 0:
         print("no test results in %s" % results_dir)
         return 1
