@@ -126,6 +126,7 @@ class MoveBaseLiteTest(unittest.TestCase):
         sub.unregister()
         stopped = [t for t, speed in track if t >= cancelled_at and speed < 1e-3]
         self.assertTrue(stopped, "the robot never stopped")
+        print("stopped %.3f s of sim time after the cancel" % (stopped[0] - cancelled_at))
         self.assertLess(stopped[0] - cancelled_at, 0.5)
         self.assertTrue(all(speed < 1e-3 for t, speed in track if t >= stopped[0]), "and stays stopped")
 
