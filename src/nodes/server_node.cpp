@@ -271,13 +271,17 @@ class MissionServer {
     mb.target_pose.pose.orientation.z = std::sin(0.5 * double(goal.pose_B_yaw));
     mb.target_pose.pose.orientation.w = std::cos(0.5 * double(goal.pose_B_yaw));
     ros::Time last_progress;
-    double remaining = -1.0;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      remaining_ = -1.0;
+    }
+    // The callback may still run after this goal is over: it only touches members.
+    const Vec2 target{goal.pose_B_x, goal.pose_B_y};
     move_base_.sendGoal(
         mb, MoveBaseClient::SimpleDoneCallback(), MoveBaseClient::SimpleActiveCallback(),
-        [&](const move_base_msgs::MoveBaseFeedbackConstPtr& f) {
+        [this, target](const move_base_msgs::MoveBaseFeedbackConstPtr& f) {
           std::lock_guard<std::mutex> lock(mutex_);
-          remaining = std::hypot(f->base_position.pose.position.x - goal.pose_B_x,
-                                 f->base_position.pose.position.y - goal.pose_B_y);
+          remaining_ = norm(Vec2{f->base_position.pose.position.x, f->base_position.pose.position.y} - target);
         });
     const ros::Time started = ros::Time::now();
     for (ros::Rate rate(20.0); ros::ok(); rate.sleep()) {
@@ -306,7 +310,7 @@ class MissionServer {
       double left;
       {
         std::lock_guard<std::mutex> lock(mutex_);
-        left = remaining;
+        left = remaining_;
       }
       if (left >= 0.0 && (last_progress.isZero() || (now - last_progress).toSec() >= cfg_.progress_period)) {
         feedback("Distance to Pose_B: " + fixed(left, 2) + " m");
@@ -457,6 +461,7 @@ class MissionServer {
   std::condition_variable scan_cv_;
   sensor_msgs::LaserScan::ConstPtr latest_scan_;
   uint64_t scan_count_ = 0;
+  double remaining_ = -1.0;  // straight-line distance to Pose_B from move_base's feedback; -1: none yet
 };
 
 }  // namespace
