@@ -1,5 +1,7 @@
 #!/usr/bin/python3
 """The mission server without its inputs: aborted goals with their reasons, never a crash."""
+import os
+import subprocess
 import unittest
 
 import actionlib
@@ -39,6 +41,18 @@ class ServerAloneTest(unittest.TestCase):
         state, text = self.run_goal(InfoGoal(pose_B_x=1.0, pose_B_y=0.0, pose_B_yaw=float("nan")))
         self.assertIn("pose_B_yaw", text)
         self.assertTrue(self.client.wait_for_server(rospy.Duration(1)), "still serving")
+
+    def test_client_does_not_hang_when_no_clock_runs(self):
+        # use_sim_time without a simulator: ROS time stands still; the client must still time out.
+        rospy.set_param("/use_sim_time", True)
+        try:
+            proc = subprocess.run(["rosrun", "assignment1", "client", "1", "0", "0", "0", "0", "--timeout", "1"],
+                                  capture_output=True, text=True, timeout=30,
+                                  env=dict(os.environ, ROS_NAMESPACE="nowhere"))
+        finally:
+            rospy.delete_param("/use_sim_time")
+        self.assertEqual(proc.returncode, 3, proc.stderr)
+        self.assertIn("nothing publishes /clock", proc.stderr)
 
     def test_result_frame_is_published_beside_the_action(self):
         self.assertEqual(rospy.get_param("/assignment1/result_frame"), "base_link")
