@@ -23,6 +23,7 @@
 
 #include "assignment1/nav/costmap.h"
 #include "assignment1/nav/navigator.h"
+#include "conversions.h"
 #include "param_reader.h"
 
 namespace assignment1 {
@@ -80,10 +81,6 @@ Config readConfig(ParamReader& p) {
   t.xy_goal_tolerance = p.number("xy_goal_tolerance", t.xy_goal_tolerance, 0.001, 10.0);
   t.yaw_goal_tolerance = p.number("yaw_goal_tolerance", t.yaw_goal_tolerance, 0.001, kPi);
   return c;
-}
-
-double yawOf(const geometry_msgs::Quaternion& q) {
-  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
 }
 
 // move_base's own test: finite, not near zero length, and a rotation about the vertical only.
@@ -180,7 +177,7 @@ class MoveBaseLite {
     } catch (const tf2::TransformException&) {
       return;  // not yet: try again next cycle
     }
-    const Pose2D laser{t.transform.translation.x, t.transform.translation.y, yawOf(t.transform.rotation)};
+    const Pose2D laser = toPose2D(t.transform);
     nav::scanToBeams(laser, scan->angle_min, scan->angle_increment, scan->ranges, scan->range_min, scan->range_max,
                      cfg_.costmap.raytrace_range, &beam_ends_, &beam_hits_);
     std::lock_guard<std::mutex> lock(mutex_);
@@ -191,7 +188,7 @@ class MoveBaseLite {
   bool robotPose(Pose2D* pose, std::string* why) {
     try {
       const geometry_msgs::TransformStamped t = tf_.lookupTransform(cfg_.global_frame, cfg_.robot_base_frame, ros::Time(0));
-      *pose = {t.transform.translation.x, t.transform.translation.y, yawOf(t.transform.rotation)};
+      *pose = toPose2D(t.transform);
       return true;
     } catch (const tf2::TransformException& e) {
       *why = e.what();
@@ -271,8 +268,7 @@ class MoveBaseLite {
     feedback.base_position.header.frame_id = cfg_.global_frame;
     feedback.base_position.pose.position.x = pose.x;
     feedback.base_position.pose.position.y = pose.y;
-    feedback.base_position.pose.orientation.z = std::sin(0.5 * pose.yaw);
-    feedback.base_position.pose.orientation.w = std::cos(0.5 * pose.yaw);
+    feedback.base_position.pose.orientation = toQuaternion(pose.yaw);
     server_.publishFeedback(feedback);
   }
 

@@ -26,6 +26,7 @@
 #include "assignment1/mission/cluster_plot.h"
 #include "assignment1/mission/corridor_law.h"
 #include "assignment1/mission/table_detector.h"
+#include "conversions.h"
 #include "param_reader.h"
 
 namespace assignment1 {
@@ -268,8 +269,7 @@ class MissionServer {
     mb.target_pose.header.stamp = ros::Time::now();
     mb.target_pose.pose.position.x = goal.pose_B_x;
     mb.target_pose.pose.position.y = goal.pose_B_y;
-    mb.target_pose.pose.orientation.z = std::sin(0.5 * double(goal.pose_B_yaw));
-    mb.target_pose.pose.orientation.w = std::cos(0.5 * double(goal.pose_B_yaw));
+    mb.target_pose.pose.orientation = toQuaternion(goal.pose_B_yaw);
     ros::Time last_progress;
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -355,9 +355,7 @@ class MissionServer {
       *stop = Stop::abort("Cannot express the tables in '" + cfg_.result_frame + "': " + e.what());
       return false;
     }
-    const auto& q = t.transform.rotation;
-    const Pose2D laser{t.transform.translation.x, t.transform.translation.y,
-                       std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))};
+    const Pose2D laser = toPose2D(t.transform);
     for (size_t i = 0; i < detection.tables.size(); ++i) {
       const Vec2 p = laser.transform(detection.tables[i]);
       result->obstacles_positions_x.push_back(float(p.x));

@@ -22,6 +22,7 @@
 #include "assignment1/SetPose.h"
 #include "assignment1/sim/occupancy_grid.h"
 #include "assignment1/sim/simulation.h"
+#include "conversions.h"
 #include "param_reader.h"
 
 namespace assignment1 {
@@ -115,13 +116,6 @@ void readConfig(ParamReader& p, NodeConfig* node, sim::SimulationConfig* sim) {
   s.chassis_radius = sim->robot_radius;
 }
 
-geometry_msgs::Quaternion yawToQuaternion(double yaw) {
-  geometry_msgs::Quaternion q;
-  q.z = std::sin(0.5 * yaw);
-  q.w = std::cos(0.5 * yaw);
-  return q;
-}
-
 geometry_msgs::TransformStamped transform(const std::string& parent, const std::string& child,
                                           const Pose2D& p, double z, const ros::Time& stamp) {
   geometry_msgs::TransformStamped t;
@@ -131,7 +125,7 @@ geometry_msgs::TransformStamped transform(const std::string& parent, const std::
   t.transform.translation.x = p.x;
   t.transform.translation.y = p.y;
   t.transform.translation.z = z;
-  t.transform.rotation = yawToQuaternion(p.yaw);
+  t.transform.rotation = toQuaternion(p.yaw);
   return t;
 }
 
@@ -269,7 +263,7 @@ class SimulatorNode {
     o.child_frame_id = cfg_.frames.base_footprint;
     o.pose.pose.position.x = pose.x;
     o.pose.pose.position.y = pose.y;
-    o.pose.pose.orientation = yawToQuaternion(pose.yaw);
+    o.pose.pose.orientation = toQuaternion(pose.yaw);
     o.twist.twist.linear.x = twist.v;
     o.twist.twist.angular.z = twist.w;
     // Planar motion: z, roll and pitch are not measured, which a huge variance says.
