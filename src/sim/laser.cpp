@@ -27,7 +27,7 @@ double distanceToRim(Vec2 p, Vec2 d, double r) {
 }
 }  // namespace
 
-Laser::Laser(LaserConfig config) : config_(config) {
+Laser::Laser(const LaserConfig& config) : config_(config) {
   const LaserConfig& c = config_;
   const Vec2 mount{c.mount_x, c.mount_y};
   for (int i = 0; i < c.beams; ++i) {

@@ -21,7 +21,7 @@ Pose2D lerp(const Pose2D& a, const Pose2D& b, double s) {
 }
 }  // namespace
 
-Simulation::Simulation(World world, SimulationConfig config)
+Simulation::Simulation(World world, const SimulationConfig& config)
     : world_(std::move(world)), config_(config), laser_(config.laser), rng_(config.seed) {
   if (std::string why = validate(config_); !why.empty()) throw WorldError("simulation: " + why);
   scene_ = std::make_unique<Scene>(world_);

@@ -39,7 +39,7 @@ struct CorridorCommand {
 
 class CorridorLaw {
  public:
-  explicit CorridorLaw(CorridorLawConfig config) : config_(config) {}
+  explicit CorridorLaw(const CorridorLawConfig& config) : config_(config) {}
   /// One scan in, one command out; keeps the previous error for the derivative term.
   CorridorCommand update(const Scan& scan);
   void reset() { prev_error_ = 0.0; }
@@ -70,7 +70,7 @@ struct CorridorEndConfig {
 /// scans, and then both are far (or gone) for a few scans.
 class CorridorEndDetector {
  public:
-  explicit CorridorEndDetector(CorridorEndConfig config) : config_(config) {}
+  explicit CorridorEndDetector(const CorridorEndConfig& config) : config_(config) {}
   /// True once the end has been reached (and stays true).
   bool update(const Scan& scan);
   bool inCorridor() const { return in_corridor_; }

@@ -34,7 +34,7 @@ class Navigator {
     bool new_plan = false;   // path() changed in this step
   };
 
-  explicit Navigator(NavigatorConfig config) : config_(config), tracker_(config.tracker) {}
+  explicit Navigator(const NavigatorConfig& config) : config_(config), tracker_(config.tracker) {}
 
   /// Starts a goal, or replaces the current one without stopping (as a new move_base goal).
   void setGoal(const Pose2D& goal, double now);

@@ -33,7 +33,7 @@ class PathTracker {
  public:
   enum class Phase { kFollowing, kTurning, kReached };
 
-  explicit PathTracker(TrackerConfig config) : config_(config) {}
+  explicit PathTracker(const TrackerConfig& config) : config_(config) {}
 
   void setPath(std::vector<Vec2> path, double goal_yaw);
   const std::vector<Vec2>& path() const { return path_; }

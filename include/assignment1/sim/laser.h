@@ -35,7 +35,7 @@ std::string validate(const LaserConfig& c);
 
 class Laser {
  public:
-  explicit Laser(LaserConfig config);
+  explicit Laser(const LaserConfig& config);
   const LaserConfig& config() const { return config_; }
 
   /// One scan while base_link moves from `start` to `end` (map frame) during the sweep:

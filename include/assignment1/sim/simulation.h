@@ -44,7 +44,7 @@ struct StepEvents {
 class Simulation {
  public:
   /// Throws WorldError when the configuration is unusable or the start pose touches an obstacle.
-  Simulation(World world, SimulationConfig config);
+  Simulation(World world, const SimulationConfig& config);
 
   /// The velocity asked for from now on (the watchdog stops it after cmd_timeout).
   void command(const Twist2D& cmd);
