@@ -20,7 +20,9 @@ side_sector_max: 1.8         #   on either side
 # end of the corridor, from the laser alone
 corridor_near: 0.9           # m: both side walls nearer than this: in the corridor
 corridor_far: 1.0            # m: then both farther than this: the end
-corridor_confirm_scans: 3    # scans in a row for either condition
+corridor_enter_scans: 30     # scans in a row with both walls near: in the corridor (more than
+                             #   the posts of a doorway take to pass at 0.1 m/s)
+corridor_exit_scans: 3       # scans in a row with both walls far after that: the end
 
 # --- table detection (report, 1.3) ---
 detector_mode: circle_fit    # circle_fit (default) | report (DBSCAN, variance, centroid)

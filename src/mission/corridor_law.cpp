@@ -97,8 +97,8 @@ bool CorridorEndDetector::update(const Scan& scan) {
   const bool far = left > config_.far && right > config_.far;
   near_count_ = near ? near_count_ + 1 : 0;
   far_count_ = far ? far_count_ + 1 : 0;
-  if (near_count_ >= config_.confirm_scans) in_corridor_ = true;
-  if (in_corridor_ && far_count_ >= config_.confirm_scans) done_ = true;
+  if (near_count_ >= config_.enter_scans) in_corridor_ = true;
+  if (in_corridor_ && far_count_ >= config_.exit_scans) done_ = true;
   return done_;
 }
 

@@ -87,7 +87,8 @@ Config readConfig(ParamReader& p) {
   mission::CorridorEndConfig& e = c.corridor_end;
   e.near = p.number("corridor_near", e.near, 0.0, 100.0);
   e.far = p.number("corridor_far", e.far, e.near, 100.0);
-  e.confirm_scans = p.integer("corridor_confirm_scans", e.confirm_scans, 1, 1000);
+  e.enter_scans = p.integer("corridor_enter_scans", e.enter_scans, 1, 100000);
+  e.exit_scans = p.integer("corridor_exit_scans", e.exit_scans, 1, 100000);
   e.ignored_beams = l.ignored_beams;
   e.side_sector_min = l.side_sector_min;
   e.side_sector_max = l.side_sector_max;

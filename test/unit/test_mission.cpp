@@ -104,15 +104,15 @@ closed_loop::CorridorResult corridorFrom(const Pose2D& start, CorridorLawConfig:
 }  // namespace
 
 TEST(CorridorLaw, DefaultModeReachesTheEndFromTheWholeStartBox) {
-  // x and y within 0.3 m of the start pose, yaw within 20 degrees.
-  for (double dx : {-0.3, 0.0, 0.3})
-    for (double dy : {-0.3, 0.0, 0.3})
-      for (double deg : {-20.0, 0.0, 20.0}) {
+  // x and y within 0.3 m of the start pose, yaw within 20 degrees: a 5 x 5 x 5 grid.
+  for (double dx : {-0.3, -0.15, 0.0, 0.15, 0.3})
+    for (double dy : {-0.3, -0.15, 0.0, 0.15, 0.3})
+      for (double deg : {-20.0, -10.0, 0.0, 10.0, 20.0}) {
         const closed_loop::CorridorResult r = corridorFrom({dx, dy, deg * kPi / 180}, CorridorLawConfig::Mode::kCentering);
         EXPECT_TRUE(r.reached_end) << dx << " " << dy << " " << deg;
         EXPECT_EQ(r.collisions, 0u) << dx << " " << dy << " " << deg;
-        EXPECT_GT(r.end_pose.x, 6.0) << "past the corridor's end";
-        EXPECT_LT(r.end_pose.x, 7.2) << "detected soon after it";
+        EXPECT_GT(r.end_pose.x, 6.0) << "past the corridor's end, not at the door posts";
+        EXPECT_LT(r.end_pose.x, 7.0) << "detected soon after it";
       }
 }
 

@@ -60,7 +60,9 @@ void sideDistances(const Scan& scan, int ignored_beams, double sector_min, doubl
 struct CorridorEndConfig {
   double near = 0.9;    // m: both side walls nearer than this: in the corridor
   double far = 1.0;     // m: both farther than this (or gone) after being in it: the end
-  int confirm_scans = 3;  // scans in a row each condition must hold
+  int enter_scans = 30;   // scans in a row with both walls near: in the corridor (3 s at
+                          //   0.1 m/s, longer than a doorway's posts take to pass)
+  int exit_scans = 3;     // scans in a row with both far after that: the end
   int ignored_beams = 20;
   double side_sector_min = 1.0;
   double side_sector_max = 1.8;
