@@ -111,6 +111,22 @@ class MissionTest(unittest.TestCase):
         self.assertEqual(stopped.twist.twist.linear.x, 0.0)
         self.assertEqual(stopped.twist.twist.angular.z, 0.0)
 
+    def test_7_a_new_goal_preempts_the_running_one(self):
+        self.reset()
+        rospy.sleep(0.5)
+        self.client.send_goal(InfoGoal(pose_B_x=11.0, pose_B_y=0.0, pose_B_yaw=0.0, motion_control_law=1))
+        rospy.sleep(5.0)
+        other = actionlib.SimpleActionClient("assignment1", InfoAction)
+        self.assertTrue(other.wait_for_server(rospy.Duration(10)))
+        feedback = []
+        other.send_goal(InfoGoal(pose_B_x=3.0, pose_B_y=0.0, pose_B_yaw=0.0, motion_control_law=0),
+                        feedback_cb=lambda f: feedback.append(f.status))
+        self.assertTrue(self.client.wait_for_result(rospy.Duration(10)))
+        self.assertEqual(self.client.get_state(), GoalStatus.PREEMPTED)
+        self.assertTrue(other.wait_for_result(rospy.Duration(200)))
+        self.assertEqual(other.get_state(), GoalStatus.SUCCEEDED, other.get_goal_status_text())
+        self.assertEqual([f for f in feedback if not f.startswith("Distance")], FIXED[2:])
+
 
 if __name__ == "__main__":
     rostest.rosrun("assignment1", "test_mission", MissionTest)
