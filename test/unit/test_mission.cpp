@@ -116,6 +116,19 @@ TEST(CorridorLaw, DefaultModeReachesTheEndFromTheWholeStartBox) {
       }
 }
 
+TEST(CorridorLaw, BothModesThroughAPlainStraightCorridor) {
+  for (const auto mode : {CorridorLawConfig::Mode::kReport, CorridorLawConfig::Mode::kCentering}) {
+    sim::Simulation s(sim::loadWorldFile(WORLDS_DIR "/straight_corridor.yaml"), sim::SimulationConfig{});
+    CorridorLawConfig c;
+    c.mode = mode;
+    const closed_loop::CorridorResult r = closed_loop::driveCorridor(s, c);
+    EXPECT_TRUE(r.reached_end);
+    EXPECT_EQ(r.collisions, 0u);
+    EXPECT_GT(r.end_pose.x, 5.3) << "the corridor ends at x = 5.5";
+    EXPECT_LT(r.end_pose.x, 6.5);
+  }
+}
+
 TEST(CorridorLaw, ReportModeFromTheNominalStart) {
   const closed_loop::CorridorResult r = corridorFrom({0, 0, 0}, CorridorLawConfig::Mode::kReport);
   EXPECT_TRUE(r.reached_end);
