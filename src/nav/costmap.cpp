@@ -149,11 +149,6 @@ void Costmap::updateFromScan(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& e
   if (changed) recomputeClearance();
 }
 
-void Costmap::clearObstacleLayer() {
-  std::fill(marked_.begin(), marked_.end(), 0);
-  recomputeClearance();
-}
-
 int Costmap::markedCells() const { return int(std::count(marked_.begin(), marked_.end(), 1)); }
 
 void Costmap::recomputeClearance() {

@@ -75,7 +75,6 @@ class CorridorEndDetector {
   explicit CorridorEndDetector(const CorridorEndConfig& config) : config_(config) {}
   /// True once the end has been reached (and stays true).
   bool update(const Scan& scan);
-  bool inCorridor() const { return in_corridor_; }
 
  private:
   CorridorEndConfig config_;

@@ -61,7 +61,6 @@ class Costmap {
   /// `robot` (its chassis, seen by the outermost beams) are never marked, and the disc is
   /// cleared, as costmap_2d clears the footprint.
   void updateFromScan(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& ends, const std::vector<bool>& is_hit);
-  void clearObstacleLayer();
   int markedCells() const;
 
  private:

@@ -45,8 +45,6 @@ class Navigator {
   Step hold(double now, const std::string& why);
 
   const std::vector<Vec2>& path() const { return tracker_.path(); }
-  const Pose2D& goal() const { return goal_; }
-  double remainingDistance(const Pose2D& pose) const { return tracker_.remainingDistance(pose); }
 
  private:
   Step abort(std::string why);
