@@ -104,6 +104,9 @@ void Costmap::updateFromScan(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& e
   bool changed = false;
   Cell s;
   const bool sensor_inside = toCell(sensor, &s);
+  // Where the sensor sits inside its cell: the same for every beam.
+  const double res = map_.resolution, inf = std::numeric_limits<double>::infinity();
+  const double fx = (sensor.x - map_.origin.x) / res - s.x, fy = (sensor.y - map_.origin.y) / res - s.y;
 
   for (size_t i = 0; i < ends.size(); ++i) {
     const Vec2 d = ends[i] - sensor;
@@ -111,13 +114,10 @@ void Costmap::updateFromScan(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& e
     if (!(len > 0.0)) continue;
     // Clear the cells the beam crosses (grid traversal, Amanatides & Woo), short of its end.
     if (sensor_inside) {
-      const double clear_len = std::min(len, config_.raytrace_range) - 0.5 * map_.resolution;
+      const double clear_len = std::min(len, config_.raytrace_range) - 0.5 * res;
       const Vec2 dir = (1.0 / len) * d;
       int cx = s.x, cy = s.y;
       const int step_x = dir.x > 0 ? 1 : -1, step_y = dir.y > 0 ? 1 : -1;
-      const double fx = (sensor.x - map_.origin.x) / map_.resolution - cx;  // position inside the cell
-      const double fy = (sensor.y - map_.origin.y) / map_.resolution - cy;
-      const double res = map_.resolution, inf = std::numeric_limits<double>::infinity();
       const double delta_x = dir.x != 0 ? res / std::abs(dir.x) : inf, delta_y = dir.y != 0 ? res / std::abs(dir.y) : inf;
       double next_x = dir.x != 0 ? (step_x > 0 ? 1.0 - fx : fx) * delta_x : inf;
       double next_y = dir.y != 0 ? (step_y > 0 ? 1.0 - fy : fy) * delta_y : inf;
