@@ -71,6 +71,39 @@ void BM_AccuracyCircleFitMode(benchmark::State& state) { accuracy(state, Detecto
 BENCHMARK(BM_AccuracyReportMode)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_AccuracyCircleFitMode)->Unit(benchmark::kMillisecond)->Iterations(1);
 
+// Both corridor laws from a 5 x 5 x 5 grid of starts over the start box (x, y within 0.3 m of
+// the start, yaw within 20 degrees): how many reach the end with no collision, how long they
+// take, and where the end is detected.
+void corridorSweep(benchmark::State& state, CorridorLawConfig::Mode mode) {
+  int good = 0;
+  double t_min = 1e9, t_max = 0, x_min = 1e9, x_max = 0;
+  for (auto _ : state) {
+    for (double dx : {-0.3, -0.15, 0.0, 0.15, 0.3})
+      for (double dy : {-0.3, -0.15, 0.0, 0.15, 0.3})
+        for (double deg : {-20.0, -10.0, 0.0, 10.0, 20.0}) {
+          sim::World w = defaultWorld();
+          w.start = {dx, dy, deg * kPi / 180};
+          sim::Simulation s(w, sim::SimulationConfig{});
+          CorridorLawConfig c;
+          c.mode = mode;
+          const closed_loop::CorridorResult r = closed_loop::driveCorridor(s, c);
+          if (!r.reached_end || r.collisions > 0) continue;
+          ++good;
+          t_min = std::min(t_min, r.seconds), t_max = std::max(t_max, r.seconds);
+          x_min = std::min(x_min, r.end_pose.x), x_max = std::max(x_max, r.end_pose.x);
+        }
+  }
+  state.counters["starts_through"] = good;
+  state.counters["sim_s_min"] = t_min;
+  state.counters["sim_s_max"] = t_max;
+  state.counters["end_x_min"] = x_min;
+  state.counters["end_x_max"] = x_max;
+}
+void BM_CorridorSweepReportLaw(benchmark::State& state) { corridorSweep(state, CorridorLawConfig::Mode::kReport); }
+void BM_CorridorSweepCenteringLaw(benchmark::State& state) { corridorSweep(state, CorridorLawConfig::Mode::kCentering); }
+BENCHMARK(BM_CorridorSweepReportLaw)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_CorridorSweepCenteringLaw)->Unit(benchmark::kMillisecond)->Iterations(1);
+
 void BM_CorridorLawPerScan(benchmark::State& state) {
   const Scan scan = scansAt({3.0, 0.1, 0.05}, 1, 5).front();
   CorridorLaw law{CorridorLawConfig{}};
