@@ -3,7 +3,7 @@
 set -euo pipefail
 export PATH="/usr/bin:/bin:$PATH"
 PKG_DIR="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-WS="$PKG_DIR/build/ws"
+WS="${WS:-$PKG_DIR/build/ws}"  # overridable: one workspace per concurrent build
 export ROS_HOME="${ROS_HOME:-$PKG_DIR/build/ros_home}"
 export ROS_LOG_DIR="${ROS_LOG_DIR:-$ROS_HOME/log}"
 
