@@ -11,7 +11,7 @@ add_compile_options(-Wall -Wextra)
 find_package(catkin REQUIRED COMPONENTS
   roscpp roslib rospy actionlib actionlib_msgs std_msgs std_srvs geometry_msgs sensor_msgs
   nav_msgs rosgraph_msgs move_base_msgs visualization_msgs tf2 tf2_ros tf2_geometry_msgs
-  message_generation)
+  cv_bridge message_generation)
 find_package(PkgConfig REQUIRED)
 # Debian's BulletConfig.cmake carries relative paths; its pkg-config file is right.
 pkg_check_modules(BULLET REQUIRED bullet)
@@ -23,27 +23,37 @@ add_action_files(DIRECTORY action FILES Info.action)
 add_service_files(DIRECTORY srv FILES SetPose.srv)
 generate_messages(DEPENDENCIES actionlib_msgs std_msgs geometry_msgs)
 
+# DEPENDS OpenCV: include/assignment1/mission/cluster_plot.h (installed) includes OpenCV.
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES assignment1_sim assignment1_nav assignment1_mission
-  CATKIN_DEPENDS message_runtime actionlib_msgs std_msgs geometry_msgs)
+  CATKIN_DEPENDS message_runtime actionlib actionlib_msgs std_msgs std_srvs geometry_msgs
+    sensor_msgs nav_msgs rosgraph_msgs move_base_msgs visualization_msgs roscpp rospy
+    tf2 tf2_ros tf2_geometry_msgs cv_bridge
+  DEPENDS OpenCV)
 
 # ---- ROS-free core: no ros:: below this line until the nodes ----
 add_library(assignment1_sim
   src/sim/world.cpp src/sim/scene.cpp src/sim/laser.cpp src/sim/unicycle.cpp
   src/sim/simulation.cpp src/sim/occupancy_grid.cpp)
-target_include_directories(assignment1_sim PUBLIC include ${BULLET_INCLUDE_DIRS})
+target_include_directories(assignment1_sim PUBLIC include PRIVATE ${BULLET_INCLUDE_DIRS})
 target_link_libraries(assignment1_sim PUBLIC ${BULLET_LIBRARIES} yaml-cpp)
 
 add_library(assignment1_nav src/nav/costmap.cpp src/nav/planner.cpp src/nav/path_tracker.cpp src/nav/navigator.cpp)
 target_include_directories(assignment1_nav PUBLIC include)
 
-add_library(assignment1_mission src/mission/corridor_law.cpp src/mission/table_detector.cpp src/mission/cluster_plot.cpp)
-target_include_directories(assignment1_mission PUBLIC include ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+add_library(assignment1_mission src/mission/corridor_law.cpp src/mission/table_detector.cpp src/mission/cluster_plot.cpp
+  src/mission/mission.cpp)
+# OpenCV's include path comes with its imported targets, linked PUBLIC below.
+target_include_directories(assignment1_mission PUBLIC include PRIVATE ${EIGEN3_INCLUDE_DIRS})
 target_link_libraries(assignment1_mission PUBLIC opencv_core opencv_imgproc)
 
 # ---- nodes: translate messages and parameters ----
 include_directories(include ${catkin_INCLUDE_DIRS})
+
+# The one place where core value types become messages and back.
+add_library(assignment1_ros_conversions src/ros/conversions.cpp)
+target_link_libraries(assignment1_ros_conversions ${catkin_LIBRARIES})
 
 add_executable(simulator src/nodes/simulator_node.cpp)
 target_link_libraries(simulator assignment1_sim ${catkin_LIBRARIES})
@@ -52,14 +62,14 @@ add_dependencies(simulator ${PROJECT_NAME}_generate_messages_cpp)
 add_executable(move_base_lite src/nodes/move_base_lite_node.cpp)
 target_link_libraries(move_base_lite assignment1_nav ${catkin_LIBRARIES})
 
-add_executable(server src/nodes/server_node.cpp)
-target_link_libraries(server assignment1_mission opencv_imgcodecs ${catkin_LIBRARIES})
+add_executable(server src/nodes/server_node.cpp src/nodes/mission_server.cpp)
+target_link_libraries(server assignment1_mission assignment1_ros_conversions opencv_imgcodecs ${catkin_LIBRARIES})
 add_dependencies(server ${PROJECT_NAME}_generate_messages_cpp)
 
 catkin_install_python(PROGRAMS scripts/client scripts/sim_monitor
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-install(TARGETS assignment1_sim assignment1_nav assignment1_mission simulator move_base_lite server
+install(TARGETS assignment1_sim assignment1_nav assignment1_mission assignment1_ros_conversions simulator move_base_lite server
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -69,6 +79,8 @@ install(DIRECTORY launch worlds config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_D
 # ---- benchmarks: figures, never pass/fail ----
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
+  # Developer tools run from the workspace (tools/bench), never installed: catkin_lint skips this block.
+  #catkin_lint: skip
   add_executable(sim_benchmark bench/sim_benchmark.cpp)
   target_link_libraries(sim_benchmark assignment1_sim benchmark::benchmark)
   target_compile_definitions(sim_benchmark PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
@@ -87,13 +99,16 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   catkin_add_gtest(test_sim_core
     test/unit/test_world.cpp test/unit/test_scene.cpp test/unit/test_kinematics.cpp
-    test/unit/test_simulation.cpp test/unit/test_nav.cpp test/unit/test_mission.cpp test/unit/main.cpp)
+    test/unit/test_simulation.cpp test/unit/test_nav.cpp test/unit/test_mission.cpp
+    test/unit/test_mission_stages.cpp test/unit/main.cpp)
   target_include_directories(test_sim_core PRIVATE test)
   if(NOT TARGET test_sim_core)
     message(FATAL_ERROR "gtest not found: install libgtest-dev (tests would be skipped silently)")
   endif()
   target_link_libraries(test_sim_core assignment1_sim assignment1_nav assignment1_mission)
   target_compile_definitions(test_sim_core PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+  catkin_add_gtest(test_conversions test/unit/test_conversions.cpp test/unit/main.cpp)
+  target_link_libraries(test_conversions assignment1_ros_conversions)
 
   add_rostest(test/ros/simulator.test)
   add_rostest(test/ros/move_base_lite.test)
@@ -102,4 +117,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/client.test)
   add_rostest(test/ros/mission_launch.test)
   add_rostest(test/ros/defaults.test)
+  add_rostest(test/ros/unknown_params.test)
 endif()

@@ -31,13 +31,24 @@
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
   <depend>tf2_geometry_msgs</depend>
+  <depend>cv_bridge</depend>
+  <!-- ros/package.h, in the simulator node only: no installed header needs it -->
+  <build_depend>roslib</build_depend>
+  <exec_depend>roslib</exec_depend>
+  <!-- the client: rosgraph.is_master_online() -->
+  <exec_depend>rosgraph</exec_depend>
+  <!-- rosdep keys from rosdistro's rosdep/base.yaml -->
   <depend>bullet</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
-  <depend>opencv</depend>
+  <depend>libopencv-dev</depend>
+  <!-- bench/: Google Benchmark; CMakeLists.txt builds the benchmarks when it is found -->
+  <build_depend>benchmark</build_depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
-  <test_depend>google-benchmark</test_depend>
+  <!-- test/ros/*.py (rosdep/python.yaml keys) -->
+  <test_depend>python3-rospkg</test_depend>
+  <test_depend>python3-yaml</test_depend>
 </package>

@@ -31,11 +31,11 @@ void BM_CostmapScanUpdate(benchmark::State& state) {
   nav::Costmap costmap(closed_loop::staticMapOf(defaultWorld()), nav::CostmapConfig{});
   const sim::LaserConfig& l = sim.config().laser;
   const Pose2D laser = sim.pose().compose({l.mount_x, l.mount_y, 0.0});
-  const std::vector<float> ranges = sim.laser().scanAt(sim.scene(), sim.pose());
+  const Scan scan = sim.laser().scanAt(sim.scene(), sim.pose());
   std::vector<Vec2> ends;
   std::vector<bool> hits;
   for (auto _ : state) {
-    nav::scanToBeams(laser, l.angle_min, l.angleIncrement(), ranges, l.range_min, l.range_max, 3.0, &ends, &hits);
+    nav::scanToBeams(laser, scan, 3.0, &ends, &hits);
     costmap.updateFromScan(laser.position(), sim.pose().position(), ends, hits);
   }
 }

@@ -24,12 +24,12 @@ void BM_Scan666(benchmark::State& state) {
   LaserConfig cfg;  // Tiago's TiM571, noise on
   const Laser laser(cfg);
   std::mt19937 rng(1);
-  std::vector<float> ranges;
+  Scan scan;
   size_t i = 0;
   for (auto _ : state) {
     const Pose2D& p = kPoses[i++ % kPoses.size()];
-    laser.scan(scene, p, p, &rng, &ranges);
-    benchmark::DoNotOptimize(ranges.data());
+    laser.scan(scene, p, p, &rng, &scan);
+    benchmark::DoNotOptimize(scan.ranges.data());
   }
   state.counters["beams/s"] = benchmark::Counter(double(state.iterations()) * cfg.beams, benchmark::Counter::kIsRate);
 }

@@ -54,21 +54,20 @@ std::vector<float> distanceTransform(const std::vector<uint8_t>& occupied, int w
   return grid;
 }
 
-void scanToBeams(const Pose2D& laser, double angle_min, double angle_increment, const std::vector<float>& ranges,
-                 double range_min, double range_max, double clear_range, std::vector<Vec2>* ends,
+void scanToBeams(const Pose2D& laser, const Scan& scan, double clear_range, std::vector<Vec2>* ends,
                  std::vector<bool>* is_hit) {
   ends->clear();
   is_hit->clear();
-  for (size_t i = 0; i < ranges.size(); ++i) {
-    const float r = ranges[i];
-    const bool hit = std::isfinite(r) && r >= range_min && r <= range_max;
+  for (size_t i = 0; i < scan.ranges.size(); ++i) {
+    const float r = scan.ranges[i];
+    const bool hit = scan.valid(i);
     if (!hit && !(std::isinf(r) && r > 0)) continue;
-    ends->push_back(laser.transform(polarToCartesian(hit ? r : clear_range, angle_min + double(i) * angle_increment)));
+    ends->push_back(laser.transform(polarToCartesian(hit ? r : clear_range, scan.bearing(i))));
     is_hit->push_back(hit);
   }
 }
 
-Costmap::Costmap(const StaticMap& map, const CostmapConfig& config) : map_(map), config_(config) {
+Costmap::Costmap(const Grid& map, const CostmapConfig& config) : map_(map), config_(config) {
   std::vector<uint8_t> occupied(map_.cells.size());
   for (size_t i = 0; i < occupied.size(); ++i) occupied[i] = map_.cells[i] > 50;  // -1 unknown counts as free
   static_clearance_ = distanceTransform(occupied, map_.width, map_.height);

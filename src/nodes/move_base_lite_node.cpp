@@ -117,7 +117,7 @@ class MoveBaseLite {
  private:
   // ---- inputs ----
   void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
-    nav::StaticMap m;
+    Grid m;
     m.width = int(msg->info.width);
     m.height = int(msg->info.height);
     m.resolution = msg->info.resolution;
@@ -178,8 +178,14 @@ class MoveBaseLite {
       return;  // not yet: try again next cycle
     }
     const Pose2D laser = toPose2D(t.transform);
-    nav::scanToBeams(laser, scan->angle_min, scan->angle_increment, scan->ranges, scan->range_min, scan->range_max,
-                     cfg_.costmap.raytrace_range, &beam_ends_, &beam_hits_);
+    Scan s;
+    s.stamp = scan->header.stamp.toSec();
+    s.angle_min = scan->angle_min;
+    s.angle_increment = scan->angle_increment;
+    s.range_min = scan->range_min;
+    s.range_max = scan->range_max;
+    s.ranges = scan->ranges;
+    nav::scanToBeams(laser, s, cfg_.costmap.raytrace_range, &beam_ends_, &beam_hits_);
     std::lock_guard<std::mutex> lock(mutex_);
     costmap_->updateFromScan(laser.position(), robot.position(), beam_ends_, beam_hits_);
     if (pending_scan_ == scan) pending_scan_.reset();
@@ -299,7 +305,7 @@ class MoveBaseLite {
       nav::Navigator::Step step;
       Pose2D pose;
       std::string why;
-      nav::Twist measured;
+      Twist measured;
       ros::Time last_scan;
       {
         std::lock_guard<std::mutex> lock(mutex_);
@@ -361,7 +367,7 @@ class MoveBaseLite {
   std::unique_ptr<nav::Costmap> costmap_;
   sensor_msgs::LaserScan::ConstPtr pending_scan_;
   ros::Time last_scan_time_;
-  nav::Twist measured_;
+  Twist measured_;
   uint32_t collisions_ = 0;
   std::vector<Vec2> beam_ends_;  // scratch for updateCostmap
   std::vector<bool> beam_hits_;

@@ -235,7 +235,7 @@ class SimulatorNode {
   }
 
   void publishMap() {
-    const sim::Grid g = sim::rasterise(sim_->world(), cfg_.map_resolution, cfg_.map_margin);
+    const Grid g = sim::rasterise(sim_->world(), cfg_.map_resolution, cfg_.map_margin);
     nav_msgs::OccupancyGrid m;
     m.header.stamp = now();
     m.header.frame_id = cfg_.frames.map;
@@ -256,7 +256,7 @@ class SimulatorNode {
     collisions_pub_.publish(c);
   }
 
-  nav_msgs::Odometry odometry(const std::string& frame, const Pose2D& pose, const sim::Twist2D& twist) const {
+  nav_msgs::Odometry odometry(const std::string& frame, const Pose2D& pose, const Twist& twist) const {
     nav_msgs::Odometry o;
     o.header.stamp = now();
     o.header.frame_id = frame;
@@ -286,7 +286,7 @@ class SimulatorNode {
 
   void publishScan() {
     const sim::LaserConfig& l = sim_->config().laser;
-    const sim::Scan& s = sim_->lastScan();
+    const Scan& s = sim_->lastScan();
     sensor_msgs::LaserScan m;
     m.header.stamp = ros::Time(s.stamp);
     m.header.frame_id = cfg_.frames.laser;

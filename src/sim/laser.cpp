@@ -39,11 +39,15 @@ Laser::Laser(const LaserConfig& config) : config_(config) {
   }
 }
 
-void Laser::scan(const Scene& scene, const Pose2D& start, const Pose2D& end, std::mt19937* rng,
-                 std::vector<float>* ranges) const {
+void Laser::scan(const Scene& scene, const Pose2D& start, const Pose2D& end, std::mt19937* rng, Scan* out) const {
   const LaserConfig& c = config_;
   constexpr float kInf = std::numeric_limits<float>::infinity();
-  ranges->assign(size_t(c.beams), kInf);
+  out->angle_min = c.angle_min;
+  out->angle_increment = c.angleIncrement();
+  out->range_min = c.range_min;
+  out->range_max = c.range_max;
+  std::vector<float>& ranges = out->ranges;
+  ranges.assign(size_t(c.beams), kInf);
   std::normal_distribution<double> noise(0.0, c.noise_stddev);
   const bool noisy = rng != nullptr && c.noise_stddev > 0.0;
   const double dyaw = normalizeAngle(end.yaw - start.yaw);
@@ -68,7 +72,7 @@ void Laser::scan(const Scene& scene, const Pose2D& start, const Pose2D& end, std
     if (!std::isfinite(r)) continue;
     if (noisy) r += noise(*rng);
     if (r > c.range_max) continue;
-    (*ranges)[i] = r < c.range_min ? -kInf : float(r);
+    ranges[i] = r < c.range_min ? -kInf : float(r);
   }
 }
 

@@ -5,13 +5,6 @@
 
 namespace assignment1::sim {
 
-int8_t Grid::atPoint(Vec2 p) const {
-  const int col = int(std::floor((p.x - origin.x) / resolution));
-  const int row = int(std::floor((p.y - origin.y) / resolution));
-  if (col < 0 || row < 0 || col >= width || row >= height) return -1;
-  return at(col, row);
-}
-
 Grid rasterise(const World& world, double resolution, double margin) {
   Grid g;
   g.resolution = resolution;

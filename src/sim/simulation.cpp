@@ -43,12 +43,12 @@ std::string Simulation::poseProblem(const Pose2D& p) const {
   return text + hit;
 }
 
-void Simulation::command(const Twist2D& cmd) {
+void Simulation::command(const Twist& cmd) {
   command_ = cmd;
   command_step_ = steps_;
 }
 
-Twist2D Simulation::odomTwist() const {
+Twist Simulation::odomTwist() const {
   return {twist_.v * (1.0 + config_.odom_scale_error_linear), twist_.w * (1.0 + config_.odom_scale_error_angular)};
 }
 
@@ -56,7 +56,7 @@ StepEvents Simulation::step() {
   StepEvents ev;
   const double dt = config_.step;
   const bool fresh = command_step_ >= 0 && double(steps_ - command_step_) * dt <= config_.cmd_timeout;
-  twist_ = applyLimits(fresh ? command_ : Twist2D{}, twist_, config_.limits, dt);
+  twist_ = applyLimits(fresh ? command_ : Twist{}, twist_, config_.limits, dt);
 
   const Pose2D before = pose_;
   const Pose2D wanted = integrate(pose_, twist_, dt);
@@ -93,7 +93,7 @@ StepEvents Simulation::step() {
   }
   if (sweep_start_step_ >= 0 && steps_ - sweep_start_step_ == sweep_steps_) {
     const Pose2D end = lerp(before, pose_, sweep_fraction_last_step_);
-    laser_.scan(*scene_, sweep_start_, end, &rng_, &scan_.ranges);
+    laser_.scan(*scene_, sweep_start_, end, &rng_, &scan_);
     scan_.stamp = double(sweep_start_step_) * dt;
     sweep_start_step_ = -1;
     ev.scan_ready = true;

@@ -19,13 +19,13 @@ double approach(double target, double current, double max_step) {
 }
 }  // namespace
 
-Twist2D applyLimits(const Twist2D& command, const Twist2D& current, const UnicycleLimits& l, double dt) {
+Twist applyLimits(const Twist& command, const Twist& current, const UnicycleLimits& l, double dt) {
   const double v = std::clamp(command.v, l.min_vel_x, l.max_vel_x);
   const double w = std::clamp(command.w, -l.max_vel_theta, l.max_vel_theta);
   return {approach(v, current.v, l.acc_lim_x * dt), approach(w, current.w, l.acc_lim_theta * dt)};
 }
 
-Pose2D integrate(const Pose2D& p, const Twist2D& t, double dt) {
+Pose2D integrate(const Pose2D& p, const Twist& t, double dt) {
   const double dth = t.w * dt;
   if (std::abs(dth) < 1e-9) {
     const double mid = p.yaw + 0.5 * dth;

@@ -13,15 +13,9 @@
 
 namespace assignment1::closed_loop {
 
-inline nav::StaticMap staticMapOf(const sim::World& world, double resolution = 0.05) {
-  const sim::Grid g = sim::rasterise(world, resolution, 0.5);
-  nav::StaticMap m;
-  m.width = g.width;
-  m.height = g.height;
-  m.resolution = g.resolution;
-  m.origin = g.origin;
-  m.cells = g.cells;
-  return m;
+/// The map the simulator node publishes (its default 0.5 m margin).
+inline Grid staticMapOf(const sim::World& world, double resolution = 0.05) {
+  return sim::rasterise(world, resolution, 0.5);
 }
 
 struct DriveResult {
@@ -47,25 +41,23 @@ inline DriveResult driveTo(sim::Simulation& sim, const Pose2D& goal, const nav::
   DriveResult r;
   while (sim.time() - t0 < timeout) {
     const Pose2D pose = sim.pose();
-    const nav::Twist measured{sim.odomTwist().v, sim.odomTwist().w};
-    const nav::Navigator::Step step = navigator.step(costmap, pose, measured, sim.time(), dt);
+    const nav::Navigator::Step step = navigator.step(costmap, pose, sim.odomTwist(), sim.time(), dt);
     if (step.outcome != nav::Navigator::Outcome::kActive) {
       r.outcome = step.outcome;
       r.text = step.text;
       break;
     }
-    sim.command({step.cmd.v, step.cmd.w});
+    sim.command(step.cmd);
     for (int i = 0; i < steps_per_cycle; ++i) {
       history.emplace_back(sim.time(), sim.pose());
       if (history.size() > 64) history.pop_front();
       if (!sim.step().scan_ready) continue;
-      const sim::Scan& scan = sim.lastScan();
+      const Scan& scan = sim.lastScan();
       Pose2D base = sim.pose();
       for (const auto& [t, p] : history)
         if (std::abs(t - scan.stamp) < 1e-9) base = p;
       const Pose2D at_laser = base.compose({laser.mount_x, laser.mount_y, 0.0});
-      nav::scanToBeams(at_laser, laser.angle_min, laser.angleIncrement(), scan.ranges, laser.range_min, laser.range_max,
-                       costmap_config.raytrace_range, &ends, &hits);
+      nav::scanToBeams(at_laser, scan, costmap_config.raytrace_range, &ends, &hits);
       costmap.updateFromScan(at_laser.position(), sim.pose().position(), ends, hits);
     }
   }
@@ -81,23 +73,12 @@ inline DriveResult driveTo(sim::Simulation& sim, const Pose2D& goal, const nav::
 
 namespace assignment1::closed_loop {
 
-/// Ranges from the simulated laser as the mission's algorithms take them.
-inline mission::Scan missionScan(const sim::LaserConfig& l, std::vector<float> ranges) {
-  mission::Scan s;
-  s.angle_min = l.angle_min;
-  s.angle_increment = l.angleIncrement();
-  s.range_min = l.range_min;
-  s.range_max = l.range_max;
-  s.ranges = std::move(ranges);
-  return s;
-}
-
 /// `count` noisy scans that the simulator's laser takes from a robot standing at `pose`.
-inline std::vector<mission::Scan> laserScans(const sim::World& world, const Pose2D& pose, int count, unsigned seed) {
+inline std::vector<Scan> laserScans(const sim::World& world, const Pose2D& pose, int count, unsigned seed) {
   const sim::Simulation s(world, sim::SimulationConfig{});
   std::mt19937 rng(seed);
-  std::vector<mission::Scan> out;
-  for (int i = 0; i < count; ++i) out.push_back(missionScan(s.config().laser, s.laser().scanAt(s.scene(), pose, &rng)));
+  std::vector<Scan> out;
+  for (int i = 0; i < count; ++i) out.push_back(s.laser().scanAt(s.scene(), pose, &rng));
   return out;
 }
 
@@ -119,7 +100,7 @@ inline CorridorResult driveCorridor(sim::Simulation& sim, const mission::Corrido
   CorridorResult r;
   while (sim.time() - t0 < timeout && !r.reached_end) {
     if (!sim.step().scan_ready) continue;
-    const mission::Scan scan = missionScan(sim.config().laser, sim.lastScan().ranges);
+    const Scan& scan = sim.lastScan();
     const mission::CorridorCommand cmd = law.update(scan);
     sim.command({cmd.linear, cmd.angular});
     r.reached_end = end.update(scan);

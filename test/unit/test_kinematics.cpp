@@ -25,7 +25,7 @@ TEST(Kinematics, ArcIsExact) {
 
 TEST(Kinematics, SmallStepsComposeToOneLargeStep) {
   Pose2D p{0.3, -0.2, 0.4};
-  const Twist2D t{0.7, -0.9};
+  const Twist t{0.7, -0.9};
   for (int i = 0; i < 1000; ++i) p = integrate(p, t, 0.003);
   const Pose2D q = integrate({0.3, -0.2, 0.4}, t, 3.0);
   EXPECT_NEAR(p.x, q.x, 1e-9);
@@ -47,7 +47,7 @@ TEST(Kinematics, LimitsClampVelocityAndAcceleration) {
   l.max_vel_theta = 1.5;
   l.acc_lim_x = 1.0;
   l.acc_lim_theta = 2.0;
-  Twist2D t = applyLimits({5.0, -5.0}, {}, l, 0.1);
+  Twist t = applyLimits({5.0, -5.0}, {}, l, 0.1);
   EXPECT_NEAR(t.v, 0.1, 1e-12);   // acceleration-limited
   EXPECT_NEAR(t.w, -0.2, 1e-12);
   for (int i = 0; i < 100; ++i) t = applyLimits({5.0, -5.0}, t, l, 0.1);

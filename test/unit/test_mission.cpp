@@ -215,7 +215,7 @@ TEST(Detector, CircleFitOnTheDefaultWorldFromEveryPoseB) {
   for (const Pose2D& pose : {Pose2D{11, 0, -kPi / 4}, Pose2D{12, -2, 0}, Pose2D{11, 1, -kPi / 2}, Pose2D{10.5, 1, 0.5},
                              Pose2D{10.8, -0.2, -0.4}}) {
     // In view: at least a fitting's worth of noise-free beams land on the table.
-    const std::vector<float> clean = s.laser().scanAt(s.scene(), pose);
+    const std::vector<float> clean = s.laser().scanAt(s.scene(), pose).ranges;
     std::vector<bool> in_view(truth.size(), false);
     for (size_t k = 0; k < truth.size(); ++k) {
       int hits = 0;

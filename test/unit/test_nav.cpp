@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "assignment1/nav/costmap.h"
@@ -16,15 +17,15 @@ using namespace assignment1::nav;
 
 namespace {
 // An empty w x h map (metres) at 0.05 m with optional occupied rectangles [x0, x1) x [y0, y1).
-StaticMap emptyMap(double w, double h) {
-  StaticMap m;
+Grid emptyMap(double w, double h) {
+  Grid m;
   m.resolution = 0.05;
   m.width = int(std::lround(w / m.resolution));
   m.height = int(std::lround(h / m.resolution));
   m.cells.assign(size_t(m.width) * size_t(m.height), 0);
   return m;
 }
-void block(StaticMap* m, double x0, double y0, double x1, double y1) {
+void block(Grid* m, double x0, double y0, double x1, double y1) {
   for (int y = 0; y < m->height; ++y)
     for (int x = 0; x < m->width; ++x) {
       const double cx = (x + 0.5) * m->resolution, cy = (y + 0.5) * m->resolution;
@@ -55,7 +56,7 @@ TEST(DistanceTransform, MatchesBruteForce) {
 }
 
 TEST(Costmap, InflationMakesCellsNearObstaclesLethal) {
-  StaticMap m = emptyMap(4, 4);
+  Grid m = emptyMap(4, 4);
   block(&m, 2.0, 0.0, 2.1, 4.0);  // a wall at x in [2, 2.1)
   const Costmap cm(m, CostmapConfig{});
   EXPECT_TRUE(cm.freeAt({1.0, 2.0}));
@@ -88,6 +89,26 @@ TEST(Costmap, ObstacleLayerMarksAndClears) {
   EXPECT_EQ(cm.markedCells(), 0);
 }
 
+TEST(Costmap, ScanToBeamsKeepsHitsAndFreeBeamsOnly) {
+  Scan s;
+  s.angle_min = -kPi / 2;
+  s.angle_increment = kPi / 2;
+  s.range_min = 0.1;
+  s.range_max = 5.0;
+  const float inf = std::numeric_limits<float>::infinity();
+  s.ranges = {1.0f, inf, -inf, NAN, 6.0f, 0.05f};  // at bearings -pi/2, 0, pi/2, ...
+  std::vector<Vec2> ends;
+  std::vector<bool> hits;
+  scanToBeams({1.0, 2.0, kPi / 2}, s, 3.0, &ends, &hits);  // the laser faces +y
+  ASSERT_EQ(ends.size(), 2u) << "-inf, NaN and finite returns out of [range_min, range_max] say nothing";
+  EXPECT_TRUE(hits[0]);
+  EXPECT_NEAR(ends[0].x, 2.0, 1e-9) << "beam 0 looks right of the laser: +x";
+  EXPECT_NEAR(ends[0].y, 2.0, 1e-9);
+  EXPECT_FALSE(hits[1]) << "+inf: nothing in range";
+  EXPECT_NEAR(ends[1].x, 1.0, 1e-9);
+  EXPECT_NEAR(ends[1].y, 5.0, 1e-9) << "cleared up to clear_range";
+}
+
 TEST(Planner, ShortestPathInTheOpen) {
   const Costmap cm(emptyMap(5, 5), CostmapConfig{});
   const PlanResult r = plan(cm, {0.6, 0.6}, {4.4, 4.4});
@@ -98,7 +119,7 @@ TEST(Planner, ShortestPathInTheOpen) {
 }
 
 TEST(Planner, GoesAroundAWallAndThroughTheGap) {
-  StaticMap m = emptyMap(6, 6);
+  Grid m = emptyMap(6, 6);
   block(&m, 3.0, 0.0, 3.2, 4.5);  // the gap is y in [4.5, 6)
   const Costmap cm(m, CostmapConfig{});
   const PlanResult r = plan(cm, {1.0, 1.0}, {5.0, 1.0});
@@ -112,7 +133,7 @@ TEST(Planner, GoesAroundAWallAndThroughTheGap) {
 }
 
 TEST(Planner, NoPathWhenSplit) {
-  StaticMap m = emptyMap(6, 4);
+  Grid m = emptyMap(6, 4);
   block(&m, 3.0, 0.0, 3.2, 4.0);
   const Costmap cm(m, CostmapConfig{});
   const PlanResult r = plan(cm, {1.0, 2.0}, {5.0, 2.0});
@@ -121,7 +142,7 @@ TEST(Planner, NoPathWhenSplit) {
 }
 
 TEST(Planner, GoalInAnInflatedOrOccupiedCellOrOutside) {
-  StaticMap m = emptyMap(6, 4);
+  Grid m = emptyMap(6, 4);
   block(&m, 3.0, 0.0, 3.2, 2.0);
   const Costmap cm(m, CostmapConfig{});
   const PlanResult inflated = plan(cm, {1.0, 3.0}, {2.85, 1.0});
@@ -135,7 +156,7 @@ TEST(Planner, GoalInAnInflatedOrOccupiedCellOrOutside) {
 }
 
 TEST(Planner, StartTooCloseToAWallStepsOut) {
-  StaticMap m = emptyMap(6, 4);
+  Grid m = emptyMap(6, 4);
   block(&m, 3.0, 0.0, 3.2, 4.0);
   const Costmap cm(m, CostmapConfig{});
   const PlanResult r = plan(cm, {2.8, 2.0}, {1.0, 2.0});  // 0.2 m from the wall
@@ -170,7 +191,7 @@ double follow(const std::vector<Vec2>& path, double goal_yaw, Pose2D* pose) {
   double t = 0;
   for (; t < 60.0 && tracker.phase() != PathTracker::Phase::kReached; t += 0.05) {
     cmd = tracker.update(*pose, cmd, 0.05);
-    *pose = sim::integrate(*pose, {cmd.v, cmd.w}, 0.05);
+    *pose = sim::integrate(*pose, cmd, 0.05);
   }
   return t;
 }
@@ -198,7 +219,7 @@ TEST(PathTracker, LShapedPathReachesTheTolerances) {
 }
 
 TEST(PathTracker, ArcCheckSeesObstaclesAhead) {
-  StaticMap m = emptyMap(6, 4);
+  Grid m = emptyMap(6, 4);
   block(&m, 3.0, 0.0, 3.2, 4.0);
   const Costmap cm(m, CostmapConfig{});
   EXPECT_TRUE(trajectoryIsFree(cm, {1.0, 2.0, 0.0}, {0.5, 0.0}, 1.0, 0.05));

@@ -76,7 +76,7 @@ TEST(Laser, ChassisOcclusionAndReturnsPerREP117) {
   const Scene scene(oneWallAndOneTable());
   LaserConfig cfg;
   cfg.noise_stddev = 0.0;
-  const std::vector<float> with = Laser(cfg).scanAt(scene, {0, 0, 0});
+  const std::vector<float> with = Laser(cfg).scanAt(scene, {0, 0, 0}).ranges;
   ASSERT_EQ(with.size(), 666u);
   for (int i : {0, 19, 646, 665}) {
     EXPECT_GT(with[size_t(i)], cfg.range_min) << i;
@@ -84,15 +84,15 @@ TEST(Laser, ChassisOcclusionAndReturnsPerREP117) {
   }
   EXPECT_GT(with[20], 0.3);
   cfg.chassis_occlusion = false;
-  const std::vector<float> without = Laser(cfg).scanAt(scene, {0, 0, 0});
+  const std::vector<float> without = Laser(cfg).scanAt(scene, {0, 0, 0}).ranges;
   EXPECT_TRUE(std::isinf(without[0]) && without[0] > 0) << "nothing behind-left: +inf";
   // Beams start at the mount point 0.202 m ahead of base_link.
   const double bearing = cfg.angle_min + 332 * cfg.angleIncrement();
   EXPECT_NEAR(without[332], (2.9 - 0.202) / std::cos(bearing), 1e-3);
   // A wall closer than range_min gives -inf.
   cfg.range_min = 3.0;
-  EXPECT_TRUE(std::isinf(Laser(cfg).scanAt(scene, {0, 0, 0})[333]));
-  EXPECT_LT(Laser(cfg).scanAt(scene, {0, 0, 0})[333], 0.0f);
+  EXPECT_TRUE(std::isinf(Laser(cfg).scanAt(scene, {0, 0, 0}).ranges[333]));
+  EXPECT_LT(Laser(cfg).scanAt(scene, {0, 0, 0}).ranges[333], 0.0f);
 }
 
 TEST(Laser, NoiseHasTheConfiguredSpread) {
@@ -103,9 +103,10 @@ TEST(Laser, NoiseHasTheConfiguredSpread) {
   std::mt19937 rng(7);
   double sum = 0, sum2 = 0;
   const int n = 400;
-  const double truth = Laser([&] { LaserConfig c = cfg; c.noise_stddev = 0; return c; }()).scanAt(scene, {0, 0, 0})[333];
+  const double truth =
+      Laser([&] { LaserConfig c = cfg; c.noise_stddev = 0; return c; }()).scanAt(scene, {0, 0, 0}).ranges[333];
   for (int i = 0; i < n; ++i) {
-    const double e = laser.scanAt(scene, {0, 0, 0}, &rng)[333] - truth;
+    const double e = laser.scanAt(scene, {0, 0, 0}, &rng).ranges[333] - truth;
     sum += e;
     sum2 += e * e;
   }

@@ -92,6 +92,20 @@ TEST(Simulation, ScansComeAtTheLaserRateStampedAtTheirStart) {
   EXPECT_LE(scans, 100);
 }
 
+TEST(Simulation, LastScanCarriesTheLasersGeometry) {
+  Simulation sim(wallAhead(), SimulationConfig{});
+  while (!sim.step().scan_ready) {}
+  const Scan& s = sim.lastScan();
+  const LaserConfig& l = sim.config().laser;
+  EXPECT_EQ(s.angle_min, l.angle_min);
+  EXPECT_EQ(s.angle_increment, l.angleIncrement());
+  EXPECT_EQ(s.range_min, l.range_min);
+  EXPECT_EQ(s.range_max, l.range_max);
+  ASSERT_EQ(s.ranges.size(), size_t(l.beams));
+  EXPECT_NEAR(s.bearing(size_t(l.beams - 1)), l.angle_max, 1e-9);
+  EXPECT_NEAR(s.ranges[333], 1.925 - l.mount_x, 0.03) << "the wall straight ahead";
+}
+
 TEST(Simulation, TeleportRefusesObstaclesAndStopsTheRobot) {
   Simulation sim(wallAhead(), SimulationConfig{});
   sim.command({0.5, 0.0});

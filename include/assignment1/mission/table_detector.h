@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "assignment1/mission/scan.h"
+#include "assignment1/common/scan.h"
 
 namespace assignment1::mission {
 

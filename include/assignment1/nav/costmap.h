@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "assignment1/common/geometry.h"
+#include "assignment1/common/grid.h"
+#include "assignment1/common/scan.h"
 
 namespace assignment1::nav {
 
@@ -22,20 +24,13 @@ struct CostmapConfig {
   double raytrace_range = 3.0;    // m: beams clear the cells they cross up to this far
 };
 
-/// Occupancy as /map gives it: row-major from `origin`, 0 free, 100 occupied, -1 unknown.
-struct StaticMap {
-  int width = 0, height = 0;
-  double resolution = 0.05;
-  Vec2 origin;
-  std::vector<int8_t> cells;
-};
-
 class Costmap {
  public:
   static constexpr uint8_t kLethal = 254;   // the robot's centre here means contact
   static constexpr uint8_t kMaxInflated = 252;
 
-  Costmap(const StaticMap& map, const CostmapConfig& config);
+  /// `map` is the static layer, as /map gives it; unknown cells count as free.
+  Costmap(const Grid& map, const CostmapConfig& config);
 
   int width() const { return map_.width; }
   int height() const { return map_.height; }
@@ -67,7 +62,7 @@ class Costmap {
   size_t index(Cell c) const { return size_t(c.y) * size_t(map_.width) + size_t(c.x); }
   void recomputeClearance();
 
-  StaticMap map_;
+  Grid map_;
   CostmapConfig config_;
   std::vector<float> static_clearance_;  // from the static layer only, computed once
   std::vector<float> clearance_;         // static and obstacle layers
@@ -75,11 +70,10 @@ class Costmap {
   std::vector<float> kernel_;            // inflation neighbourhood distances
 };
 
-/// A laser scan as beam end points in the map frame, for Costmap::updateFromScan: a return
-/// within [range_min, range_max] is a hit; +inf (nothing in range) clears up to
-/// `clear_range`; NaN and -inf say nothing and are skipped.
-void scanToBeams(const Pose2D& laser, double angle_min, double angle_increment, const std::vector<float>& ranges,
-                 double range_min, double range_max, double clear_range, std::vector<Vec2>* ends,
+/// A laser scan as beam end points in the map frame, for Costmap::updateFromScan, given the
+/// laser's pose in the map frame when it took the scan: a valid return (Scan::valid) is a hit;
+/// +inf (nothing in range) clears up to `clear_range`; NaN and -inf say nothing and are skipped.
+void scanToBeams(const Pose2D& laser, const Scan& scan, double clear_range, std::vector<Vec2>* ends,
                  std::vector<bool>* is_hit);
 
 /// Exact Euclidean distance (in cells) from every cell to the nearest cell with `occupied`

@@ -5,13 +5,10 @@
 #include <vector>
 
 #include "assignment1/common/geometry.h"
+#include "assignment1/common/twist.h"
 #include "assignment1/nav/costmap.h"
 
 namespace assignment1::nav {
-
-struct Twist {
-  double v = 0.0, w = 0.0;
-};
 
 struct TrackerConfig {
   double max_vel_x = 0.55;          // m/s

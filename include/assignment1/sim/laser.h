@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "assignment1/common/geometry.h"
+#include "assignment1/common/scan.h"
 #include "assignment1/sim/scene.h"
 
 namespace assignment1::sim {
@@ -41,15 +42,15 @@ class Laser {
   /// One scan while base_link moves from `start` to `end` (map frame) during the sweep:
   /// beam i is cast from the pose interpolated at its own time, as a rotating laser does.
   /// REP 117: +inf for no return within range_max, -inf for a return under range_min.
-  /// `rng` may be null for a noise-free scan.
-  void scan(const Scene& scene, const Pose2D& start, const Pose2D& end, std::mt19937* rng,
-            std::vector<float>* ranges) const;
+  /// `rng` may be null for a noise-free scan. Fills all of `out` but its stamp: the laser
+  /// keeps no clock.
+  void scan(const Scene& scene, const Pose2D& start, const Pose2D& end, std::mt19937* rng, Scan* out) const;
 
-  /// The scan a laser sees from a standing robot at `pose`.
-  std::vector<float> scanAt(const Scene& scene, const Pose2D& pose, std::mt19937* rng = nullptr) const {
-    std::vector<float> r;
-    scan(scene, pose, pose, rng, &r);
-    return r;
+  /// The scan a laser sees from a standing robot at `pose` (stamp 0).
+  Scan scanAt(const Scene& scene, const Pose2D& pose, std::mt19937* rng = nullptr) const {
+    Scan s;
+    scan(scene, pose, pose, rng, &s);
+    return s;
   }
 
  private:

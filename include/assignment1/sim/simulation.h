@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "assignment1/common/scan.h"
+#include "assignment1/common/twist.h"
 #include "assignment1/sim/laser.h"
 #include "assignment1/sim/scene.h"
 #include "assignment1/sim/unicycle.h"
@@ -30,11 +32,6 @@ struct SimulationConfig {
 
 std::string validate(const SimulationConfig& c);
 
-struct Scan {
-  double stamp = 0.0;  // time of the first beam
-  std::vector<float> ranges;
-};
-
 /// What one step brought: a new collision (its obstacle), a finished scan.
 struct StepEvents {
   std::string collision;  // non-empty on the step a contact begins
@@ -47,7 +44,7 @@ class Simulation {
   Simulation(World world, const SimulationConfig& config);
 
   /// The velocity asked for from now on (the watchdog stops it after cmd_timeout).
-  void command(const Twist2D& cmd);
+  void command(const Twist& cmd);
   StepEvents step();
 
   /// Moves the robot to `pose` at rest; returns "" or the reason it refused.
@@ -56,11 +53,11 @@ class Simulation {
 
   double time() const { return double(steps_) * config_.step; }
   const Pose2D& pose() const { return pose_; }        // ground truth, map frame
-  const Twist2D& twist() const { return twist_; }     // actual, base frame
+  const Twist& twist() const { return twist_; }       // actual, base frame
   const Pose2D& odomPose() const { return odom_; }    // odom frame
-  Twist2D odomTwist() const;
+  Twist odomTwist() const;
   uint32_t collisions() const { return collisions_; }
-  const Scan& lastScan() const { return scan_; }
+  const Scan& lastScan() const { return scan_; }      // the latest sweep, stamped at its first beam
   const World& world() const { return world_; }
   const Scene& scene() const { return *scene_; }
   const Laser& laser() const { return laser_; }
@@ -80,7 +77,7 @@ class Simulation {
 
   int64_t steps_ = 0;
   Pose2D pose_, odom_;
-  Twist2D twist_, command_;
+  Twist twist_, command_;
   int64_t command_step_ = -1;  // when the last command came; -1: none yet
   bool in_contact_ = false;
   uint32_t collisions_ = 0;

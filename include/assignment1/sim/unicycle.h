@@ -4,13 +4,9 @@
 #include <string>
 
 #include "assignment1/common/geometry.h"
+#include "assignment1/common/twist.h"
 
 namespace assignment1::sim {
-
-struct Twist2D {
-  double v = 0.0;  // forward, m/s
-  double w = 0.0;  // counter-clockwise, rad/s
-};
 
 struct UnicycleLimits {
   double max_vel_x = 1.0;        // m/s forward
@@ -24,9 +20,9 @@ struct UnicycleLimits {
 std::string validate(const UnicycleLimits& l);
 
 /// The twist reached after `dt` when `command` is asked from `current` under `limits`.
-Twist2D applyLimits(const Twist2D& command, const Twist2D& current, const UnicycleLimits& limits, double dt);
+Twist applyLimits(const Twist& command, const Twist& current, const UnicycleLimits& limits, double dt);
 
 /// Exact integration of a constant twist over dt (a circular arc, or a line when w = 0).
-Pose2D integrate(const Pose2D& pose, const Twist2D& twist, double dt);
+Pose2D integrate(const Pose2D& pose, const Twist& twist, double dt);
 
 }  // namespace assignment1::sim

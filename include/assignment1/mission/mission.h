@@ -1,0 +1,129 @@
+// One mission goal from start to end (report, 1-1.4): the corridor with the control law,
+// Pose_B through move_base, the tables at Pose_B. ROS-free and stepped like nav::Navigator:
+// the server node feeds it scans, time and move_base's news, and carries out what each call
+// returns (a command, feedback lines, a goal for move_base, the outcome). The stage order,
+// the limits, the texts and every decision live here, so the node, the unit tests' closed
+// loop and any in-process evaluation run the same mission.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "assignment1/common/geometry.h"
+#include "assignment1/common/scan.h"
+#include "assignment1/common/twist.h"
+#include "assignment1/mission/corridor_law.h"
+#include "assignment1/mission/table_detector.h"
+
+namespace assignment1::mission {
+
+// The report's feedback, word for word, in the order it is sent.
+inline constexpr const char* kStartedLaw = "The robot started moving using the motion control law";
+inline constexpr const char* kCorridorEnd = "The robot has reached the end of the corridor";
+inline constexpr const char* kStartedMoveBase = "The robot started moving using move_base";
+inline constexpr const char* kArrived = "The robot has arrived at the goal location and it stopped";
+inline constexpr const char* kStartingDetection = "The robot is starting the detection of the obstacles";
+inline constexpr const char* kFinishedDetection = "The robot has finished the detection of the obstacles";
+
+struct MissionConfig {
+  CorridorLawConfig law;
+  CorridorEndConfig corridor_end;
+  DetectorConfig detector;
+  int detection_scans = 5;             // averaged at standstill
+  double scan_timeout = 2.0;           // s without a scan in the corridor or at detection: abort
+  double move_base_timeout = 10.0;     // s for a move_base server to answer
+  double corridor_time_limit = 200.0;  // s per stage
+  double navigation_time_limit = 300.0;
+  double detection_time_limit = 10.0;
+  double progress_period = 1.0;        // s between two "Distance to Pose_B" lines, at least
+  double time_jump_tolerance = 0.5;    // s: time going back by more than this aborts the goal
+  // Names for the texts only (the node knows them: resolved topic and action names).
+  std::string scan_topic = "scan";
+  std::string move_base_name = "move_base";
+  std::string result_frame = "base_link";
+};
+
+struct MissionGoal {
+  double x = 0.0, y = 0.0, yaw = 0.0;  // Pose_B in the global frame (m, rad)
+  bool motion_control_law = true;      // drive the corridor with the law first
+};
+
+struct Table {
+  Vec2 position;        // in result_frame
+  double radius = 0.0;  // fitted radius (0 where the detector does not fit one)
+};
+
+/// Where the laser was, in result_frame, when it took the scan stamped `stamp` in `frame`;
+/// false, with the reason in `why`, when that is not known.
+using LaserLocator = std::function<bool(const std::string& frame, double stamp, Pose2D* laser, std::string* why)>;
+
+class Mission {
+ public:
+  enum class Stage { kIdle, kCorridor, kWaitingForMoveBase, kNavigation, kDetection, kDone };
+  enum class Outcome { kActive, kSucceeded, kAborted, kPreempted };
+
+  /// What one call asks the node to do, in this order: publish `cmd`, cancel move_base's goal,
+  /// send each feedback line, send `move_base_goal`, and end the goal when not kActive.
+  struct Step {
+    std::optional<Twist> cmd;
+    bool cancel_move_base = false;
+    std::vector<std::string> feedback;
+    std::optional<Pose2D> move_base_goal;
+    Outcome outcome = Outcome::kActive;
+    std::string text;             // the goal's final status text
+    std::vector<Table> tables;    // on success: the result, in result_frame
+    Detection detection;          // on success: every cluster, in the laser's frame
+    Pose2D laser;                 // on success: the laser's pose in result_frame
+    std::string scan_frame;       // on success: the laser frame of the averaged scans,
+    double scan_stamp = 0.0;      //   and the stamp of the first one
+  };
+
+  Mission(const MissionConfig& config, LaserLocator locate_laser);
+
+  /// Why a goal cannot run ("" when it can).
+  static std::string goalProblem(const MissionGoal& goal);
+
+  /// Starts a goal (a valid one: see goalProblem) at sim time `now`.
+  Step start(const MissionGoal& goal, double now);
+  /// A laser scan in `frame`, received at `now`.
+  Step onScan(const Scan& scan, const std::string& frame, double now);
+  /// move_base's feedback: where the robot is, in the global frame.
+  Step onMoveBaseFeedback(Vec2 robot, double now);
+  /// move_base's goal ended: SUCCEEDED or not, its state's name and its text.
+  Step onMoveBaseDone(bool succeeded, const std::string& state, const std::string& text, double now);
+  /// Time passes (call it at a few Hz at least): limits, timeouts, move_base's arrival.
+  Step tick(double now, bool move_base_connected);
+  /// The client cancelled, or a new goal preempts this one.
+  Step cancel(double now);
+
+  Stage stage() const { return stage_; }
+  bool active() const { return stage_ != Stage::kIdle && stage_ != Stage::kDone; }
+  const MissionConfig& config() const { return config_; }
+
+ private:
+  void enter(Stage stage, double now);
+  Step finish(Step step, Outcome outcome, std::string text);
+  Step abort(std::string why) { return finish({}, Outcome::kAborted, std::move(why)); }
+  /// The abort that a time jump or an overrun limit calls for, if any.
+  std::optional<Step> checkTime(double now);
+  Step detect();
+
+  MissionConfig config_;
+  LaserLocator locate_laser_;
+  MissionGoal goal_;
+  Stage stage_ = Stage::kIdle;
+  double stage_started_ = 0.0, last_scan_ = 0.0, last_now_ = 0.0;
+  CorridorLaw law_;
+  CorridorEndDetector corridor_end_;
+  double last_progress_ = 0.0;  // when the last "Distance to Pose_B" line went out
+  bool progress_sent_ = false;
+  std::vector<Scan> detection_scans_;
+  std::string detection_frame_;
+  double detection_stamp_ = 0.0;
+};
+
+const char* toString(Mission::Stage stage);
+
+}  // namespace assignment1::mission

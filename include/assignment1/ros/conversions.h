@@ -1,0 +1,42 @@
+// The core's plain value types to and from ROS messages: the one place where the nodes
+// translate. Rotations go through tf2's own conversions.
+#pragma once
+
+#include <geometry_msgs/Pose.h>
+#include <geometry_msgs/Quaternion.h>
+#include <geometry_msgs/Transform.h>
+#include <geometry_msgs/Twist.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <sensor_msgs/LaserScan.h>
+
+#include "assignment1/common/geometry.h"
+#include "assignment1/common/grid.h"
+#include "assignment1/common/scan.h"
+#include "assignment1/common/twist.h"
+
+namespace assignment1::ros_conversions {
+
+/// A rotation about z by `yaw` (REP 103).
+geometry_msgs::Quaternion toQuaternionMsg(double yaw);
+/// The yaw of a rotation (its roll and pitch dropped), as tf2::getYaw computes it.
+double yawOf(const geometry_msgs::Quaternion& q);
+
+Pose2D toPose2D(const geometry_msgs::Transform& t);
+Pose2D toPose2D(const geometry_msgs::Pose& p);
+geometry_msgs::Pose toPoseMsg(const Pose2D& p);
+geometry_msgs::Transform toTransformMsg(const Pose2D& p);
+
+Twist toTwist(const geometry_msgs::Twist& t);
+geometry_msgs::Twist toTwistMsg(const Twist& t);
+
+/// The scan's geometry and ranges; the stamp in seconds of its clock.
+Scan toScan(const sensor_msgs::LaserScan& m);
+/// Fills everything but the header and the timing fields (time_increment, scan_time).
+sensor_msgs::LaserScan toLaserScanMsg(const Scan& s);
+
+/// The map's cells and geometry (the origin's rotation is not kept: check it with yawOf).
+Grid toGrid(const nav_msgs::OccupancyGrid& m);
+/// Fills info (but map_load_time) and data; the header is the caller's.
+nav_msgs::OccupancyGrid toOccupancyGridMsg(const Grid& g);
+
+}  // namespace assignment1::ros_conversions

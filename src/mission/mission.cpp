@@ -1,0 +1,188 @@
+#include "assignment1/mission/mission.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "assignment1/common/format.h"
+
+namespace assignment1::mission {
+
+const char* toString(Mission::Stage stage) {
+  switch (stage) {
+    case Mission::Stage::kIdle: return "idle";
+    case Mission::Stage::kCorridor: return "corridor";
+    case Mission::Stage::kWaitingForMoveBase: return "waiting for move_base";
+    case Mission::Stage::kNavigation: return "navigation";
+    case Mission::Stage::kDetection: return "detection";
+    case Mission::Stage::kDone: return "done";
+  }
+  return "?";
+}
+
+Mission::Mission(const MissionConfig& config, LaserLocator locate_laser)
+    : config_(config), locate_laser_(std::move(locate_laser)), law_(config.law), corridor_end_(config.corridor_end) {}
+
+std::string Mission::goalProblem(const MissionGoal& g) {
+  const std::pair<const char*, double> fields[] = {{"pose_B_x", g.x}, {"pose_B_y", g.y}, {"pose_B_yaw", g.yaw}};
+  for (const auto& [name, value] : fields)
+    if (!std::isfinite(value))
+      return std::string("Invalid goal: ") + name + " is " + std::to_string(value) + ", not a finite number";
+  return "";
+}
+
+void Mission::enter(Stage stage, double now) {
+  stage_ = stage;
+  stage_started_ = now;
+  last_scan_ = now;  // the scan timeout counts from the stage's start
+}
+
+Mission::Step Mission::start(const MissionGoal& goal, double now) {
+  goal_ = goal;
+  last_now_ = now;
+  law_ = CorridorLaw(config_.law);
+  corridor_end_ = CorridorEndDetector(config_.corridor_end);
+  detection_scans_.clear();
+  progress_sent_ = false;
+  Step s;
+  if (goal.motion_control_law) {
+    enter(Stage::kCorridor, now);
+    s.feedback.push_back(kStartedLaw);
+    return s;
+  }
+  enter(Stage::kWaitingForMoveBase, now);
+  return s;
+}
+
+Mission::Step Mission::finish(Step step, Outcome outcome, std::string text) {
+  // Every way out leaves the robot stopped, and move_base without a goal of ours.
+  if (stage_ == Stage::kNavigation && outcome != Outcome::kSucceeded) step.cancel_move_base = true;
+  step.cmd = Twist{};
+  step.outcome = outcome;
+  step.text = std::move(text);
+  stage_ = Stage::kDone;
+  return step;
+}
+
+std::optional<Mission::Step> Mission::checkTime(double now) {
+  if (now < last_now_ - config_.time_jump_tolerance)
+    return abort("Time jumped back from " + fixed(last_now_) + " s to " + fixed(now) +
+                 " s (did the simulator restart?)");
+  last_now_ = std::max(last_now_, now);
+  const double in_stage = now - stage_started_;
+  switch (stage_) {
+    case Stage::kCorridor:
+      if (in_stage > config_.corridor_time_limit)
+        return abort("The robot did not reach the end of the corridor within " + fixed(config_.corridor_time_limit) +
+                     " s (corridor_time_limit)");
+      break;
+    case Stage::kWaitingForMoveBase:
+      if (in_stage > config_.move_base_timeout)
+        return abort("No move_base action server at " + config_.move_base_name + " within " +
+                     fixed(config_.move_base_timeout) + " s");
+      break;
+    case Stage::kNavigation:
+      if (in_stage > config_.navigation_time_limit)
+        return abort("move_base did not reach Pose_B within " + fixed(config_.navigation_time_limit) +
+                     " s (navigation_time_limit)");
+      break;
+    case Stage::kDetection:
+      if (in_stage > config_.detection_time_limit)
+        return abort("The detection did not finish within " + fixed(config_.detection_time_limit) +
+                     " s (detection_time_limit)");
+      break;
+    default: break;
+  }
+  if ((stage_ == Stage::kCorridor || stage_ == Stage::kDetection) && now - last_scan_ > config_.scan_timeout)
+    return abort("No laser scan on " + config_.scan_topic + " for " + fixed(config_.scan_timeout) + " s");
+  return std::nullopt;
+}
+
+Mission::Step Mission::onScan(const Scan& scan, const std::string& frame, double now) {
+  if (!active()) return {};
+  if (std::optional<Step> stop = checkTime(now)) return *stop;
+  last_scan_ = now;
+  Step s;
+  if (stage_ == Stage::kCorridor) {
+    // The end is checked before the law: the scan that shows the end commands no more.
+    if (corridor_end_.update(scan)) {
+      s.cmd = Twist{};
+      s.feedback.push_back(kCorridorEnd);
+      enter(Stage::kWaitingForMoveBase, now);
+      return s;
+    }
+    const CorridorCommand c = law_.update(scan);
+    s.cmd = Twist{c.linear, c.angular};
+  } else if (stage_ == Stage::kDetection) {
+    if (detection_scans_.empty()) {
+      detection_frame_ = frame;
+      detection_stamp_ = scan.stamp;
+    } else if (scan.ranges.size() != detection_scans_.front().ranges.size() || frame != detection_frame_) {
+      return s;  // another laser: keep the averaged scans comparable
+    }
+    detection_scans_.push_back(scan);
+    if (int(detection_scans_.size()) >= config_.detection_scans) return detect();
+  }
+  return s;
+}
+
+Mission::Step Mission::detect() {
+  Step s;
+  s.scan_frame = detection_frame_;
+  s.scan_stamp = detection_stamp_;
+  s.detection = detectTables(averageScans(detection_scans_), config_.detector);
+  std::string why;
+  if (!locate_laser_(detection_frame_, detection_stamp_, &s.laser, &why))
+    return abort("Cannot express the tables in '" + config_.result_frame + "': " + why);
+  for (const Cluster& c : s.detection.clusters)
+    if (c.is_table) s.tables.push_back({s.laser.transform(c.center), c.radius});
+  s.feedback.push_back(kFinishedDetection);
+  const std::string text =
+      "Found " + std::to_string(s.tables.size()) + " tables (" + config_.result_frame + " frame)";
+  return finish(std::move(s), Outcome::kSucceeded, text);
+}
+
+Mission::Step Mission::onMoveBaseFeedback(Vec2 robot, double now) {
+  if (stage_ != Stage::kNavigation) return {};
+  if (std::optional<Step> stop = checkTime(now)) return *stop;
+  Step s;
+  if (!progress_sent_ || now - last_progress_ >= config_.progress_period) {
+    s.feedback.push_back("Distance to Pose_B: " + fixed(norm(robot - Vec2{goal_.x, goal_.y}), 2) + " m");
+    last_progress_ = now;
+    progress_sent_ = true;
+  }
+  return s;
+}
+
+Mission::Step Mission::onMoveBaseDone(bool succeeded, const std::string& state, const std::string& text,
+                                      double now) {
+  if (stage_ != Stage::kNavigation) return {};
+  if (std::optional<Step> stop = checkTime(now)) return *stop;
+  if (!succeeded) {
+    stage_ = Stage::kWaitingForMoveBase;  // its goal is over: nothing of ours to cancel
+    return abort("move_base did not reach Pose_B (" + state + (text.empty() ? std::string(")") : "): " + text));
+  }
+  Step s;
+  s.cmd = Twist{};
+  s.feedback = {kArrived, kStartingDetection};
+  enter(Stage::kDetection, now);  // only scans that come from now on, at standstill
+  detection_scans_.clear();
+  return s;
+}
+
+Mission::Step Mission::tick(double now, bool move_base_connected) {
+  if (!active()) return {};
+  if (std::optional<Step> stop = checkTime(now)) return *stop;
+  if (stage_ != Stage::kWaitingForMoveBase || !move_base_connected) return {};
+  Step s;
+  s.feedback.push_back(kStartedMoveBase);
+  s.move_base_goal = Pose2D{goal_.x, goal_.y, goal_.yaw};
+  enter(Stage::kNavigation, now);
+  return s;
+}
+
+Mission::Step Mission::cancel(double /*now*/) {
+  if (!active()) return {};
+  return finish({}, Outcome::kPreempted, "Canceled");
+}
+
+}  // namespace assignment1::mission

@@ -1,0 +1,308 @@
+#include "mission_server.h"
+
+#include <cv_bridge/cv_bridge.h>
+#include <geometry_msgs/Twist.h>
+#include <sensor_msgs/Image.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <cstdlib>
+
+#include "assignment1/ros/conversions.h"
+
+namespace assignment1 {
+
+namespace {
+
+std::string defaultPlotPath() {
+  const char* ros_home = std::getenv("ROS_HOME");
+  const char* home = std::getenv("HOME");
+  const std::string dir = ros_home ? ros_home : std::string(home ? home : "/tmp") + "/.ros";
+  return dir + "/assignment1_clusters.png";
+}
+
+double now() { return ros::Time::now().toSec(); }
+
+}  // namespace
+
+ServerConfig readServerConfig(ParamReader& p) {
+  ServerConfig c;
+  mission::MissionConfig& m = c.mission;
+  mission::CorridorLawConfig& l = m.law;
+  const std::string law_mode = p.text("control_law_mode", "centering");
+  if (law_mode == "report") l.mode = mission::CorridorLawConfig::Mode::kReport;
+  else if (law_mode != "centering") p.problem("control_law_mode", "must be 'centering' or 'report', got '" + law_mode + "'");
+  l.linear_velocity = p.number("linear_velocity", l.linear_velocity, 0.0, 2.0);
+  l.kp = p.number("kp", l.kp, -100.0, 100.0);
+  l.kd = p.number("kd", l.kd, -100.0, 100.0);
+  l.ignored_beams = p.integer("ignored_beams", l.ignored_beams, 0, 10000);
+  l.collision_x = p.number("collision_x", l.collision_x, 0.0, 10.0);
+  l.collision_y = p.number("collision_y", l.collision_y, 0.0, 10.0);
+  l.avoidance_gain = p.number("avoidance_gain", l.avoidance_gain, 0.0, 100.0);
+  l.centering_gain = p.number("centering_gain", l.centering_gain, 0.0, 100.0);
+  l.heading_gain = p.number("heading_gain", l.heading_gain, 0.0, 100.0);
+  l.max_goal_angle = p.number("max_goal_angle", l.max_goal_angle, 0.0, kPi);
+  l.max_angular_velocity = p.number("max_angular_velocity", l.max_angular_velocity, 0.0, 10.0);
+  l.side_sector_min = p.number("side_sector_min", l.side_sector_min, 0.0, kPi);
+  l.side_sector_max = p.number("side_sector_max", l.side_sector_max, l.side_sector_min, kPi);
+  mission::CorridorEndConfig& e = m.corridor_end;
+  e.near = p.number("corridor_near", e.near, 0.0, 100.0);
+  e.far = p.number("corridor_far", e.far, e.near, 100.0);
+  e.enter_scans = p.integer("corridor_enter_scans", e.enter_scans, 1, 100000);
+  e.exit_scans = p.integer("corridor_exit_scans", e.exit_scans, 1, 100000);
+  e.ignored_beams = l.ignored_beams;
+  e.side_sector_min = l.side_sector_min;
+  e.side_sector_max = l.side_sector_max;
+  mission::DetectorConfig& d = m.detector;
+  const std::string det_mode = p.text("detector_mode", "circle_fit");
+  if (det_mode == "report") d.mode = mission::DetectorConfig::Mode::kReport;
+  else if (det_mode != "circle_fit") p.problem("detector_mode", "must be 'circle_fit' or 'report', got '" + det_mode + "'");
+  d.ignored_beams = l.ignored_beams;
+  d.eps = p.number("eps", d.eps, 1e-3, 100.0);
+  d.min_points = p.integer("min_points", d.min_points, 1, 10000);
+  d.variance_threshold = p.number("variance_threshold", d.variance_threshold, 0.0, 100.0);
+  d.jump_distance = p.number("jump_distance", d.jump_distance, 1e-3, 10.0);
+  d.jump_ratio = p.number("jump_ratio", d.jump_ratio, 1.0, 1000.0);
+  d.min_segment_points = p.integer("min_segment_points", d.min_segment_points, 3, 10000);
+  d.table_radius = p.number("table_radius", d.table_radius, 1e-3, 10.0);
+  d.radius_tolerance = p.number("radius_tolerance", d.radius_tolerance, 0.0, 10.0);
+  d.max_residual = p.number("max_residual", d.max_residual, 0.0, 1.0);
+  d.max_range = p.number("max_detection_range", d.max_range, 0.1, 100.0);
+  m.detection_scans = p.integer("detection_scans", m.detection_scans, 1, 100);
+  m.result_frame = p.text("result_frame", m.result_frame);
+  m.scan_timeout = p.number("scan_timeout", m.scan_timeout, 0.01, 1e6);
+  m.move_base_timeout = p.number("move_base_timeout", m.move_base_timeout, 0.0, 1e6);
+  m.corridor_time_limit = p.number("corridor_time_limit", m.corridor_time_limit, 0.0, 1e6);
+  m.navigation_time_limit = p.number("navigation_time_limit", m.navigation_time_limit, 0.0, 1e6);
+  m.detection_time_limit = p.number("detection_time_limit", m.detection_time_limit, 0.0, 1e6);
+  m.progress_period = p.number("progress_period", m.progress_period, 1.0, 1e6);
+  m.time_jump_tolerance = p.number("time_jump_tolerance", m.time_jump_tolerance, 0.0, 1e6);
+  c.global_frame = p.text("global_frame", c.global_frame);
+  c.feedback_grace = p.number("feedback_grace", c.feedback_grace, 0.0, 10.0);
+  c.plot_path = p.text("plot_path", defaultPlotPath());
+  c.plot.size = p.integer("plot_size", c.plot.size, 50, 5000);
+  c.plot.range = p.number("plot_range", c.plot.range, 0.5, 100.0);
+  c.move_base_action = p.text("move_base_action", c.move_base_action);
+  return c;
+}
+
+MissionServer::MissionServer(const ServerConfig& config)
+    : cfg_(config),
+      pnh_("~"),
+      listener_(tf_),
+      move_base_(cfg_.move_base_action, true),
+      server_(nh_, "assignment1", [this](const InfoGoalConstPtr& goal) { execute(goal); }, false) {
+  cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
+  image_pub_ = pnh_.advertise<sensor_msgs::Image>("clusters_image", 1, true);
+  markers_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("tables", 1, true);
+  scan_sub_ = nh_.subscribe("scan", 5, &MissionServer::onScan, this);
+  cfg_.mission.scan_topic = scan_sub_.getTopic();
+  cfg_.mission.move_base_name = nh_.resolveName(cfg_.move_base_action);
+  // Clients print the frame of the positions they get: it lives beside the action.
+  nh_.setParam("assignment1/result_frame", cfg_.mission.result_frame);
+  nh_.setParam("assignment1/cluster_image", cfg_.plot_path);
+  server_.start();
+  ROS_INFO("mission server ready at %s (control law: %s, detector: %s, results in %s)",
+           nh_.resolveName("assignment1").c_str(),
+           cfg_.mission.law.mode == mission::CorridorLawConfig::Mode::kReport ? "report" : "centering",
+           cfg_.mission.detector.mode == mission::DetectorConfig::Mode::kReport ? "report" : "circle_fit",
+           cfg_.mission.result_frame.c_str());
+}
+
+void MissionServer::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
+  if (!std::isfinite(msg->angle_min) || !std::isfinite(msg->angle_increment) || msg->ranges.empty()) {
+    ROS_WARN_THROTTLE(5.0, "ignoring a malformed scan (non-finite angles or no ranges)");
+    return;
+  }
+  Event e(Event::Kind::kScan);
+  e.scan = msg;
+  push(std::move(e));
+}
+
+void MissionServer::push(Event event) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!accepting_) return;
+    events_.push_back(std::move(event));
+  }
+  events_cv_.notify_all();
+}
+
+bool MissionServer::locateLaser(const std::string& frame, double stamp, Pose2D* laser, std::string* why) {
+  try {
+    const geometry_msgs::TransformStamped t =
+        tf_.lookupTransform(cfg_.mission.result_frame, frame, ros::Time(stamp), ros::Duration(1.0));
+    *laser = ros_conversions::toPose2D(t.transform);
+    return true;
+  } catch (const tf2::TransformException& e) {
+    *why = e.what();
+    return false;
+  }
+}
+
+void MissionServer::sendMoveBaseGoal(const Pose2D& pose_b) {
+  move_base_msgs::MoveBaseGoal goal;
+  goal.target_pose.header.frame_id = cfg_.global_frame;
+  goal.target_pose.header.stamp = ros::Time::now();
+  goal.target_pose.pose = ros_conversions::toPoseMsg(pose_b);
+  unsigned id;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    id = ++move_base_goal_;
+  }
+  // The callbacks may still run after this goal is over: they only queue events, and the
+  // events of an older goal are dropped.
+  auto current = [this, id] { return id == move_base_goal_; };
+  move_base_.sendGoal(
+      goal,
+      [this, current](const actionlib::SimpleClientGoalState& state, const move_base_msgs::MoveBaseResultConstPtr&) {
+        Event e(Event::Kind::kMoveBaseDone);
+        e.succeeded = state == actionlib::SimpleClientGoalState::SUCCEEDED;
+        e.state = state.toString();
+        e.text = state.getText();
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (current() && accepting_) events_.push_back(std::move(e));
+        events_cv_.notify_all();
+      },
+      MoveBaseClient::SimpleActiveCallback(),
+      [this, current](const move_base_msgs::MoveBaseFeedbackConstPtr& f) {
+        Event e(Event::Kind::kMoveBaseFeedback);
+        e.robot = {f->base_position.pose.position.x, f->base_position.pose.position.y};
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (current() && accepting_) events_.push_back(std::move(e));
+        events_cv_.notify_all();
+      });
+}
+
+bool MissionServer::apply(const mission::Mission::Step& step) {
+  if (step.cmd) cmd_pub_.publish(ros_conversions::toTwistMsg(*step.cmd));
+  if (step.cancel_move_base) move_base_.cancelGoal();
+  for (const std::string& line : step.feedback) {
+    ROS_INFO("%s", line.c_str());
+    InfoFeedback f;
+    f.status = line;
+    server_.publishFeedback(f);
+  }
+  if (step.move_base_goal) sendMoveBaseGoal(*step.move_base_goal);
+  if (step.outcome == mission::Mission::Outcome::kActive) return false;
+  finish(step);
+  return true;
+}
+
+void MissionServer::finish(const mission::Mission::Step& step) {
+  using Outcome = mission::Mission::Outcome;
+  if (step.outcome == Outcome::kPreempted) {
+    server_.setPreempted(InfoResult(), step.text);
+    return;
+  }
+  if (step.outcome == Outcome::kAborted) {
+    ROS_WARN("goal aborted: %s", step.text.c_str());
+    server_.setAborted(InfoResult(), step.text);
+    return;
+  }
+  InfoResult result;
+  for (size_t i = 0; i < step.tables.size(); ++i) {
+    const mission::Table& t = step.tables[i];
+    result.obstacles_positions_x.push_back(float(t.position.x));
+    result.obstacles_positions_y.push_back(float(t.position.y));
+    ROS_INFO("table %zu at (%.3f, %.3f) in %s, radius %.3f m", i + 1, t.position.x, t.position.y,
+             cfg_.mission.result_frame.c_str(), t.radius);
+  }
+  publishPictures(step);
+  // Feedback and result travel on separate topics, and actionlib clients drop feedback
+  // that arrives after the result: give the last line time to get there first.
+  ros::WallDuration(cfg_.feedback_grace).sleep();
+  server_.setSucceeded(result, step.text);
+}
+
+void MissionServer::execute(const InfoGoalConstPtr& goal) {
+  const mission::MissionGoal g{goal->pose_B_x, goal->pose_B_y, goal->pose_B_yaw, goal->motion_control_law != 0};
+  if (std::string why = mission::Mission::goalProblem(g); !why.empty()) {
+    ROS_WARN("%s", why.c_str());
+    server_.setAborted(InfoResult(), why);
+    return;
+  }
+  ROS_INFO("new goal: Pose_B (%.3f, %.3f, %.3f rad), control law %s", g.x, g.y, g.yaw,
+           g.motion_control_law ? "on" : "off");
+  mission::Mission mission(cfg_.mission, [this](const std::string& frame, double stamp, Pose2D* laser,
+                                                std::string* why) { return locateLaser(frame, stamp, laser, why); });
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    events_.clear();
+    accepting_ = true;
+  }
+  bool over = apply(mission.start(g, now()));
+  while (!over) {
+    std::deque<Event> events;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      events_cv_.wait_for(lock, std::chrono::milliseconds(20), [this] { return !events_.empty(); });
+      events.swap(events_);
+    }
+    for (const Event& e : events) {
+      if (over) break;
+      switch (e.kind) {
+        case Event::Kind::kScan:
+          over = apply(mission.onScan(ros_conversions::toScan(*e.scan), e.scan->header.frame_id, now()));
+          break;
+        case Event::Kind::kMoveBaseFeedback: over = apply(mission.onMoveBaseFeedback(e.robot, now())); break;
+        case Event::Kind::kMoveBaseDone: over = apply(mission.onMoveBaseDone(e.succeeded, e.state, e.text, now())); break;
+      }
+    }
+    if (over) break;
+    if (server_.isPreemptRequested() || !ros::ok()) over = apply(mission.cancel(now()));
+    else over = apply(mission.tick(now(), move_base_.isServerConnected()));
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  accepting_ = false;
+  events_.clear();
+}
+
+void MissionServer::publishPictures(const mission::Mission::Step& step) {
+  const cv::Mat img = mission::plotClusters(step.detection, cfg_.plot);
+  try {
+    if (cv::imwrite(cfg_.plot_path, img)) ROS_INFO("cluster image written to %s", cfg_.plot_path.c_str());
+    else ROS_WARN("could not write the cluster image to %s", cfg_.plot_path.c_str());
+  } catch (const cv::Exception& e) {
+    ROS_WARN("could not write the cluster image to %s: %s", cfg_.plot_path.c_str(), e.what());
+  }
+  std_msgs::Header header;  // the picture is drawn in the laser's frame, the markers in result_frame
+  header.stamp = ros::Time(step.scan_stamp);
+  header.frame_id = step.scan_frame;
+  image_pub_.publish(cv_bridge::CvImage(header, "bgr8", img).toImageMsg());
+  header.frame_id = cfg_.mission.result_frame;
+
+  visualization_msgs::MarkerArray markers;
+  visualization_msgs::Marker clear;
+  clear.action = visualization_msgs::Marker::DELETEALL;
+  markers.markers.push_back(clear);
+  int id = 0;
+  for (const mission::Table& t : step.tables) {
+    visualization_msgs::Marker m;
+    m.header = header;
+    m.ns = "tables";
+    m.id = id++;
+    m.type = visualization_msgs::Marker::CYLINDER;
+    m.pose.position.x = t.position.x;
+    m.pose.position.y = t.position.y;
+    m.pose.position.z = 0.4;
+    m.pose.orientation.w = 1.0;
+    m.scale.x = m.scale.y = 2.0 * (t.radius > 0 ? t.radius : cfg_.mission.detector.table_radius);
+    m.scale.z = 0.8;
+    m.color.r = 1.0f;
+    m.color.g = 0.6f;
+    m.color.a = 0.8f;
+    markers.markers.push_back(m);
+    m.ns = "labels";
+    m.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+    m.text = std::to_string(id);
+    m.pose.position.z = 1.0;
+    m.scale.z = 0.3;
+    m.color.r = m.color.g = m.color.b = 1.0f;
+    markers.markers.push_back(m);
+  }
+  markers_pub_.publish(markers);
+}
+
+}  // namespace assignment1

@@ -1,0 +1,84 @@
+// The mission's action server (action/Info.action at /assignment1): the ROS shell around
+// mission::Mission. It turns scans, move_base's news and time into calls of the mission and
+// carries out what they return. Only standard topics, actions and tf, so it runs the same
+// against the simulator and against Tiago with the real move_base.
+#pragma once
+
+#include <actionlib/client/simple_action_client.h>
+#include <actionlib/server/simple_action_server.h>
+#include <move_base_msgs/MoveBaseAction.h>
+#include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <string>
+
+#include "assignment1/InfoAction.h"
+#include "assignment1/mission/cluster_plot.h"
+#include "assignment1/mission/mission.h"
+#include "param_reader.h"
+
+namespace assignment1 {
+
+struct ServerConfig {
+  mission::MissionConfig mission;
+  std::string global_frame = "map";  // Pose_B's frame
+  double feedback_grace = 0.2;       // wall s between the last feedback line and the result
+  std::string plot_path;             // default: $ROS_HOME/assignment1_clusters.png
+  mission::PlotConfig plot;
+  std::string move_base_action = "move_base";
+};
+
+/// Every private parameter of the server, with its default (config/server.yaml lists them).
+ServerConfig readServerConfig(ParamReader& params);
+
+class MissionServer {
+ public:
+  explicit MissionServer(const ServerConfig& config);
+
+ private:
+  using ActionServer = actionlib::SimpleActionServer<InfoAction>;
+  using MoveBaseClient = actionlib::SimpleActionClient<move_base_msgs::MoveBaseAction>;
+
+  // What the callbacks hand to the goal's thread, in the order they came.
+  struct Event {
+    enum class Kind { kScan, kMoveBaseFeedback, kMoveBaseDone };
+    explicit Event(Kind k) : kind(k) {}
+    Kind kind;
+    sensor_msgs::LaserScan::ConstPtr scan;
+    Vec2 robot;
+    bool succeeded = false;
+    std::string state, text;
+  };
+
+  void execute(const InfoGoalConstPtr& goal);
+  void onScan(const sensor_msgs::LaserScan::ConstPtr& msg);
+  void push(Event event);
+  /// Carries out one step of the mission; true when the goal is over.
+  bool apply(const mission::Mission::Step& step);
+  void sendMoveBaseGoal(const Pose2D& pose_b);
+  void finish(const mission::Mission::Step& step);
+  void publishPictures(const mission::Mission::Step& step);
+  bool locateLaser(const std::string& frame, double stamp, Pose2D* laser, std::string* why);
+
+  ServerConfig cfg_;
+  ros::NodeHandle nh_, pnh_;
+  tf2_ros::Buffer tf_;
+  tf2_ros::TransformListener listener_;
+  MoveBaseClient move_base_;
+  ActionServer server_;
+  ros::Publisher cmd_pub_, image_pub_, markers_pub_;
+  ros::Subscriber scan_sub_;
+
+  std::mutex mutex_;
+  std::condition_variable events_cv_;
+  std::deque<Event> events_;
+  bool accepting_ = false;        // a goal is running: queue what comes
+  unsigned move_base_goal_ = 0;   // which of our move_base goals the callbacks belong to
+};
+
+}  // namespace assignment1

@@ -1,0 +1,90 @@
+#include "assignment1/ros/conversions.h"
+
+#include <tf2/LinearMath/Quaternion.h>
+#include <tf2/utils.h>
+#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
+
+namespace assignment1::ros_conversions {
+
+geometry_msgs::Quaternion toQuaternionMsg(double yaw) {
+  tf2::Quaternion q;
+  q.setRPY(0.0, 0.0, yaw);
+  return tf2::toMsg(q);
+}
+
+double yawOf(const geometry_msgs::Quaternion& q) { return tf2::getYaw(q); }
+
+Pose2D toPose2D(const geometry_msgs::Transform& t) { return {t.translation.x, t.translation.y, yawOf(t.rotation)}; }
+
+Pose2D toPose2D(const geometry_msgs::Pose& p) { return {p.position.x, p.position.y, yawOf(p.orientation)}; }
+
+geometry_msgs::Pose toPoseMsg(const Pose2D& p) {
+  geometry_msgs::Pose m;
+  m.position.x = p.x;
+  m.position.y = p.y;
+  m.orientation = toQuaternionMsg(p.yaw);
+  return m;
+}
+
+geometry_msgs::Transform toTransformMsg(const Pose2D& p) {
+  geometry_msgs::Transform m;
+  m.translation.x = p.x;
+  m.translation.y = p.y;
+  m.rotation = toQuaternionMsg(p.yaw);
+  return m;
+}
+
+Twist toTwist(const geometry_msgs::Twist& t) { return {t.linear.x, t.angular.z}; }
+
+geometry_msgs::Twist toTwistMsg(const Twist& t) {
+  geometry_msgs::Twist m;
+  m.linear.x = t.v;
+  m.angular.z = t.w;
+  return m;
+}
+
+Scan toScan(const sensor_msgs::LaserScan& m) {
+  Scan s;
+  s.stamp = m.header.stamp.toSec();
+  s.angle_min = m.angle_min;
+  s.angle_increment = m.angle_increment;
+  s.range_min = m.range_min;
+  s.range_max = m.range_max;
+  s.ranges = m.ranges;
+  return s;
+}
+
+sensor_msgs::LaserScan toLaserScanMsg(const Scan& s) {
+  sensor_msgs::LaserScan m;
+  m.angle_min = float(s.angle_min);
+  m.angle_increment = float(s.angle_increment);
+  m.angle_max = float(s.angle_min + double(s.ranges.empty() ? 0 : s.ranges.size() - 1) * s.angle_increment);
+  m.range_min = float(s.range_min);
+  m.range_max = float(s.range_max);
+  m.ranges = s.ranges;
+  return m;
+}
+
+Grid toGrid(const nav_msgs::OccupancyGrid& m) {
+  Grid g;
+  g.width = int(m.info.width);
+  g.height = int(m.info.height);
+  g.resolution = m.info.resolution;
+  g.origin = {m.info.origin.position.x, m.info.origin.position.y};
+  g.cells = m.data;
+  return g;
+}
+
+nav_msgs::OccupancyGrid toOccupancyGridMsg(const Grid& g) {
+  nav_msgs::OccupancyGrid m;
+  m.info.width = uint32_t(g.width);
+  m.info.height = uint32_t(g.height);
+  m.info.resolution = float(g.resolution);
+  m.info.origin.position.x = g.origin.x;
+  m.info.origin.position.y = g.origin.y;
+  m.info.origin.orientation.w = 1.0;
+  m.data = g.cells;
+  return m;
+}
+
+}  // namespace assignment1::ros_conversions

@@ -1,0 +1,87 @@
+// The nodes' message conversions, on plain messages: no master needed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "assignment1/ros/conversions.h"
+
+namespace assignment1::ros_conversions {
+namespace {
+
+TEST(Conversions, YawRoundTripsThroughAQuaternion) {
+  for (double yaw : {0.0, 0.3, -1.2, 3.0, -3.1}) {
+    const geometry_msgs::Quaternion q = toQuaternionMsg(yaw);
+    EXPECT_NEAR(std::hypot(std::hypot(q.x, q.y), std::hypot(q.z, q.w)), 1.0, 1e-12);
+    EXPECT_NEAR(q.x, 0.0, 1e-12);
+    EXPECT_NEAR(q.y, 0.0, 1e-12);
+    EXPECT_NEAR(yawOf(q), yaw, 1e-12);
+  }
+  geometry_msgs::Quaternion half_turn;  // 180 degrees about z
+  half_turn.z = 1.0;
+  EXPECT_NEAR(std::abs(yawOf(half_turn)), kPi, 1e-12);
+}
+
+TEST(Conversions, PosesAndTransformsKeepThePlanarPart) {
+  const Pose2D p{1.5, -2.25, 0.7};
+  const Pose2D from_pose = toPose2D(toPoseMsg(p));
+  const Pose2D from_transform = toPose2D(toTransformMsg(p));
+  for (const Pose2D& q : {from_pose, from_transform}) {
+    EXPECT_DOUBLE_EQ(q.x, p.x);
+    EXPECT_DOUBLE_EQ(q.y, p.y);
+    EXPECT_NEAR(q.yaw, p.yaw, 1e-12);
+  }
+}
+
+TEST(Conversions, TwistUsesForwardAndYawRateOnly) {
+  geometry_msgs::Twist m = toTwistMsg({0.4, -0.2});
+  EXPECT_EQ(m.linear.x, 0.4);
+  EXPECT_EQ(m.angular.z, -0.2);
+  EXPECT_EQ(m.linear.y, 0.0);
+  m.linear.y = 5.0;  // a holonomic component the unicycle cannot use
+  const Twist t = toTwist(m);
+  EXPECT_EQ(t.v, 0.4);
+  EXPECT_EQ(t.w, -0.2);
+}
+
+TEST(Conversions, ScanKeepsGeometryStampAndRanges) {
+  sensor_msgs::LaserScan m;
+  m.header.stamp = ros::Time(12, 500000000);
+  m.angle_min = -1.0f;
+  m.angle_increment = 0.5f;
+  m.angle_max = 0.0f;
+  m.range_min = 0.05f;
+  m.range_max = 25.0f;
+  m.ranges = {1.0f, INFINITY, 2.0f};
+  const Scan s = toScan(m);
+  EXPECT_DOUBLE_EQ(s.stamp, 12.5);
+  EXPECT_DOUBLE_EQ(s.bearing(2), 0.0);
+  EXPECT_TRUE(s.valid(0));
+  EXPECT_FALSE(s.valid(1));
+  EXPECT_EQ(s.ranges, m.ranges);
+  const sensor_msgs::LaserScan back = toLaserScanMsg(s);
+  EXPECT_EQ(back.angle_max, m.angle_max);
+  EXPECT_EQ(back.angle_increment, m.angle_increment);
+  EXPECT_EQ(back.ranges, m.ranges);
+}
+
+TEST(Conversions, GridRoundTripsThroughAnOccupancyGrid) {
+  Grid g;
+  g.width = 3;
+  g.height = 2;
+  g.resolution = 0.1;
+  g.origin = {-1.0, 2.0};
+  g.cells = {0, 100, -1, 0, 0, 100};
+  const nav_msgs::OccupancyGrid m = toOccupancyGridMsg(g);
+  EXPECT_EQ(m.info.width, 3u);
+  EXPECT_EQ(m.info.origin.orientation.w, 1.0);
+  const Grid back = toGrid(m);
+  EXPECT_EQ(back.width, 3);
+  EXPECT_EQ(back.height, 2);
+  EXPECT_NEAR(back.resolution, 0.1, 1e-7);  // a float in the message
+  EXPECT_EQ(back.origin.x, -1.0);
+  EXPECT_EQ(back.cells, g.cells);
+  EXPECT_EQ(back.atPoint({-0.85, 2.05}), 100);
+}
+
+}  // namespace
+}  // namespace assignment1::ros_conversions

@@ -1,0 +1,233 @@
+// mission::Mission on plain inputs: the stage order, the feedback texts, every limit and
+// every way a goal ends. The closed-loop tests (test_mission.cpp) drive the same class
+// through the simulator.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "assignment1/mission/mission.h"
+
+using namespace assignment1;
+using namespace assignment1::mission;
+
+namespace {
+
+using Outcome = Mission::Outcome;
+using Stage = Mission::Stage;
+
+// Tiago's laser: 666 beams over +-1.9199 rad; walls on both sides at +-half_width (m).
+Scan corridorScan(double half_width) {
+  Scan s;
+  s.angle_min = -1.9199;
+  s.angle_increment = 2 * 1.9199 / 665;
+  s.range_min = 0.05;
+  s.range_max = 25.0;
+  for (int i = 0; i < 666; ++i) {
+    const double sb = std::abs(std::sin(s.bearing(size_t(i))));
+    s.ranges.push_back(sb > half_width / 25.0 ? float(half_width / sb) : INFINITY);
+  }
+  return s;
+}
+
+// A laser that is always found, 1 m ahead of the map's origin.
+bool locateAtOrigin(const std::string&, double, Pose2D* laser, std::string*) {
+  *laser = {1.0, 0.0, 0.0};
+  return true;
+}
+
+MissionConfig config() {
+  MissionConfig c;
+  c.result_frame = "map";
+  c.scan_topic = "/scan";
+  c.move_base_name = "/move_base";
+  return c;
+}
+
+std::vector<std::string> feedbackOf(const std::vector<Mission::Step>& steps) {
+  std::vector<std::string> out;
+  for (const Mission::Step& s : steps) out.insert(out.end(), s.feedback.begin(), s.feedback.end());
+  return out;
+}
+
+// Drives a mission without the law to the start of detection at t = 3 s.
+void toDetection(Mission* m, std::vector<Mission::Step>* steps) {
+  steps->push_back(m->start({2.0, 0.0, 0.5, false}, 0.0));
+  steps->push_back(m->tick(0.1, true));
+  steps->push_back(m->onMoveBaseFeedback({0.0, 0.0}, 0.2));
+  steps->push_back(m->onMoveBaseDone(true, "SUCCEEDED", "Goal reached.", 3.0));
+}
+
+}  // namespace
+
+TEST(Mission, RefusesGoalsWithNonFiniteFields) {
+  EXPECT_EQ(Mission::goalProblem({1.0, 2.0, 0.3, true}), "");
+  EXPECT_NE(Mission::goalProblem({NAN, 2.0, 0.3, true}).find("pose_B_x"), std::string::npos);
+  EXPECT_NE(Mission::goalProblem({1.0, 2.0, INFINITY, true}).find("pose_B_yaw is inf"), std::string::npos);
+}
+
+TEST(Mission, RunsTheStagesInTheReportsOrder) {
+  Mission m(config(), locateAtOrigin);
+  std::vector<Mission::Step> steps;
+  steps.push_back(m.start({2.0, 0.0, 0.5, true}, 0.0));
+  EXPECT_EQ(m.stage(), Stage::kCorridor);
+  double t = 0.0;
+  // 30 scans between near walls (in the corridor), then wide ones: the end on the 3rd.
+  for (int i = 0; i < 30; ++i) {
+    const Mission::Step s = m.onScan(corridorScan(0.45), "laser", t += 0.1);
+    ASSERT_TRUE(s.cmd.has_value());
+    EXPECT_DOUBLE_EQ(s.cmd->v, 0.1);
+    steps.push_back(s);
+  }
+  for (int i = 0; i < 3; ++i) steps.push_back(m.onScan(corridorScan(1.5), "laser", t += 0.1));
+  ASSERT_EQ(m.stage(), Stage::kWaitingForMoveBase);
+  ASSERT_TRUE(steps.back().cmd.has_value());
+  EXPECT_DOUBLE_EQ(steps.back().cmd->v, 0.0) << "the scan that shows the end commands a stop, not the law";
+  EXPECT_FALSE(m.tick(t += 0.1, false).move_base_goal) << "no goal before move_base answers";
+  const Mission::Step go = m.tick(t += 0.1, true);
+  ASSERT_TRUE(go.move_base_goal.has_value());
+  EXPECT_DOUBLE_EQ(go.move_base_goal->x, 2.0);
+  EXPECT_DOUBLE_EQ(go.move_base_goal->yaw, 0.5);
+  steps.push_back(go);
+  // move_base's feedback at 20 Hz: a distance line at most once a second.
+  int distance_lines = 0;
+  for (int i = 0; i < 60; ++i) {
+    const Mission::Step s = m.onMoveBaseFeedback({2.0 - 3.0 / (i + 1), 0.0}, t += 0.05);
+    distance_lines += int(s.feedback.size());
+    if (i == 0) {
+      EXPECT_EQ(s.feedback.at(0), "Distance to Pose_B: 3.00 m");
+    }
+  }
+  EXPECT_EQ(distance_lines, 3);  // at 0, 1 and 2 s of the 3 s
+  steps.push_back(m.onMoveBaseDone(true, "SUCCEEDED", "Goal reached.", t += 0.05));
+  EXPECT_EQ(m.stage(), Stage::kDetection);
+  Mission::Step last;
+  for (int i = 0; i < 5; ++i) last = m.onScan(corridorScan(1.5), "laser", t += 0.1);
+  steps.push_back(last);
+  EXPECT_EQ(last.outcome, Outcome::kSucceeded);
+  EXPECT_EQ(last.text, "Found 0 tables (map frame)");
+  EXPECT_DOUBLE_EQ(last.laser.x, 1.0);
+  EXPECT_EQ(last.scan_frame, "laser");
+  EXPECT_EQ(feedbackOf(steps), (std::vector<std::string>{kStartedLaw, kCorridorEnd, kStartedMoveBase,
+                                                          kArrived, kStartingDetection, kFinishedDetection}));
+  EXPECT_FALSE(m.active());
+}
+
+TEST(Mission, WithoutTheLawItStartsWithMoveBase) {
+  Mission m(config(), locateAtOrigin);
+  std::vector<Mission::Step> steps;
+  toDetection(&m, &steps);
+  EXPECT_EQ(feedbackOf(steps), (std::vector<std::string>{kStartedMoveBase, "Distance to Pose_B: 2.00 m", kArrived,
+                                                          kStartingDetection}));
+}
+
+TEST(Mission, DetectionAveragesComparableScansOnly) {
+  Mission m(config(), locateAtOrigin);
+  std::vector<Mission::Step> steps;
+  toDetection(&m, &steps);
+  Scan shorter = corridorScan(1.5);
+  shorter.ranges.resize(600);
+  EXPECT_EQ(m.onScan(corridorScan(1.5), "laser", 3.1).outcome, Outcome::kActive);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(m.onScan(shorter, "laser", 3.2).outcome, Outcome::kActive);
+    EXPECT_EQ(m.onScan(corridorScan(1.5), "other_laser", 3.2).outcome, Outcome::kActive);
+  }
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(m.onScan(corridorScan(1.5), "laser", 3.3).outcome, Outcome::kActive);
+  EXPECT_EQ(m.onScan(corridorScan(1.5), "laser", 3.4).outcome, Outcome::kSucceeded);
+}
+
+TEST(Mission, AbortsWhenTheTablesCannotBeLocated) {
+  Mission m(config(), [](const std::string&, double, Pose2D*, std::string* why) {
+    *why = "no tf from laser to map";
+    return false;
+  });
+  std::vector<Mission::Step> steps;
+  toDetection(&m, &steps);
+  Mission::Step s;
+  for (int i = 0; i < 5; ++i) s = m.onScan(corridorScan(1.5), "laser", 3.1 + 0.1 * i);
+  EXPECT_EQ(s.outcome, Outcome::kAborted);
+  EXPECT_EQ(s.text, "Cannot express the tables in 'map': no tf from laser to map");
+  EXPECT_TRUE(s.feedback.empty()) << "no 'finished' line for a detection that failed";
+}
+
+TEST(Mission, MoveBaseFailingAbortsWithItsStateAndText) {
+  Mission m(config(), locateAtOrigin);
+  m.start({2.0, 0.0, 0.5, false}, 0.0);
+  m.tick(0.1, true);
+  const Mission::Step s = m.onMoveBaseDone(false, "ABORTED", "The goal is in an occupied cell", 1.0);
+  EXPECT_EQ(s.outcome, Outcome::kAborted);
+  EXPECT_EQ(s.text, "move_base did not reach Pose_B (ABORTED): The goal is in an occupied cell");
+  EXPECT_FALSE(s.cancel_move_base) << "its goal is over already";
+  ASSERT_TRUE(s.cmd.has_value());
+  EXPECT_DOUBLE_EQ(s.cmd->v, 0.0);
+}
+
+TEST(Mission, EveryStageHasItsLimit) {
+  struct Case {
+    bool law;
+    double at;            // when the mission is ticked (nothing else happens)
+    bool connected;       // move_base answering
+    bool reach_navigation;
+    std::string text;
+    bool cancels_move_base;
+  };
+  const MissionConfig c = config();
+  const std::vector<Case> cases = {
+      {true, 2.5, true, false, "No laser scan on /scan for 2.0 s", false},
+      {false, 10.5, false, false, "No move_base action server at /move_base within 10.0 s", false},
+      {false, 301.0, true, true, "move_base did not reach Pose_B within 300.0 s (navigation_time_limit)", true},
+  };
+  for (const Case& k : cases) {
+    Mission m(c, locateAtOrigin);
+    m.start({2.0, 0.0, 0.5, k.law}, 0.0);
+    if (k.reach_navigation) {
+      ASSERT_TRUE(m.tick(0.0, true).move_base_goal.has_value());
+    }
+    EXPECT_EQ(m.tick(k.at - 1.0, k.connected).outcome, Outcome::kActive);
+    const Mission::Step s = m.tick(k.at, k.connected);
+    EXPECT_EQ(s.outcome, Outcome::kAborted) << k.text;
+    EXPECT_EQ(s.text, k.text);
+    EXPECT_EQ(s.cancel_move_base, k.cancels_move_base) << k.text;
+  }
+  // The corridor's own limit, with scans coming all along.
+  Mission m(c, locateAtOrigin);
+  m.start({2.0, 0.0, 0.5, true}, 0.0);
+  Mission::Step s;
+  for (double t = 0.1; t < 201.0 && s.outcome == Outcome::kActive; t += 0.1) s = m.onScan(corridorScan(0.45), "laser", t);
+  EXPECT_EQ(s.text, "The robot did not reach the end of the corridor within 200.0 s (corridor_time_limit)");
+  // Detection: one scan, then scans from another laser only.
+  Mission d(c, locateAtOrigin);
+  std::vector<Mission::Step> steps;
+  toDetection(&d, &steps);
+  Mission::Step e = d.onScan(corridorScan(1.5), "laser", 3.05);
+  for (double t = 3.1; t < 14.0 && e.outcome == Outcome::kActive; t += 0.1) e = d.onScan(corridorScan(1.5), "x", t);
+  EXPECT_EQ(e.text, "The detection did not finish within 10.0 s (detection_time_limit)");
+}
+
+TEST(Mission, CancelStopsTheRobotAndMoveBase) {
+  Mission m(config(), locateAtOrigin);
+  m.start({2.0, 0.0, 0.5, false}, 0.0);
+  m.tick(0.1, true);
+  const Mission::Step s = m.cancel(0.5);
+  EXPECT_EQ(s.outcome, Outcome::kPreempted);
+  EXPECT_TRUE(s.cancel_move_base);
+  ASSERT_TRUE(s.cmd.has_value());
+  EXPECT_DOUBLE_EQ(s.cmd->w, 0.0);
+  EXPECT_EQ(m.cancel(0.6).outcome, Outcome::kActive) << "a goal ends once";
+  EXPECT_EQ(m.onScan(corridorScan(1.5), "laser", 0.7).outcome, Outcome::kActive);
+}
+
+TEST(Mission, TimeJumpingBackAbortsAndTheNextGoalRuns) {
+  Mission m(config(), locateAtOrigin);
+  m.start({2.0, 0.0, 0.5, true}, 50.0);
+  m.onScan(corridorScan(0.45), "laser", 50.1);
+  const Mission::Step s = m.onScan(corridorScan(0.45), "laser", 0.1);
+  EXPECT_EQ(s.outcome, Outcome::kAborted);
+  EXPECT_EQ(s.text, "Time jumped back from 50.1 s to 0.1 s (did the simulator restart?)");
+  m.start({2.0, 0.0, 0.5, true}, 0.2);
+  const Mission::Step next = m.onScan(corridorScan(0.45), "laser", 0.3);
+  EXPECT_EQ(next.outcome, Outcome::kActive);
+  ASSERT_TRUE(next.cmd.has_value());
+  EXPECT_DOUBLE_EQ(next.cmd->v, 0.1);
+}
