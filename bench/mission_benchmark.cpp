@@ -86,11 +86,11 @@ void corridorSweep(benchmark::State& state, CorridorLawConfig::Mode mode) {
           sim::Simulation s(w, sim::SimulationConfig{});
           CorridorLawConfig c;
           c.mode = mode;
-          const closed_loop::CorridorResult r = closed_loop::driveCorridor(s, c);
-          if (!r.reached_end || r.collisions > 0) continue;
+          const closed_loop::MissionRun r = closed_loop::driveCorridor(s, c);
+          if (!r.corridor_done || r.collisions > 0) continue;
           ++good;
-          t_min = std::min(t_min, r.seconds), t_max = std::max(t_max, r.seconds);
-          x_min = std::min(x_min, r.end_pose.x), x_max = std::max(x_max, r.end_pose.x);
+          t_min = std::min(t_min, r.corridor_seconds), t_max = std::max(t_max, r.corridor_seconds);
+          x_min = std::min(x_min, r.corridor_end_pose.x), x_max = std::max(x_max, r.corridor_end_pose.x);
         }
   }
   state.counters["starts_through"] = good;

@@ -1,8 +1,11 @@
-// The navigation core driving the simulation core, with no ROS in between: what the
-// move_base_lite node does, at its controller rate, for tests and benchmarks.
+// The core libraries closing their loops on the simulation core, with no ROS in between:
+// the navigator as the move_base_lite node runs it, and the whole mission as the server
+// node runs it (with the navigator as its move_base), for tests, benchmarks and evaluation.
 #pragma once
 
+#include <algorithm>
 #include <deque>
+#include <random>
 #include <string>
 #include <utility>
 
@@ -17,6 +20,38 @@ namespace assignment1::closed_loop {
 inline Grid staticMapOf(const sim::World& world, double resolution = 0.05) {
   return sim::rasterise(world, resolution, 0.5);
 }
+
+/// Where the robot was when each recent scan was taken, as tf would tell the nodes, so that
+/// the costmap and the mission place scans where the laser was.
+class ScanPlacer {
+ public:
+  explicit ScanPlacer(const sim::Simulation& sim) : sim_(sim) {}
+  /// Call before each step.
+  void record() {
+    history_.emplace_back(sim_.time(), sim_.pose());
+    if (history_.size() > 64) history_.pop_front();
+  }
+  /// The laser's pose in the map frame at `stamp` (a scan's first beam).
+  Pose2D laserAt(double stamp) const {
+    Pose2D base = sim_.pose();
+    for (const auto& [t, p] : history_)
+      if (std::abs(t - stamp) < 1e-9) base = p;
+    const sim::LaserConfig& laser = sim_.config().laser;
+    return base.compose({laser.mount_x, laser.mount_y, 0.0});
+  }
+  /// The costmap's obstacle layer from the scan just taken, as move_base_lite updates it.
+  void updateCostmap(const Scan& scan, nav::Costmap* costmap) {
+    const Pose2D at_laser = laserAt(scan.stamp);
+    nav::scanToBeams(at_laser, scan, costmap->config().raytrace_range, &ends_, &hits_);
+    costmap->updateFromScan(at_laser.position(), sim_.pose().position(), ends_, hits_);
+  }
+
+ private:
+  const sim::Simulation& sim_;
+  std::deque<std::pair<double, Pose2D>> history_;
+  std::vector<Vec2> ends_;
+  std::vector<bool> hits_;
+};
 
 struct DriveResult {
   nav::Navigator::Outcome outcome = nav::Navigator::Outcome::kActive;
@@ -33,15 +68,11 @@ inline DriveResult driveTo(sim::Simulation& sim, const Pose2D& goal, const nav::
   const double t0 = sim.time(), dt = 1.0 / controller_frequency;
   const uint32_t collisions0 = sim.collisions();
   const int steps_per_cycle = std::max(1, int(std::lround(dt / sim.config().step)));
-  const sim::LaserConfig& laser = sim.config().laser;
-  std::deque<std::pair<double, Pose2D>> history;  // recent poses, to place each scan
-  std::vector<Vec2> ends;
-  std::vector<bool> hits;
+  ScanPlacer placer(sim);
   navigator.setGoal(goal, t0);
   DriveResult r;
   while (sim.time() - t0 < timeout) {
-    const Pose2D pose = sim.pose();
-    const nav::Navigator::Step step = navigator.step(costmap, pose, sim.odomTwist(), sim.time(), dt);
+    const nav::Navigator::Step step = navigator.step(costmap, sim.pose(), sim.odomTwist(), sim.time(), dt);
     if (step.outcome != nav::Navigator::Outcome::kActive) {
       r.outcome = step.outcome;
       r.text = step.text;
@@ -49,16 +80,8 @@ inline DriveResult driveTo(sim::Simulation& sim, const Pose2D& goal, const nav::
     }
     sim.command(step.cmd);
     for (int i = 0; i < steps_per_cycle; ++i) {
-      history.emplace_back(sim.time(), sim.pose());
-      if (history.size() > 64) history.pop_front();
-      if (!sim.step().scan_ready) continue;
-      const Scan& scan = sim.lastScan();
-      Pose2D base = sim.pose();
-      for (const auto& [t, p] : history)
-        if (std::abs(t - scan.stamp) < 1e-9) base = p;
-      const Pose2D at_laser = base.compose({laser.mount_x, laser.mount_y, 0.0});
-      nav::scanToBeams(at_laser, scan, costmap_config.raytrace_range, &ends, &hits);
-      costmap.updateFromScan(at_laser.position(), sim.pose().position(), ends, hits);
+      placer.record();
+      if (sim.step().scan_ready) placer.updateCostmap(sim.lastScan(), &costmap);
     }
   }
   sim.command({});
@@ -69,7 +92,7 @@ inline DriveResult driveTo(sim::Simulation& sim, const Pose2D& goal, const nav::
 
 }  // namespace assignment1::closed_loop
 
-#include "assignment1/mission/corridor_law.h"
+#include "assignment1/mission/mission.h"
 
 namespace assignment1::closed_loop {
 
@@ -82,34 +105,89 @@ inline std::vector<Scan> laserScans(const sim::World& world, const Pose2D& pose,
   return out;
 }
 
-struct CorridorResult {
-  bool reached_end = false;
-  double seconds = 0.0;
+struct MissionRun {
+  mission::Mission::Outcome outcome = mission::Mission::Outcome::kActive;
+  std::string text;                    // the goal's final status text
+  std::vector<std::string> feedback;   // every line, in order
+  std::vector<mission::Table> tables;  // in the map frame
+  bool corridor_done = false;          // the law's stage ended at the corridor's end
+  double corridor_seconds = 0.0;       // sim time from the goal to the corridor's end
+  Pose2D corridor_end_pose;            // ground truth when it ended
+  double seconds = 0.0;                // sim time from the goal to its end
   uint32_t collisions = 0;
-  Pose2D end_pose;
 };
 
-/// Drives the simulated robot with the corridor law, one command per scan, until the end
-/// detector fires or `timeout` sim seconds pass.
-inline CorridorResult driveCorridor(sim::Simulation& sim, const mission::CorridorLawConfig& law_config,
-                                    const mission::CorridorEndConfig& end_config = {}, double timeout = 150.0) {
-  mission::CorridorLaw law(law_config);
-  mission::CorridorEndDetector end(end_config);
-  const double t0 = sim.time();
-  const uint32_t c0 = sim.collisions();
-  CorridorResult r;
-  while (sim.time() - t0 < timeout && !r.reached_end) {
-    if (!sim.step().scan_ready) continue;
-    const Scan& scan = sim.lastScan();
-    const mission::CorridorCommand cmd = law.update(scan);
-    sim.command({cmd.linear, cmd.angular});
-    r.reached_end = end.update(scan);
+/// The whole mission in-process: mission::Mission (what the server node runs) fed by the
+/// simulator's scans, with nav::Navigator (what move_base_lite runs) as its move_base, at
+/// the controller rate. `corridor_only` stops when the corridor stage is over.
+inline MissionRun runMission(sim::Simulation& sim, const mission::MissionGoal& goal, mission::MissionConfig config,
+                             bool corridor_only = false, const nav::NavigatorConfig& nav_config = {},
+                             const nav::CostmapConfig& costmap_config = {}, double controller_frequency = 20.0) {
+  using mission::Mission;
+  config.result_frame = "map";
+  const double t0 = sim.time(), dt = 1.0 / controller_frequency;
+  const uint32_t collisions0 = sim.collisions();
+  const int steps_per_cycle = std::max(1, int(std::lround(dt / sim.config().step)));
+  ScanPlacer placer(sim);
+  nav::Costmap costmap(staticMapOf(sim.world()), costmap_config);
+  nav::Navigator navigator(nav_config);
+  bool navigating = false;
+  Mission mission(config, [&](const std::string&, double stamp, Pose2D* laser, std::string*) {
+    *laser = placer.laserAt(stamp);
+    return true;
+  });
+  MissionRun r;
+  auto apply = [&](const Mission::Step& s) {
+    if (s.cmd) sim.command(*s.cmd);
+    if (s.cancel_move_base) navigating = false;
+    r.feedback.insert(r.feedback.end(), s.feedback.begin(), s.feedback.end());
+    if (s.move_base_goal) {
+      navigator.setGoal(*s.move_base_goal, sim.time());
+      navigating = true;
+    }
+    if (s.outcome == Mission::Outcome::kActive) return;
+    r.outcome = s.outcome;
+    r.text = s.text;
+    r.tables = s.tables;
+  };
+  apply(mission.start(goal, t0));
+  for (int64_t i = 0; mission.active(); ++i) {
+    if (navigating && i % steps_per_cycle == 0) {
+      const nav::Navigator::Step n = navigator.step(costmap, sim.pose(), sim.odomTwist(), sim.time(), dt);
+      sim.command(n.cmd);
+      apply(mission.onMoveBaseFeedback(sim.pose().position(), sim.time()));
+      if (n.outcome != nav::Navigator::Outcome::kActive) {
+        navigating = false;
+        const bool ok = n.outcome == nav::Navigator::Outcome::kSucceeded;
+        apply(mission.onMoveBaseDone(ok, ok ? "SUCCEEDED" : "ABORTED", n.text, sim.time()));
+      }
+    }
+    apply(mission.tick(sim.time(), true));
+    placer.record();
+    if (sim.step().scan_ready) {
+      const Scan& scan = sim.lastScan();
+      placer.updateCostmap(scan, &costmap);
+      apply(mission.onScan(scan, "base_laser_link", sim.time()));
+    }
+    if (!r.corridor_done && goal.motion_control_law && mission.stage() != Mission::Stage::kCorridor &&
+        r.outcome == Mission::Outcome::kActive) {
+      r.corridor_done = true;
+      r.corridor_seconds = sim.time() - t0;
+      r.corridor_end_pose = sim.pose();
+      if (corridor_only) break;
+    }
   }
   sim.command({});
   r.seconds = sim.time() - t0;
-  r.collisions = sim.collisions() - c0;
-  r.end_pose = sim.pose();
+  r.collisions = sim.collisions() - collisions0;
   return r;
+}
+
+/// The mission's corridor stage alone: the law from the robot's pose to the corridor's end.
+inline MissionRun driveCorridor(sim::Simulation& sim, const mission::CorridorLawConfig& law) {
+  mission::MissionConfig config;
+  config.law = law;
+  return runMission(sim, {11.0, 0.0, -kPi / 4, true}, config, /*corridor_only=*/true);
 }
 
 }  // namespace assignment1::closed_loop

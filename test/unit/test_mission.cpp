@@ -8,6 +8,7 @@
 
 #include "assignment1/mission/cluster_plot.h"
 #include "assignment1/mission/corridor_law.h"
+#include "assignment1/mission/mission.h"
 #include "assignment1/mission/table_detector.h"
 #include "support/closed_loop.h"
 
@@ -93,7 +94,7 @@ TEST(CorridorLaw, ParametersChangeTheGains) {
 }
 
 namespace {
-closed_loop::CorridorResult corridorFrom(const Pose2D& start, CorridorLawConfig::Mode mode) {
+closed_loop::MissionRun corridorFrom(const Pose2D& start, CorridorLawConfig::Mode mode) {
   sim::World w = sim::loadWorldFile(WORLDS_DIR "/robotics_library.yaml");
   w.start = start;
   sim::Simulation s(w, sim::SimulationConfig{});
@@ -108,11 +109,11 @@ TEST(CorridorLaw, DefaultModeReachesTheEndFromTheWholeStartBox) {
   for (double dx : {-0.3, -0.15, 0.0, 0.15, 0.3})
     for (double dy : {-0.3, -0.15, 0.0, 0.15, 0.3})
       for (double deg : {-20.0, -10.0, 0.0, 10.0, 20.0}) {
-        const closed_loop::CorridorResult r = corridorFrom({dx, dy, deg * kPi / 180}, CorridorLawConfig::Mode::kCentering);
-        EXPECT_TRUE(r.reached_end) << dx << " " << dy << " " << deg;
+        const closed_loop::MissionRun r = corridorFrom({dx, dy, deg * kPi / 180}, CorridorLawConfig::Mode::kCentering);
+        EXPECT_TRUE(r.corridor_done) << dx << " " << dy << " " << deg;
         EXPECT_EQ(r.collisions, 0u) << dx << " " << dy << " " << deg;
-        EXPECT_GT(r.end_pose.x, 6.0) << "past the corridor's end, not at the door posts";
-        EXPECT_LT(r.end_pose.x, 7.0) << "detected soon after it";
+        EXPECT_GT(r.corridor_end_pose.x, 6.0) << "past the corridor's end, not at the door posts";
+        EXPECT_LT(r.corridor_end_pose.x, 7.0) << "detected soon after it";
       }
 }
 
@@ -121,20 +122,20 @@ TEST(CorridorLaw, BothModesThroughAPlainStraightCorridor) {
     sim::Simulation s(sim::loadWorldFile(WORLDS_DIR "/straight_corridor.yaml"), sim::SimulationConfig{});
     CorridorLawConfig c;
     c.mode = mode;
-    const closed_loop::CorridorResult r = closed_loop::driveCorridor(s, c);
-    EXPECT_TRUE(r.reached_end);
+    const closed_loop::MissionRun r = closed_loop::driveCorridor(s, c);
+    EXPECT_TRUE(r.corridor_done);
     EXPECT_EQ(r.collisions, 0u);
-    EXPECT_GT(r.end_pose.x, 5.3) << "the corridor ends at x = 5.5";
-    EXPECT_LT(r.end_pose.x, 6.5);
+    EXPECT_GT(r.corridor_end_pose.x, 5.3) << "the corridor ends at x = 5.5";
+    EXPECT_LT(r.corridor_end_pose.x, 6.5);
   }
 }
 
 TEST(CorridorLaw, ReportModeFromTheNominalStart) {
-  const closed_loop::CorridorResult r = corridorFrom({0, 0, 0}, CorridorLawConfig::Mode::kReport);
-  EXPECT_TRUE(r.reached_end);
+  const closed_loop::MissionRun r = corridorFrom({0, 0, 0}, CorridorLawConfig::Mode::kReport);
+  EXPECT_TRUE(r.corridor_done);
   EXPECT_EQ(r.collisions, 0u);
   // ...but not from everywhere in the box: from 0.3 m left it meets the door's edge.
-  const closed_loop::CorridorResult off = corridorFrom({0, 0.3, 0}, CorridorLawConfig::Mode::kReport);
+  const closed_loop::MissionRun off = corridorFrom({0, 0.3, 0}, CorridorLawConfig::Mode::kReport);
   EXPECT_GT(off.collisions, 0u) << "if this passes, the report's law got better: update the README";
 }
 
@@ -301,4 +302,36 @@ TEST(ClusterPlot, DrawsAnImageOfTheConfiguredSize) {
   const double px = 250.0 / 6.0;
   const cv::Vec3b at = img.at<cv::Vec3b>(int(250 - 2.0 * px), int(250 - 0.5 * px));
   EXPECT_NE(at, cv::Vec3b(255, 255, 255));
+}
+
+// The whole mission in-process: the server's Mission with the navigator as its move_base,
+// on the simulator core: the same code the nodes run, without ROS in between.
+TEST(Mission, WholeMissionOnTheDefaultWorldWithAndWithoutTheLaw) {
+  const sim::World world = sim::loadWorldFile(WORLDS_DIR "/robotics_library.yaml");
+  for (const bool law : {true, false}) {
+    sim::Simulation s(world, sim::SimulationConfig{});
+    const closed_loop::MissionRun r = closed_loop::runMission(s, {11.0, 0.0, -kPi / 4, law}, MissionConfig{});
+    ASSERT_EQ(r.outcome, Mission::Outcome::kSucceeded) << r.text;
+    EXPECT_EQ(r.collisions, 0u);
+    EXPECT_EQ(r.corridor_done, law);
+    std::vector<std::string> fixed_lines;
+    int distance_lines = 0;
+    for (const std::string& line : r.feedback) {
+      if (line.rfind("Distance to Pose_B: ", 0) == 0) ++distance_lines;
+      else fixed_lines.push_back(line);
+    }
+    std::vector<std::string> expected = {kStartedMoveBase, kArrived, kStartingDetection, kFinishedDetection};
+    if (law) expected.insert(expected.begin(), {kStartedLaw, kCorridorEnd});
+    EXPECT_EQ(fixed_lines, expected);
+    EXPECT_GT(distance_lines, 10) << "about one a second while move_base drives";
+    std::vector<Vec2> cylinders;
+    for (const sim::Obstacle& o : world.obstacles)
+      if (o.footprint.kind == sim::Footprint::Kind::kCircle) cylinders.push_back(o.footprint.center);
+    ASSERT_EQ(r.tables.size(), cylinders.size());
+    for (const Vec2& c : cylinders) {
+      double best = 1e9;
+      for (const Table& t : r.tables) best = std::min(best, norm(t.position - c));
+      EXPECT_LT(best, 0.05) << "table at (" << c.x << ", " << c.y << ")";
+    }
+  }
 }
