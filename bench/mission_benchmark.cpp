@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "assignment1/mission/corridor_law.h"
+#include "assignment1/mission/mission.h"
 #include "assignment1/mission/table_detector.h"
 #include "support/closed_loop.h"
 
@@ -103,6 +104,23 @@ void BM_CorridorSweepReportLaw(benchmark::State& state) { corridorSweep(state, C
 void BM_CorridorSweepCenteringLaw(benchmark::State& state) { corridorSweep(state, CorridorLawConfig::Mode::kCentering); }
 BENCHMARK(BM_CorridorSweepReportLaw)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_CorridorSweepCenteringLaw)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The whole default mission in-process (start, corridor with the law, Pose_B (11, 0, -45 deg),
+// detection): the server's Mission and move_base_lite's Navigator on the simulator core.
+void BM_WholeMissionInProcess(benchmark::State& state) {
+  double sim_s = 0.0, succeeded = 0.0, tables = 0.0;
+  for (auto _ : state) {
+    sim::Simulation s(defaultWorld(), sim::SimulationConfig{});
+    const closed_loop::MissionRun r = closed_loop::runMission(s, {11.0, 0.0, -kPi / 4, true}, MissionConfig{});
+    sim_s = r.seconds;
+    succeeded = r.outcome == Mission::Outcome::kSucceeded;
+    tables = double(r.tables.size());
+  }
+  state.counters["sim_seconds"] = sim_s;
+  state.counters["succeeded"] = succeeded;
+  state.counters["tables"] = tables;
+}
+BENCHMARK(BM_WholeMissionInProcess)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 void BM_CorridorLawPerScan(benchmark::State& state) {
   const Scan scan = scansAt({3.0, 0.1, 0.05}, 1, 5).front();

@@ -45,6 +45,7 @@ global_frame: map            # Pose_B's frame
 # plot_path: $ROS_HOME/assignment1_clusters.png by default
 plot_size: 500               # px (report)
 plot_range: 6.0              # m from the robot to the image's edge
+plot_robot_radius: 0.27      # m, the robot's disc in the picture
 
 # --- limits ---
 scan_timeout: 2.0            # s without a scan: abort
@@ -53,6 +54,8 @@ corridor_time_limit: 200.0   # s for the corridor stage
 navigation_time_limit: 300.0 # s for move_base to reach Pose_B
 detection_time_limit: 10.0   # s for the detection
 progress_period: 1.0         # s between "Distance to Pose_B" lines (at least 1)
+time_jump_tolerance: 0.5     # s: sim time going back by more than this (a simulator
+                             #   restart) aborts the goal
 feedback_grace: 0.2          # wall s from the last feedback line to the result: clients drop
                              #   feedback that arrives after the result
 move_base_action: move_base

@@ -24,14 +24,14 @@ cv::Mat plotClusters(const Detection& d, const PlotConfig& cfg) {
         c.is_table ? kPalette[size_t(table_index) % colours] : kPalette[i % colours] * 0.4 + cv::Scalar(140, 140, 140);
     for (const Vec2& p : c.points) cv::circle(img, pixel(p), 1, colour, cv::FILLED);
     if (!c.is_table) continue;
-    const double r = c.radius > 0 ? c.radius : 0.1831;
+    const double r = c.radius > 0 ? c.radius : cfg.table_radius;
     cv::circle(img, pixel(c.center), std::max(2, int(std::lround(r * px_per_m))), colour, 2, cv::LINE_AA);
     cv::drawMarker(img, pixel(c.center), colour, cv::MARKER_CROSS, 8, 1);
     cv::putText(img, std::to_string(++table_index), pixel(c.center) + cv::Point(10, -10), cv::FONT_HERSHEY_SIMPLEX,
                 0.5, colour, 1, cv::LINE_AA);
   }
   // The robot: the laser at the centre, an arrow along its x axis.
-  cv::circle(img, centre, int(std::lround(0.27 * px_per_m)), cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  cv::circle(img, centre, int(std::lround(cfg.robot_radius * px_per_m)), cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   cv::arrowedLine(img, centre, pixel({0.4, 0.0}), cv::Scalar(0, 0, 0), 2, cv::LINE_AA, 0, 0.3);
   // 1 m scale bar.
   const cv::Point bar(15, cfg.size - 20);

@@ -83,6 +83,8 @@ ServerConfig readServerConfig(ParamReader& p) {
   c.plot_path = p.text("plot_path", defaultPlotPath());
   c.plot.size = p.integer("plot_size", c.plot.size, 50, 5000);
   c.plot.range = p.number("plot_range", c.plot.range, 0.5, 100.0);
+  c.plot.robot_radius = p.number("plot_robot_radius", c.plot.robot_radius, 0.0, 10.0);
+  c.plot.table_radius = d.table_radius;
   c.move_base_action = p.text("move_base_action", c.move_base_action);
   return c;
 }

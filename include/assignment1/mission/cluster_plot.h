@@ -11,6 +11,9 @@ namespace assignment1::mission {
 struct PlotConfig {
   int size = 500;         // pixels, square (report: 500 x 500)
   double range = 6.0;     // metres from the robot to the image's edge
+  double robot_radius = 0.27;  // m, the base's disc
+  double table_radius = 0.0;   // m, drawn for a table the detector gives no radius (report
+                               //   mode); the server sets the detector's table_radius
 };
 
 /// BGR image; the laser at the centre, its x axis pointing up.
