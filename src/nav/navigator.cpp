@@ -2,16 +2,13 @@
 
 #include <cctype>
 #include <cmath>
-#include <cstdio>
+
+#include "assignment1/common/format.h"
 
 namespace assignment1::nav {
 
 namespace {
-std::string seconds(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f s", v);
-  return text;
-}
+std::string seconds(double v) { return fixed(v) + " s"; }
 std::string capitalised(std::string s) {
   if (!s.empty()) s[0] = char(std::toupper(static_cast<unsigned char>(s[0])));
   return s;
