@@ -1,10 +1,13 @@
-"""What the client-level tests share: the report's feedback and the world's tables."""
+"""What the tests share: the report's feedback, the world's tables, and yaw <-> quaternion
+through KDL (python3-pykdl, what tf2_geometry_msgs and tf2_kdl convert with)."""
 import json
 import math
 import os
 
+import PyKDL
 import rospkg
 import yaml
+from geometry_msgs.msg import Quaternion
 
 FIXED = ["The robot started moving using the motion control law",
          "The robot has reached the end of the corridor",
@@ -12,6 +15,16 @@ FIXED = ["The robot started moving using the motion control law",
          "The robot has arrived at the goal location and it stopped",
          "The robot is starting the detection of the obstacles",
          "The robot has finished the detection of the obstacles"]
+
+
+def quaternion_of_yaw(yaw):
+    """A geometry_msgs/Quaternion turning yaw radians about z."""
+    return Quaternion(*PyKDL.Rotation.RPY(0.0, 0.0, yaw).GetQuaternion())
+
+
+def yaw_of(q):
+    """The yaw (radians, in [-pi, pi]) of a geometry_msgs/Quaternion."""
+    return PyKDL.Rotation.Quaternion(q.x, q.y, q.z, q.w).GetRPY()[2]
 
 
 def world_tables():

@@ -63,6 +63,17 @@ class ClientTest(unittest.TestCase):
         check_mission_json(self, json_line(proc.stdout), law=False)
         self.assertEqual(len(proc.stdout.strip().splitlines()), 1, "nothing but the JSON on stdout")
 
+    def test_first_feedback_reaches_the_client_every_time(self):
+        # Pose_B at the start pose: move_base succeeds at once, so the goal's first feedback
+        # follows the goal within milliseconds, the race a client must not lose.
+        for run in range(20):
+            self.reset()
+            proc = client(0, 0, 0, 0, 0, "--no-control-law", "--json")
+            self.assertEqual(proc.returncode, 0, "run %d: %s" % (run, proc.stderr))
+            out = json_line(proc.stdout)
+            self.assertEqual(out["feedback"][:1], [FIXED[2]], "run %d lost the first feedback" % run)
+            self.assertEqual(out["feedback"][-1], FIXED[5], "run %d" % run)
+
     def test_text_mission_with_the_control_law(self):
         self.reset()
         proc = client(11, 0, 0, 0, -45)

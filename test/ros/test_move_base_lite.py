@@ -2,6 +2,8 @@
 """move_base_lite as a move_base user sees it: goals reached within tolerance with no
 collision, bad goals aborted with a reason, cancel and preemption."""
 import math
+import os
+import sys
 import unittest
 
 import actionlib
@@ -15,6 +17,9 @@ from std_srvs.srv import Empty
 
 from assignment1.srv import SetPose
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from mission_common import quaternion_of_yaw, yaw_of  # noqa: E402
+
 XY_TOLERANCE = 0.10
 YAW_TOLERANCE = 0.05
 
@@ -24,13 +29,8 @@ def goal(x, y, yaw, frame="map"):
     g.target_pose.header.frame_id = frame
     g.target_pose.pose.position.x = x
     g.target_pose.pose.position.y = y
-    g.target_pose.pose.orientation.z = math.sin(0.5 * yaw)
-    g.target_pose.pose.orientation.w = math.cos(0.5 * yaw)
+    g.target_pose.pose.orientation = quaternion_of_yaw(yaw)
     return g
-
-
-def yaw_of(q):
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
 
 
 class MoveBaseLiteTest(unittest.TestCase):

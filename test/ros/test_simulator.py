@@ -3,6 +3,7 @@
 import math
 import os
 import subprocess
+import sys
 import tempfile
 import time
 import unittest
@@ -19,9 +20,8 @@ from std_srvs.srv import Empty
 
 from assignment1.srv import SetPose
 
-
-def yaw_of(q):
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from mission_common import yaw_of  # noqa: E402
 
 
 class SimulatorTest(unittest.TestCase):
