@@ -55,12 +55,12 @@ include_directories(include ${catkin_INCLUDE_DIRS})
 add_library(assignment1_ros_conversions src/ros/conversions.cpp)
 target_link_libraries(assignment1_ros_conversions ${catkin_LIBRARIES})
 
-add_executable(simulator src/nodes/simulator_node.cpp)
-target_link_libraries(simulator assignment1_sim ${catkin_LIBRARIES})
+add_executable(simulator src/nodes/simulator_node.cpp src/nodes/simulator_ros.cpp)
+target_link_libraries(simulator assignment1_sim assignment1_ros_conversions ${catkin_LIBRARIES})
 add_dependencies(simulator ${PROJECT_NAME}_generate_messages_cpp)
 
-add_executable(move_base_lite src/nodes/move_base_lite_node.cpp)
-target_link_libraries(move_base_lite assignment1_nav ${catkin_LIBRARIES})
+add_executable(move_base_lite src/nodes/move_base_lite_node.cpp src/nodes/move_base_lite.cpp)
+target_link_libraries(move_base_lite assignment1_nav assignment1_ros_conversions ${catkin_LIBRARIES})
 
 add_executable(server src/nodes/server_node.cpp src/nodes/mission_server.cpp)
 target_link_libraries(server assignment1_mission assignment1_ros_conversions opencv_imgcodecs ${catkin_LIBRARIES})

@@ -1,0 +1,309 @@
+#include "move_base_lite.h"
+
+#include <geometry_msgs/Twist.h>
+#include <nav_msgs/Path.h>
+#include <tf2/LinearMath/Matrix3x3.h>
+#include <tf2/LinearMath/Quaternion.h>
+#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "assignment1/ros/conversions.h"
+
+namespace assignment1 {
+
+namespace {
+
+using move_base_msgs::MoveBaseGoal;
+using move_base_msgs::MoveBaseGoalConstPtr;
+
+// move_base's own test: finite, not near zero length, and a rotation about the vertical only.
+bool isPlanarQuaternion(const geometry_msgs::Quaternion& q) {
+  if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z) || !std::isfinite(q.w)) return false;
+  tf2::Quaternion t(q.x, q.y, q.z, q.w);
+  if (t.length2() < 1e-6) return false;
+  t.normalize();
+  const tf2::Vector3 up = tf2::Matrix3x3(t) * tf2::Vector3(0, 0, 1);
+  return std::abs(up.z() - 1.0) < 1e-3;
+}
+
+std::string fixed(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", v);
+  return text;
+}
+
+}  // namespace
+
+MoveBaseLiteConfig readMoveBaseLiteConfig(ParamReader& p) {
+  MoveBaseLiteConfig c;
+  c.controller_frequency = p.number("controller_frequency", c.controller_frequency, 1.0, 1000.0);
+  c.scan_timeout = p.number("scan_timeout", c.scan_timeout, 0.01, 1e6);
+  c.map_timeout = p.number("map_timeout", c.map_timeout, 0.0, 1e6);
+  c.global_frame = p.text("global_frame", c.global_frame);
+  c.robot_base_frame = p.text("robot_base_frame", c.robot_base_frame);
+  nav::NavigatorConfig& n = c.navigator;
+  n.planner_patience = p.number("planner_patience", n.planner_patience, 0.0, 1e6);
+  n.controller_patience = p.number("controller_patience", n.controller_patience, 0.0, 1e6);
+  n.planner_frequency = p.number("planner_frequency", n.planner_frequency, 0.0, 100.0);
+  n.blocked_path_lookahead = p.number("blocked_path_lookahead", n.blocked_path_lookahead, 0.0, 100.0);
+  n.arc_check_margin = p.number("arc_check_margin", n.arc_check_margin, 0.0, 10.0);
+  n.progress_distance = p.number("progress_distance", n.progress_distance, 0.0, 10.0);
+  n.progress_angle = p.number("progress_angle", n.progress_angle, 0.0, kPi);
+  n.planner.cost_factor = p.number("cost_factor", n.planner.cost_factor, 0.0, 1000.0);
+  n.planner.start_escape_radius = p.number("start_escape_radius", n.planner.start_escape_radius, 0.0, 10.0);
+  nav::CostmapConfig& m = c.costmap;
+  m.robot_radius = p.number("robot_radius", m.robot_radius, 0.01, 10.0);
+  m.inflation_radius = p.number("inflation_radius", m.inflation_radius, m.robot_radius, 20.0);
+  m.cost_scaling = p.number("cost_scaling_factor", m.cost_scaling, 0.0, 1000.0);
+  m.obstacle_range = p.number("obstacle_range", m.obstacle_range, 0.0, 100.0);
+  m.raytrace_range = p.number("raytrace_range", m.raytrace_range, 0.0, 100.0);
+  nav::TrackerConfig& t = n.tracker;
+  t.max_vel_x = p.number("max_vel_x", t.max_vel_x, 0.01, 10.0);
+  t.min_vel_x = p.number("min_vel_x", t.min_vel_x, 0.0, t.max_vel_x);
+  t.max_vel_theta = p.number("max_vel_theta", t.max_vel_theta, 0.01, 20.0);
+  t.min_in_place_vel_theta = p.number("min_in_place_vel_theta", t.min_in_place_vel_theta, 0.0, t.max_vel_theta);
+  t.acc_lim_x = p.number("acc_lim_x", t.acc_lim_x, 0.01, 100.0);
+  t.acc_lim_theta = p.number("acc_lim_theta", t.acc_lim_theta, 0.01, 100.0);
+  t.lookahead = p.number("lookahead", t.lookahead, 0.05, 10.0);
+  t.rotate_in_place_angle = p.number("rotate_in_place_angle", t.rotate_in_place_angle, 0.0, kPi);
+  t.slowdown_distance = p.number("slowdown_distance", t.slowdown_distance, 0.01, 100.0);
+  t.stopped_vel_x = p.number("stopped_vel_x", t.stopped_vel_x, 0.0, 10.0);
+  t.stopped_vel_theta = p.number("stopped_vel_theta", t.stopped_vel_theta, 0.0, 10.0);
+  t.xy_goal_tolerance = p.number("xy_goal_tolerance", t.xy_goal_tolerance, 0.001, 10.0);
+  t.yaw_goal_tolerance = p.number("yaw_goal_tolerance", t.yaw_goal_tolerance, 0.001, kPi);
+  return c;
+}
+
+MoveBaseLite::MoveBaseLite(MoveBaseLiteConfig config)
+    : cfg_(std::move(config)),
+      pnh_("~"),
+      listener_(tf_),
+      server_(nh_, "move_base", [this](const MoveBaseGoalConstPtr& goal) { execute(goal); }, false) {
+  cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
+  plan_pub_ = pnh_.advertise<nav_msgs::Path>("plan", 1, true);
+  goal_pub_ = pnh_.advertise<geometry_msgs::PoseStamped>("current_goal", 1, true);
+  own_goal_pub_ = nh_.advertise<move_base_msgs::MoveBaseActionGoal>("move_base/goal", 1);
+  map_sub_ = nh_.subscribe("map", 1, &MoveBaseLite::onMap, this);
+  scan_sub_ = nh_.subscribe("scan", 1, &MoveBaseLite::onScan, this);
+  odom_sub_ = nh_.subscribe("odom", 1, &MoveBaseLite::onOdom, this);
+  collisions_sub_ = nh_.subscribe("collisions", 1, &MoveBaseLite::onCollisions, this);
+  simple_goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &MoveBaseLite::onSimpleGoal, this);
+  server_.start();
+}
+
+MoveBaseLite::~MoveBaseLite() { publishStop(); }
+
+void MoveBaseLite::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+  const Grid m = ros_conversions::toGrid(*msg);
+  if (m.width <= 0 || m.height <= 0 || !(m.resolution > 0) || m.cells.size() != size_t(m.width) * size_t(m.height)) {
+    ROS_ERROR("ignoring a malformed map (%d x %d cells, %zu values, resolution %g)", m.width, m.height,
+              m.cells.size(), m.resolution);
+    return;
+  }
+  if (std::abs(ros_conversions::yawOf(msg->info.origin.orientation)) > 1e-6)
+    ROS_WARN("the map's origin is rotated; the rotation is ignored");
+  std::lock_guard<std::mutex> lock(mutex_);
+  costmap_ = std::make_unique<nav::Costmap>(m, cfg_.costmap);
+  ROS_INFO("map received: %d x %d cells at %.3f m", m.width, m.height, m.resolution);
+}
+
+void MoveBaseLite::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
+  if (!std::isfinite(msg->angle_min) || !std::isfinite(msg->angle_increment)) {
+    ROS_WARN_THROTTLE(5.0, "ignoring a scan with non-finite angles");
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  pending_scan_ = msg;
+  last_scan_time_ = ros::Time::now();
+}
+
+void MoveBaseLite::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  measured_ = ros_conversions::toTwist(msg->twist.twist);
+}
+
+void MoveBaseLite::onCollisions(const std_msgs::UInt32::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  collisions_ = msg->data;
+}
+
+void MoveBaseLite::onSimpleGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
+  // As move_base does: a goal from RViz becomes a goal of the action server itself.
+  move_base_msgs::MoveBaseActionGoal g;
+  g.header.stamp = ros::Time::now();
+  g.goal_id.stamp = g.header.stamp;
+  g.goal.target_pose = *msg;
+  own_goal_pub_.publish(g);
+}
+
+void MoveBaseLite::updateCostmap(const Pose2D& robot) {
+  sensor_msgs::LaserScan::ConstPtr scan;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    scan = pending_scan_;
+  }
+  if (!scan) return;
+  geometry_msgs::TransformStamped t;
+  try {
+    t = tf_.lookupTransform(cfg_.global_frame, scan->header.frame_id, scan->header.stamp);
+  } catch (const tf2::TransformException&) {
+    return;  // not yet: try again next cycle
+  }
+  const Pose2D laser = ros_conversions::toPose2D(t.transform);
+  nav::scanToBeams(laser, ros_conversions::toScan(*scan), cfg_.costmap.raytrace_range, &beam_ends_, &beam_hits_);
+  std::lock_guard<std::mutex> lock(mutex_);
+  costmap_->updateFromScan(laser.position(), robot.position(), beam_ends_, beam_hits_);
+  if (pending_scan_ == scan) pending_scan_.reset();
+}
+
+bool MoveBaseLite::robotPose(Pose2D* pose, std::string* why) {
+  try {
+    const geometry_msgs::TransformStamped t = tf_.lookupTransform(cfg_.global_frame, cfg_.robot_base_frame, ros::Time(0));
+    *pose = ros_conversions::toPose2D(t.transform);
+    return true;
+  } catch (const tf2::TransformException& e) {
+    *why = e.what();
+    return false;
+  }
+}
+
+void MoveBaseLite::publishStop() { cmd_pub_.publish(ros_conversions::toTwistMsg(Twist{})); }
+
+void MoveBaseLite::publishPlan(const std::vector<Vec2>& path) {
+  nav_msgs::Path msg;
+  msg.header.stamp = ros::Time::now();
+  msg.header.frame_id = cfg_.global_frame;
+  for (const Vec2& p : path) {
+    geometry_msgs::PoseStamped s;
+    s.header = msg.header;
+    s.pose = ros_conversions::toPoseMsg({p.x, p.y, 0.0});
+    msg.poses.push_back(s);
+  }
+  plan_pub_.publish(msg);
+}
+
+void MoveBaseLite::abort(const std::string& why) {
+  publishStop();
+  ROS_WARN("goal aborted: %s", why.c_str());
+  server_.setAborted(move_base_msgs::MoveBaseResult(), why);
+}
+
+std::string MoveBaseLite::accept(const MoveBaseGoal& goal, Pose2D* target) {
+  if (!isPlanarQuaternion(goal.target_pose.pose.orientation))
+    return "Aborting on goal because it was sent with an invalid quaternion";
+  if (!std::isfinite(goal.target_pose.pose.position.x) || !std::isfinite(goal.target_pose.pose.position.y))
+    return "Aborting on goal because its position is not a finite number";
+  geometry_msgs::PoseStamped in_map;
+  try {
+    in_map = tf_.transform(goal.target_pose, cfg_.global_frame, ros::Duration(1.0));
+  } catch (const tf2::TransformException& e) {
+    return "Failed to transform the goal pose from '" + goal.target_pose.header.frame_id + "' into the '" +
+           cfg_.global_frame + "' frame: " + e.what();
+  }
+  *target = ros_conversions::toPose2D(in_map.pose);
+  goal_pub_.publish(in_map);
+  return "";
+}
+
+bool MoveBaseLite::waitForMap() {
+  const ros::Time started = ros::Time::now();
+  ros::Rate rate(cfg_.controller_frequency);
+  for (bool said = false; ros::ok(); said = true) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (costmap_) return true;
+    }
+    if (!said) ROS_WARN("waiting for the map on %s", map_sub_.getTopic().c_str());
+    if (server_.isPreemptRequested()) {
+      publishStop();
+      server_.setPreempted();
+      return false;
+    }
+    if ((ros::Time::now() - started).toSec() > cfg_.map_timeout) {
+      abort("No map received on " + map_sub_.getTopic() + " within " + fixed(cfg_.map_timeout) + " s");
+      return false;
+    }
+    rate.sleep();
+  }
+  return false;
+}
+
+void MoveBaseLite::publishFeedback(const Pose2D& pose, const ros::Time& now) {
+  move_base_msgs::MoveBaseFeedback feedback;
+  feedback.base_position.header.stamp = now;
+  feedback.base_position.header.frame_id = cfg_.global_frame;
+  feedback.base_position.pose = ros_conversions::toPoseMsg(pose);
+  server_.publishFeedback(feedback);
+}
+
+void MoveBaseLite::execute(const MoveBaseGoalConstPtr& first) {
+  Pose2D target;
+  if (std::string why = accept(*first, &target); !why.empty()) return abort(why);
+  if (!waitForMap()) return;
+  nav::Navigator navigator(cfg_.navigator);
+  navigator.setGoal(target, ros::Time::now().toSec());
+  uint32_t collisions_at_start = collisionCount();
+  const double dt = 1.0 / cfg_.controller_frequency;
+  ros::Rate rate(cfg_.controller_frequency);
+  bool warned_stale = false;
+
+  for (; ros::ok(); rate.sleep()) {
+    if (server_.isPreemptRequested()) {
+      if (!server_.isNewGoalAvailable()) {
+        publishStop();
+        server_.setPreempted(move_base_msgs::MoveBaseResult(), "Goal canceled");
+        return;
+      }
+      // A new goal replaces this one without stopping, as with move_base.
+      if (std::string why = accept(*server_.acceptNewGoal(), &target); !why.empty()) return abort(why);
+      navigator.setGoal(target, ros::Time::now().toSec());
+      collisions_at_start = collisionCount();
+    }
+    const ros::Time now = ros::Time::now();
+    nav::Navigator::Step step;
+    Pose2D pose;
+    std::string why;
+    Twist measured;
+    ros::Time last_scan;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      measured = measured_;
+      last_scan = last_scan_time_;
+    }
+    if (collisionCount() > collisions_at_start) return abort("The robot base reported a collision");
+    const bool stale = last_scan.isZero() || (now - last_scan).toSec() > cfg_.scan_timeout;
+    if (stale && !warned_stale) ROS_WARN("no fresh scan on %s: stopped until one arrives", scan_sub_.getTopic().c_str());
+    warned_stale = stale;
+    const bool have_pose = robotPose(&pose, &why);
+    if (!have_pose) {
+      ROS_WARN_THROTTLE(2.0, "no robot pose from tf: %s", why.c_str());
+      step = navigator.hold(now.toSec(), "No robot pose from tf (" + why + ")");
+    } else if (stale) {
+      step = navigator.hold(now.toSec(), "No fresh laser scan on " + scan_sub_.getTopic());
+    } else {
+      updateCostmap(pose);
+      std::lock_guard<std::mutex> lock(mutex_);
+      step = navigator.step(*costmap_, pose, measured, now.toSec(), dt);
+    }
+    if (step.new_plan) publishPlan(navigator.path());
+    if (step.outcome == nav::Navigator::Outcome::kAborted) return abort(step.text);
+    if (step.outcome == nav::Navigator::Outcome::kSucceeded) {
+      publishStop();
+      server_.setSucceeded(move_base_msgs::MoveBaseResult(), step.text);
+      return;
+    }
+    cmd_pub_.publish(ros_conversions::toTwistMsg(step.cmd));
+    if (have_pose) publishFeedback(pose, now);
+  }
+  publishStop();
+  if (server_.isActive()) server_.setAborted(move_base_msgs::MoveBaseResult(), "move_base_lite is shutting down");
+}
+
+uint32_t MoveBaseLite::collisionCount() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return collisions_;
+}
+
+}  // namespace assignment1

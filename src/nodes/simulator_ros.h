@@ -1,0 +1,91 @@
+// The stage-like simulator's ROS shell around sim::Simulation. It owns time (/clock), steps
+// the core Simulation at a fixed rate and translates its state into the standard topics and tf.
+#pragma once
+
+#include <geometry_msgs/Twist.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <std_srvs/Empty.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "assignment1/SetPose.h"
+#include "assignment1/sim/simulation.h"
+#include "param_reader.h"
+
+namespace assignment1 {
+
+struct SimulatorFrames {
+  std::string map = "map";
+  std::string odom = "odom";
+  std::string base_footprint = "base_footprint";
+  std::string base_link = "base_link";
+  std::string laser = "base_laser_link";
+};
+
+struct SimulatorConfig {
+  std::string world = "robotics_library";  // a name in worlds/ or a path to a world file
+  std::string world_path;                  // the file `world` names
+  double real_time_factor = 1.0;           // 0: as fast as possible
+  double odom_rate = 50.0;                 // Hz of sim time
+  double base_link_height = 0.0985;
+  double map_resolution = 0.05, map_margin = 0.5;
+  double variance_xy = 1e-4, variance_yaw = 1e-3;
+  SimulatorFrames frames;
+  // ~start_x, ~start_y, ~start_yaw: each one given replaces that part of the world's start (NaN: not given)
+  double start_x = NAN, start_y = NAN, start_yaw = NAN;
+  sim::SimulationConfig sim;
+};
+
+/// Every private parameter of the simulator, with its default (config/simulator.yaml lists them).
+SimulatorConfig readSimulatorConfig(ParamReader& params);
+
+/// The arguments' remappings for ros::init, plus the one that keeps this node off its own
+/// /clock (see simulator_ros.cpp) unless the user remapped clock.
+ros::M_string simulatorRemappings(int argc, char** argv);
+
+/// The world file with the ~start_* overrides, simulated; logs what it loaded. Null (and a
+/// fatal line logged) when the world cannot be loaded or simulated.
+std::unique_ptr<sim::Simulation> loadSimulation(const SimulatorConfig& config);
+
+class SimulatorNode {
+ public:
+  SimulatorNode(SimulatorConfig config, std::unique_ptr<sim::Simulation> sim);
+
+  /// Steps the simulation until shutdown or requestStop(); the exit code.
+  int run();
+  /// Async-signal-safe (for SIGINT): run() finishes its step, reports and shuts ROS down.
+  static void requestStop();
+
+ private:
+  ros::Time now() const { return ros::Time(sim_->time()); }
+
+  void onCmdVel(const geometry_msgs::Twist::ConstPtr& msg);
+  bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
+  bool onSetPose(SetPose::Request& req, SetPose::Response& res);
+
+  void publishClock();
+  void publishStatic();
+  void publishMap();
+  void publishCollisions();
+  nav_msgs::Odometry odometry(const std::string& frame, const Pose2D& pose, const Twist& twist) const;
+  void publishOdometry();
+  void publishScan();
+
+  SimulatorConfig cfg_;
+  std::unique_ptr<sim::Simulation> sim_;
+  ros::NodeHandle nh_, pnh_;
+  ros::Publisher clock_pub_, scan_pub_, odom_pub_, truth_pub_, map_pub_, collisions_pub_;
+  ros::Subscriber cmd_sub_;
+  ros::ServiceServer reset_srv_, set_pose_srv_;
+  tf2_ros::TransformBroadcaster tf_;
+  tf2_ros::StaticTransformBroadcaster static_tf_;
+  int64_t odom_every_ = 1;
+};
+
+}  // namespace assignment1
