@@ -32,11 +32,13 @@
   <depend>tf2_ros</depend>
   <depend>tf2_geometry_msgs</depend>
   <depend>cv_bridge</depend>
-  <!-- ros/package.h, in the simulator node only: no installed header needs it -->
+  <!-- ros/package.h, in the nodes (simulator, src/nodes/param_reader.h) only: no installed header -->
   <build_depend>roslib</build_depend>
   <exec_depend>roslib</exec_depend>
   <!-- the client: rosgraph.is_master_online() -->
   <exec_depend>rosgraph</exec_depend>
+  <!-- the client, sim_monitor and the tests: yaw <-> quaternion through KDL -->
+  <exec_depend>python3-pykdl</exec_depend>
   <!-- rosdep keys from rosdistro's rosdep/base.yaml -->
   <depend>bullet</depend>
   <depend>eigen</depend>

@@ -1,8 +1,19 @@
 #!/usr/bin/python3
-"""A private parameter that the node never reads gets one warning naming it; real ones none."""
+"""A private parameter that the node never reads gets one warning naming it; real ones none.
+
+The server logs that warning once, at startup, a few tens of ms after it advertises /rosout,
+and roscpp cannot promise that line to a /rosout subscriber: one that connects later gets only
+the latched last line, and roscpp's /rosout thread may even leave startup lines queued until
+the node logs again (it waits on its condition variable without checking its queue). So the
+count is checked on the server's console (stderr: the same ROS_WARN lines, always complete),
+and /rosout for what holds whatever it got: never a line naming the known parameter, never a
+second warning, the warning's level and text as on the console when it came.
+"""
+import ctypes
 import re
 import signal
 import subprocess
+import sys
 import threading
 import time
 import unittest
@@ -12,52 +23,78 @@ import rostest
 from rosgraph_msgs.msg import Log
 
 UNKNOWN = "/server/kpp"  # set by unknown_params.test, like a typo in config/server.yaml
-KNOWN = "/server/kp"
+KNOWN = "/server/kp"     # set too, and one of the server's parameters
+
+
+def die_with_parent():
+    ctypes.CDLL(None).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG: no server left behind
+
+
+def names(name, text):
+    return re.search(re.escape(name) + r"(?![\w/])", text) is not None
 
 
 class UnknownParamsTest(unittest.TestCase):
     def setUp(self):
         rospy.init_node("test_unknown_params")
-        self.lines = []
         self.lock = threading.Lock()
+        self.rosout, self.console = [], []
         # /rosout itself: rostest starts no rosout node, so nothing aggregates on /rosout_agg.
         rospy.Subscriber("/rosout", Log, self.on_log, queue_size=1000)
         self.server = subprocess.Popen(["rosrun", "assignment1", "server", "__name:=server"],
-                                       stdout=subprocess.DEVNULL)  # its stderr goes to the test log
+                                       stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                                       preexec_fn=die_with_parent)
+        self.reader = threading.Thread(target=self.read_console, daemon=True)
+        self.reader.start()
 
     def tearDown(self):
         self.server.send_signal(signal.SIGINT)
         try:
-            self.server.communicate(timeout=15)
+            self.server.wait(timeout=15)
         except subprocess.TimeoutExpired:
             self.server.kill()
-            self.server.communicate()
+            self.server.wait()
+        self.reader.join(5)
 
     def on_log(self, msg):
         if msg.name == "/server":
             with self.lock:
-                self.lines.append(msg)
+                self.rosout.append(msg)
 
-    def server_lines(self):
+    def read_console(self):
+        for line in self.server.stderr:
+            sys.stderr.write(line)  # into the test's log
+            with self.lock:
+                self.console.append(line)
+
+    def lines(self):
         with self.lock:
-            return list(self.lines)
+            return list(self.console), list(self.rosout)
 
     def test_one_warning_names_the_unknown_parameter_and_none_the_known_one(self):
         deadline = time.time() + 30
-        while not any("mission server ready" in m.msg for m in self.server_lines()) and time.time() < deadline:
-            self.assertIsNone(self.server.poll(), "the server exited")
+        while not any("unknown parameter" in line for line in self.lines()[0]) and time.time() < deadline:
+            self.assertIsNone(self.server.poll(), "the server exited:\n" + "".join(self.lines()[0]))
             time.sleep(0.1)
-        time.sleep(0.5)  # anything still in flight
-        lines = self.server_lines()
-        self.assertTrue(any("mission server ready" in m.msg for m in lines), [m.msg for m in lines])
+        time.sleep(1.0)  # a second warning, if any, would be in by now
+        self.assertIsNone(self.server.poll(), "the server exited:\n" + "".join(self.lines()[0]))
+        console, rosout = self.lines()
 
-        unknown = [m for m in lines if "unknown parameter" in m.msg]
-        self.assertEqual(len(unknown), 1, [m.msg for m in unknown])
-        self.assertEqual(unknown[0].level, Log.WARN)
-        self.assertIn(UNKNOWN + " ", unknown[0].msg)
-        self.assertIn("see config/server.yaml", unknown[0].msg)
-        named_known = [m.msg for m in lines if re.search(re.escape(KNOWN) + r"\b", m.msg)]
-        self.assertEqual(named_known, [])
+        warnings = [line for line in console if "unknown parameter" in line]
+        self.assertEqual(len(warnings), 1, console)
+        self.assertIn("WARN", warnings[0])
+        self.assertTrue(names(UNKNOWN, warnings[0]), warnings[0])
+        self.assertIn("see config/server.yaml", warnings[0])
+        self.assertEqual([line for line in console if names(KNOWN, line)], [])
+
+        on_rosout = [m for m in rosout if "unknown parameter" in m.msg]
+        print("/rosout brought %d line(s) of the server, the warning %d time(s)" % (len(rosout), len(on_rosout)))
+        self.assertLessEqual(len(on_rosout), 1, [m.msg for m in on_rosout])
+        for m in on_rosout:
+            self.assertEqual(m.level, Log.WARN)
+            self.assertIn(m.msg, warnings[0])
+        self.assertEqual([m.msg for m in rosout if names(KNOWN, m.msg)], [])
+
         # The known one was read and kept; the defaults the node wrote back are not unknown.
         self.assertEqual(rospy.get_param(KNOWN), 2.5)
         self.assertTrue(rospy.has_param("/server/kd"))
