@@ -26,7 +26,7 @@ generate_messages(DEPENDENCIES actionlib_msgs std_msgs geometry_msgs)
 # DEPENDS OpenCV: include/assignment1/mission/cluster_plot.h (installed) includes OpenCV.
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES assignment1_sim assignment1_nav assignment1_mission
+  LIBRARIES assignment1_sim assignment1_nav assignment1_mission assignment1_ros_conversions
   CATKIN_DEPENDS message_runtime actionlib actionlib_msgs std_msgs std_srvs geometry_msgs
     sensor_msgs nav_msgs rosgraph_msgs move_base_msgs visualization_msgs roscpp rospy
     tf2 tf2_ros tf2_geometry_msgs cv_bridge
@@ -53,7 +53,7 @@ include_directories(include ${catkin_INCLUDE_DIRS})
 
 # The one place where core value types become messages and back.
 add_library(assignment1_ros_conversions src/ros/conversions.cpp)
-target_link_libraries(assignment1_ros_conversions ${catkin_LIBRARIES})
+target_link_libraries(assignment1_ros_conversions ${catkin_LIBRARIES} opencv_core)
 
 add_executable(simulator src/nodes/simulator_node.cpp src/nodes/simulator_ros.cpp)
 target_link_libraries(simulator assignment1_sim assignment1_ros_conversions ${catkin_LIBRARIES})

@@ -7,18 +7,6 @@
 
 namespace assignment1::mission {
 
-const char* toString(Mission::Stage stage) {
-  switch (stage) {
-    case Mission::Stage::kIdle: return "idle";
-    case Mission::Stage::kCorridor: return "corridor";
-    case Mission::Stage::kWaitingForMoveBase: return "waiting for move_base";
-    case Mission::Stage::kNavigation: return "navigation";
-    case Mission::Stage::kDetection: return "detection";
-    case Mission::Stage::kDone: return "done";
-  }
-  return "?";
-}
-
 Mission::Mission(const MissionConfig& config, LaserLocator locate_laser)
     : config_(config), locate_laser_(std::move(locate_laser)), law_(config.law), corridor_end_(config.corridor_end) {}
 
@@ -53,9 +41,9 @@ Mission::Step Mission::start(const MissionGoal& goal, double now) {
   return s;
 }
 
-Mission::Step Mission::finish(Step step, Outcome outcome, std::string text) {
+Mission::Step Mission::finish(Step step, Outcome outcome, std::string text, bool move_base_done) {
   // Every way out leaves the robot stopped, and move_base without a goal of ours.
-  if (stage_ == Stage::kNavigation && outcome != Outcome::kSucceeded) step.cancel_move_base = true;
+  if (stage_ == Stage::kNavigation && !move_base_done) step.cancel_move_base = true;
   step.cmd = Twist{};
   step.outcome = outcome;
   step.text = std::move(text);
@@ -63,11 +51,16 @@ Mission::Step Mission::finish(Step step, Outcome outcome, std::string text) {
   return step;
 }
 
-std::optional<Mission::Step> Mission::checkTime(double now) {
+std::optional<Mission::Step> Mission::checkTimeJump(double now) {
   if (now < last_now_ - config_.time_jump_tolerance)
     return abort("Time jumped back from " + fixed(last_now_) + " s to " + fixed(now) +
                  " s (did the simulator restart?)");
   last_now_ = std::max(last_now_, now);
+  return std::nullopt;
+}
+
+std::optional<Mission::Step> Mission::checkTime(double now) {
+  if (std::optional<Step> stop = checkTimeJump(now)) return stop;
   const double in_stage = now - stage_started_;
   switch (stage_) {
     case Stage::kCorridor:
@@ -113,6 +106,9 @@ Mission::Step Mission::onScan(const Scan& scan, const std::string& frame, double
     const CorridorCommand c = law_.update(scan);
     s.cmd = Twist{c.linear, c.angular};
   } else if (stage_ == Stage::kDetection) {
+    // Only scans taken at standstill: a scan still in flight when move_base reported the
+    // arrival may have been taken while the robot moved.
+    if (scan.stamp < stage_started_) return s;
     if (detection_scans_.empty()) {
       detection_frame_ = frame;
       detection_stamp_ = scan.stamp;
@@ -138,7 +134,7 @@ Mission::Step Mission::detect() {
   s.feedback.push_back(kFinishedDetection);
   const std::string text =
       "Found " + std::to_string(s.tables.size()) + " tables (" + config_.result_frame + " frame)";
-  return finish(std::move(s), Outcome::kSucceeded, text);
+  return finish(std::move(s), Outcome::kSucceeded, text, /*move_base_done=*/true);
 }
 
 Mission::Step Mission::onMoveBaseFeedback(Vec2 robot, double now) {
@@ -157,10 +153,10 @@ Mission::Step Mission::onMoveBaseDone(bool succeeded, const std::string& state, 
                                       double now) {
   if (stage_ != Stage::kNavigation) return {};
   if (std::optional<Step> stop = checkTime(now)) return *stop;
-  if (!succeeded) {
-    stage_ = Stage::kWaitingForMoveBase;  // its goal is over: nothing of ours to cancel
-    return abort("move_base did not reach Pose_B (" + state + (text.empty() ? std::string(")") : "): " + text));
-  }
+  if (!succeeded)
+    return finish({}, Outcome::kAborted,
+                  "move_base did not reach Pose_B (" + state + (text.empty() ? std::string(")") : "): " + text),
+                  /*move_base_done=*/true);
   Step s;
   s.cmd = Twist{};
   s.feedback = {kArrived, kStartingDetection};
@@ -171,8 +167,12 @@ Mission::Step Mission::onMoveBaseDone(bool succeeded, const std::string& state, 
 
 Mission::Step Mission::tick(double now, bool move_base_connected) {
   if (!active()) return {};
-  if (std::optional<Step> stop = checkTime(now)) return *stop;
-  if (stage_ != Stage::kWaitingForMoveBase || !move_base_connected) return {};
+  // A server that answers in time is used, even on the deadline's tick.
+  if (stage_ != Stage::kWaitingForMoveBase || !move_base_connected) {
+    if (std::optional<Step> stop = checkTime(now)) return *stop;
+    return {};
+  }
+  if (std::optional<Step> stop = checkTimeJump(now)) return *stop;
   Step s;
   s.feedback.push_back(kStartedMoveBase);
   s.move_base_goal = Pose2D{goal_.x, goal_.y, goal_.yaw};
@@ -180,7 +180,7 @@ Mission::Step Mission::tick(double now, bool move_base_connected) {
   return s;
 }
 
-Mission::Step Mission::cancel(double /*now*/) {
+Mission::Step Mission::cancel() {
   if (!active()) return {};
   return finish({}, Outcome::kPreempted, "Canceled");
 }

@@ -1,6 +1,5 @@
 #include "mission_server.h"
 
-#include <cv_bridge/cv_bridge.h>
 #include <geometry_msgs/Twist.h>
 #include <sensor_msgs/Image.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -117,7 +116,7 @@ void MissionServer::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
     ROS_WARN_THROTTLE(5.0, "ignoring a malformed scan (non-finite angles or no ranges)");
     return;
   }
-  Event e(Event::Kind::kScan);
+  Event e(Event::Kind::kScan, 0);
   e.scan = msg;
   push(std::move(e));
 }
@@ -153,27 +152,23 @@ void MissionServer::sendMoveBaseGoal(const Pose2D& pose_b) {
     std::lock_guard<std::mutex> lock(mutex_);
     id = ++move_base_goal_;
   }
-  // The callbacks may still run after this goal is over: they only queue events, and the
-  // events of an older goal are dropped.
-  auto current = [this, id] { return id == move_base_goal_; };
+  // The callbacks may run after this goal is over, even in the next mission's time: they
+  // only queue events, stamped with the goal they belong to, and the goal's thread drops
+  // those of an older goal.
   move_base_.sendGoal(
       goal,
-      [this, current](const actionlib::SimpleClientGoalState& state, const move_base_msgs::MoveBaseResultConstPtr&) {
-        Event e(Event::Kind::kMoveBaseDone);
+      [this, id](const actionlib::SimpleClientGoalState& state, const move_base_msgs::MoveBaseResultConstPtr&) {
+        Event e(Event::Kind::kMoveBaseDone, id);
         e.succeeded = state == actionlib::SimpleClientGoalState::SUCCEEDED;
         e.state = state.toString();
         e.text = state.getText();
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (current() && accepting_) events_.push_back(std::move(e));
-        events_cv_.notify_all();
+        push(std::move(e));
       },
       MoveBaseClient::SimpleActiveCallback(),
-      [this, current](const move_base_msgs::MoveBaseFeedbackConstPtr& f) {
-        Event e(Event::Kind::kMoveBaseFeedback);
+      [this, id](const move_base_msgs::MoveBaseFeedbackConstPtr& f) {
+        Event e(Event::Kind::kMoveBaseFeedback, id);
         e.robot = {f->base_position.pose.position.x, f->base_position.pose.position.y};
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (current() && accepting_) events_.push_back(std::move(e));
-        events_cv_.notify_all();
+        push(std::move(e));
       });
 }
 
@@ -244,6 +239,7 @@ void MissionServer::execute(const InfoGoalConstPtr& goal) {
     }
     for (const Event& e : events) {
       if (over) break;
+      if (e.kind != Event::Kind::kScan && e.move_base_goal != move_base_goal_) continue;  // an older goal's
       switch (e.kind) {
         case Event::Kind::kScan:
           over = apply(mission.onScan(ros_conversions::toScan(*e.scan), e.scan->header.frame_id, now()));
@@ -253,12 +249,13 @@ void MissionServer::execute(const InfoGoalConstPtr& goal) {
       }
     }
     if (over) break;
-    if (server_.isPreemptRequested() || !ros::ok()) over = apply(mission.cancel(now()));
+    if (server_.isPreemptRequested() || !ros::ok()) over = apply(mission.cancel());
     else over = apply(mission.tick(now(), move_base_.isServerConnected()));
   }
   std::lock_guard<std::mutex> lock(mutex_);
   accepting_ = false;
   events_.clear();
+  ++move_base_goal_;  // whatever move_base still says of this goal's move_base goal is stale
 }
 
 void MissionServer::publishPictures(const mission::Mission::Step& step) {
@@ -272,7 +269,7 @@ void MissionServer::publishPictures(const mission::Mission::Step& step) {
   std_msgs::Header header;  // the picture is drawn in the laser's frame, the markers in result_frame
   header.stamp = ros::Time(step.scan_stamp);
   header.frame_id = step.scan_frame;
-  image_pub_.publish(cv_bridge::CvImage(header, "bgr8", img).toImageMsg());
+  image_pub_.publish(ros_conversions::toImageMsg(img, header));
   header.frame_id = cfg_.mission.result_frame;
 
   visualization_msgs::MarkerArray markers;

@@ -39,6 +39,8 @@ ServerConfig readServerConfig(ParamReader& params);
 class MissionServer {
  public:
   explicit MissionServer(const ServerConfig& config);
+  /// Waits for the goal's thread (which ends at shutdown) before the members go.
+  ~MissionServer() { server_.shutdown(); }
 
  private:
   using ActionServer = actionlib::SimpleActionServer<InfoAction>;
@@ -47,8 +49,9 @@ class MissionServer {
   // What the callbacks hand to the goal's thread, in the order they came.
   struct Event {
     enum class Kind { kScan, kMoveBaseFeedback, kMoveBaseDone };
-    explicit Event(Kind k) : kind(k) {}
+    Event(Kind k, unsigned id) : kind(k), move_base_goal(id) {}
     Kind kind;
+    unsigned move_base_goal;  // the move_base goal a move_base event belongs to
     sensor_msgs::LaserScan::ConstPtr scan;
     Vec2 robot;
     bool succeeded = false;
@@ -66,6 +69,14 @@ class MissionServer {
   bool locateLaser(const std::string& frame, double stamp, Pose2D* laser, std::string* why);
 
   ServerConfig cfg_;
+  // What the callbacks share with the goal's thread: declared before the action client and
+  // server, whose threads use it, so that it outlives them.
+  std::mutex mutex_;
+  std::condition_variable events_cv_;
+  std::deque<Event> events_;
+  bool accepting_ = false;       // a goal is running: queue what comes
+  unsigned move_base_goal_ = 0;  // our latest move_base goal; events of older ones are dropped
+
   ros::NodeHandle nh_, pnh_;
   tf2_ros::Buffer tf_;
   tf2_ros::TransformListener listener_;
@@ -73,12 +84,6 @@ class MissionServer {
   ActionServer server_;
   ros::Publisher cmd_pub_, image_pub_, markers_pub_;
   ros::Subscriber scan_sub_;
-
-  std::mutex mutex_;
-  std::condition_variable events_cv_;
-  std::deque<Event> events_;
-  bool accepting_ = false;        // a goal is running: queue what comes
-  unsigned move_base_goal_ = 0;   // which of our move_base goals the callbacks belong to
 };
 
 }  // namespace assignment1

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "assignment1/common/format.h"
 #include "assignment1/ros/conversions.h"
 
 namespace assignment1 {
@@ -28,11 +29,6 @@ bool isPlanarQuaternion(const geometry_msgs::Quaternion& q) {
   return std::abs(up.z() - 1.0) < 1e-3;
 }
 
-std::string fixed(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f", v);
-  return text;
-}
 
 }  // namespace
 
@@ -93,7 +89,10 @@ MoveBaseLite::MoveBaseLite(MoveBaseLiteConfig config)
   server_.start();
 }
 
-MoveBaseLite::~MoveBaseLite() { publishStop(); }
+MoveBaseLite::~MoveBaseLite() {
+  server_.shutdown();  // the goal's thread (which ends at shutdown) first, then the members
+  publishStop();
+}
 
 void MoveBaseLite::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
   const Grid m = ros_conversions::toGrid(*msg);

@@ -1,5 +1,6 @@
 #include "assignment1/ros/conversions.h"
 
+#include <cv_bridge/cv_bridge.h>
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2/utils.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
@@ -85,6 +86,10 @@ nav_msgs::OccupancyGrid toOccupancyGridMsg(const Grid& g) {
   m.info.origin.orientation.w = 1.0;
   m.data = g.cells;
   return m;
+}
+
+sensor_msgs::ImagePtr toImageMsg(const cv::Mat& bgr, const std_msgs::Header& header) {
+  return cv_bridge::CvImage(header, "bgr8", bgr).toImageMsg();
 }
 
 }  // namespace assignment1::ros_conversions

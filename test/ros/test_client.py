@@ -1,12 +1,14 @@
 #!/usr/bin/python3
 """The client through the real script: argument errors, exit codes, JSON, Ctrl-C."""
 import os
+import select
 import signal
 import subprocess
 import sys
 import time
 import unittest
 
+import roslib.packages
 import rospy
 import rostest
 from nav_msgs.msg import Odometry
@@ -64,15 +66,23 @@ class ClientTest(unittest.TestCase):
         self.assertEqual(len(proc.stdout.strip().splitlines()), 1, "nothing but the JSON on stdout")
 
     def test_first_feedback_reaches_the_client_every_time(self):
-        # Pose_B at the start pose: move_base succeeds at once, so the goal's first feedback
-        # follows the goal within milliseconds, the race a client must not lose.
+        # With the law on, the server sends its first line the moment it takes the goal: the
+        # race a client must not lose. 20 goals in a row, each cancelled once a line is in.
+        script = roslib.packages.find_node("assignment1", "client")[0]
         for run in range(20):
             self.reset()
-            proc = client(0, 0, 0, 0, 0, "--no-control-law", "--json")
-            self.assertEqual(proc.returncode, 0, "run %d: %s" % (run, proc.stderr))
-            out = json_line(proc.stdout)
-            self.assertEqual(out["feedback"][:1], [FIXED[2]], "run %d lost the first feedback" % run)
-            self.assertEqual(out["feedback"][-1], FIXED[5], "run %d" % run)
+            proc = subprocess.Popen([script, "11", "0", "0", "0", "-45"], stdout=subprocess.PIPE,
+                                    stderr=subprocess.PIPE)
+            out, first, deadline = b"", None, time.time() + 60
+            while first is None and time.time() < deadline:
+                if select.select([proc.stdout], [], [], 1.0)[0]:
+                    out += os.read(proc.stdout.fileno(), 65536)  # unbuffered: select sees all
+                stamped = [l for l in out.decode().splitlines() if l.startswith("[") and " s] " in l]
+                first = stamped[0].split("] ", 1)[1] if stamped else None
+            proc.send_signal(signal.SIGINT)
+            proc.communicate(timeout=60)
+            self.assertEqual(first, FIXED[0], "run %d: the first feedback line" % run)
+            self.assertEqual(proc.returncode, 130, "run %d" % run)
 
     def test_text_mission_with_the_control_law(self):
         self.reset()

@@ -83,5 +83,24 @@ TEST(Conversions, GridRoundTripsThroughAnOccupancyGrid) {
   EXPECT_EQ(back.atPoint({-0.85, 2.05}), 100);
 }
 
+TEST(Conversions, PictureBecomesABgr8ImageWithItsHeader) {
+  cv::Mat bgr(2, 3, CV_8UC3, cv::Scalar(10, 20, 30));
+  bgr.at<cv::Vec3b>(1, 2) = cv::Vec3b(1, 2, 3);
+  std_msgs::Header header;
+  header.frame_id = "base_laser_link";
+  header.stamp = ros::Time(4, 0);
+  const sensor_msgs::ImagePtr m = toImageMsg(bgr, header);
+  EXPECT_EQ(m->encoding, "bgr8");
+  EXPECT_EQ(m->height, 2u);
+  EXPECT_EQ(m->width, 3u);
+  EXPECT_EQ(m->step, 9u);
+  EXPECT_EQ(m->header.frame_id, "base_laser_link");
+  ASSERT_EQ(m->data.size(), 18u);
+  EXPECT_EQ(m->data[0], 10);
+  EXPECT_EQ(m->data[2], 30);
+  EXPECT_EQ(m->data[15], 1);
+  EXPECT_EQ(m->data[17], 3);
+}
+
 }  // namespace
 }  // namespace assignment1::ros_conversions

@@ -17,9 +17,10 @@ namespace {
 using Outcome = Mission::Outcome;
 using Stage = Mission::Stage;
 
-// Tiago's laser: 666 beams over +-1.9199 rad; walls on both sides at +-half_width (m).
-Scan corridorScan(double half_width) {
+// Tiago's laser: 666 beams over +-1.9199 rad; walls on both sides at +-half_width (m); taken at `stamp`.
+Scan corridorScan(double half_width, double stamp) {
   Scan s;
+  s.stamp = stamp;
   s.angle_min = -1.9199;
   s.angle_increment = 2 * 1.9199 / 665;
   s.range_min = 0.05;
@@ -75,12 +76,12 @@ TEST(Mission, RunsTheStagesInTheReportsOrder) {
   double t = 0.0;
   // 30 scans between near walls (in the corridor), then wide ones: the end on the 3rd.
   for (int i = 0; i < 30; ++i) {
-    const Mission::Step s = m.onScan(corridorScan(0.45), "laser", t += 0.1);
+    const Mission::Step s = m.onScan(corridorScan(0.45, t += 0.1), "laser", t += 0.1);
     ASSERT_TRUE(s.cmd.has_value());
     EXPECT_DOUBLE_EQ(s.cmd->v, 0.1);
     steps.push_back(s);
   }
-  for (int i = 0; i < 3; ++i) steps.push_back(m.onScan(corridorScan(1.5), "laser", t += 0.1));
+  for (int i = 0; i < 3; ++i) steps.push_back(m.onScan(corridorScan(1.5, t += 0.1), "laser", t += 0.1));
   ASSERT_EQ(m.stage(), Stage::kWaitingForMoveBase);
   ASSERT_TRUE(steps.back().cmd.has_value());
   EXPECT_DOUBLE_EQ(steps.back().cmd->v, 0.0) << "the scan that shows the end commands a stop, not the law";
@@ -103,7 +104,7 @@ TEST(Mission, RunsTheStagesInTheReportsOrder) {
   steps.push_back(m.onMoveBaseDone(true, "SUCCEEDED", "Goal reached.", t += 0.05));
   EXPECT_EQ(m.stage(), Stage::kDetection);
   Mission::Step last;
-  for (int i = 0; i < 5; ++i) last = m.onScan(corridorScan(1.5), "laser", t += 0.1);
+  for (int i = 0; i < 5; ++i) last = m.onScan(corridorScan(1.5, t += 0.1), "laser", t += 0.1);
   steps.push_back(last);
   EXPECT_EQ(last.outcome, Outcome::kSucceeded);
   EXPECT_EQ(last.text, "Found 0 tables (map frame)");
@@ -126,15 +127,16 @@ TEST(Mission, DetectionAveragesComparableScansOnly) {
   Mission m(config(), locateAtOrigin);
   std::vector<Mission::Step> steps;
   toDetection(&m, &steps);
-  Scan shorter = corridorScan(1.5);
+  Scan shorter = corridorScan(1.5, 3.2);
   shorter.ranges.resize(600);
-  EXPECT_EQ(m.onScan(corridorScan(1.5), "laser", 3.1).outcome, Outcome::kActive);
+  EXPECT_EQ(m.onScan(corridorScan(1.5, 2.9), "laser", 3.05).outcome, Outcome::kActive);  // taken before arrival
+  EXPECT_EQ(m.onScan(corridorScan(1.5, 3.1), "laser", 3.1).outcome, Outcome::kActive);
   for (int i = 0; i < 6; ++i) {
     EXPECT_EQ(m.onScan(shorter, "laser", 3.2).outcome, Outcome::kActive);
-    EXPECT_EQ(m.onScan(corridorScan(1.5), "other_laser", 3.2).outcome, Outcome::kActive);
+    EXPECT_EQ(m.onScan(corridorScan(1.5, 3.2), "other_laser", 3.2).outcome, Outcome::kActive);
   }
-  for (int i = 0; i < 3; ++i) EXPECT_EQ(m.onScan(corridorScan(1.5), "laser", 3.3).outcome, Outcome::kActive);
-  EXPECT_EQ(m.onScan(corridorScan(1.5), "laser", 3.4).outcome, Outcome::kSucceeded);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(m.onScan(corridorScan(1.5, 3.3), "laser", 3.3).outcome, Outcome::kActive);
+  EXPECT_EQ(m.onScan(corridorScan(1.5, 3.4), "laser", 3.4).outcome, Outcome::kSucceeded);
 }
 
 TEST(Mission, AbortsWhenTheTablesCannotBeLocated) {
@@ -145,7 +147,7 @@ TEST(Mission, AbortsWhenTheTablesCannotBeLocated) {
   std::vector<Mission::Step> steps;
   toDetection(&m, &steps);
   Mission::Step s;
-  for (int i = 0; i < 5; ++i) s = m.onScan(corridorScan(1.5), "laser", 3.1 + 0.1 * i);
+  for (int i = 0; i < 5; ++i) s = m.onScan(corridorScan(1.5, 3.1 + 0.1 * i), "laser", 3.1 + 0.1 * i);
   EXPECT_EQ(s.outcome, Outcome::kAborted);
   EXPECT_EQ(s.text, "Cannot express the tables in 'map': no tf from laser to map");
   EXPECT_TRUE(s.feedback.empty()) << "no 'finished' line for a detection that failed";
@@ -194,14 +196,14 @@ TEST(Mission, EveryStageHasItsLimit) {
   Mission m(c, locateAtOrigin);
   m.start({2.0, 0.0, 0.5, true}, 0.0);
   Mission::Step s;
-  for (double t = 0.1; t < 201.0 && s.outcome == Outcome::kActive; t += 0.1) s = m.onScan(corridorScan(0.45), "laser", t);
+  for (double t = 0.1; t < 201.0 && s.outcome == Outcome::kActive; t += 0.1) s = m.onScan(corridorScan(0.45, t), "laser", t);
   EXPECT_EQ(s.text, "The robot did not reach the end of the corridor within 200.0 s (corridor_time_limit)");
   // Detection: one scan, then scans from another laser only.
   Mission d(c, locateAtOrigin);
   std::vector<Mission::Step> steps;
   toDetection(&d, &steps);
-  Mission::Step e = d.onScan(corridorScan(1.5), "laser", 3.05);
-  for (double t = 3.1; t < 14.0 && e.outcome == Outcome::kActive; t += 0.1) e = d.onScan(corridorScan(1.5), "x", t);
+  Mission::Step e = d.onScan(corridorScan(1.5, 3.05), "laser", 3.05);
+  for (double t = 3.1; t < 14.0 && e.outcome == Outcome::kActive; t += 0.1) e = d.onScan(corridorScan(1.5, t), "x", t);
   EXPECT_EQ(e.text, "The detection did not finish within 10.0 s (detection_time_limit)");
 }
 
@@ -209,24 +211,24 @@ TEST(Mission, CancelStopsTheRobotAndMoveBase) {
   Mission m(config(), locateAtOrigin);
   m.start({2.0, 0.0, 0.5, false}, 0.0);
   m.tick(0.1, true);
-  const Mission::Step s = m.cancel(0.5);
+  const Mission::Step s = m.cancel();
   EXPECT_EQ(s.outcome, Outcome::kPreempted);
   EXPECT_TRUE(s.cancel_move_base);
   ASSERT_TRUE(s.cmd.has_value());
   EXPECT_DOUBLE_EQ(s.cmd->w, 0.0);
-  EXPECT_EQ(m.cancel(0.6).outcome, Outcome::kActive) << "a goal ends once";
-  EXPECT_EQ(m.onScan(corridorScan(1.5), "laser", 0.7).outcome, Outcome::kActive);
+  EXPECT_EQ(m.cancel().outcome, Outcome::kActive) << "a goal ends once";
+  EXPECT_EQ(m.onScan(corridorScan(1.5, 0.7), "laser", 0.7).outcome, Outcome::kActive);
 }
 
 TEST(Mission, TimeJumpingBackAbortsAndTheNextGoalRuns) {
   Mission m(config(), locateAtOrigin);
   m.start({2.0, 0.0, 0.5, true}, 50.0);
-  m.onScan(corridorScan(0.45), "laser", 50.1);
-  const Mission::Step s = m.onScan(corridorScan(0.45), "laser", 0.1);
+  m.onScan(corridorScan(0.45, 50.1), "laser", 50.1);
+  const Mission::Step s = m.onScan(corridorScan(0.45, 0.1), "laser", 0.1);
   EXPECT_EQ(s.outcome, Outcome::kAborted);
   EXPECT_EQ(s.text, "Time jumped back from 50.1 s to 0.1 s (did the simulator restart?)");
   m.start({2.0, 0.0, 0.5, true}, 0.2);
-  const Mission::Step next = m.onScan(corridorScan(0.45), "laser", 0.3);
+  const Mission::Step next = m.onScan(corridorScan(0.45, 0.3), "laser", 0.3);
   EXPECT_EQ(next.outcome, Outcome::kActive);
   ASSERT_TRUE(next.cmd.has_value());
   EXPECT_DOUBLE_EQ(next.cmd->v, 0.1);

@@ -87,7 +87,7 @@ class Mission {
 
   /// Starts a goal (a valid one: see goalProblem) at sim time `now`.
   Step start(const MissionGoal& goal, double now);
-  /// A laser scan in `frame`, received at `now`.
+  /// A laser scan in `frame`, received at `now` (its stamp on the same clock).
   Step onScan(const Scan& scan, const std::string& frame, double now);
   /// move_base's feedback: where the robot is, in the global frame.
   Step onMoveBaseFeedback(Vec2 robot, double now);
@@ -96,17 +96,19 @@ class Mission {
   /// Time passes (call it at a few Hz at least): limits, timeouts, move_base's arrival.
   Step tick(double now, bool move_base_connected);
   /// The client cancelled, or a new goal preempts this one.
-  Step cancel(double now);
+  Step cancel();
 
   Stage stage() const { return stage_; }
   bool active() const { return stage_ != Stage::kIdle && stage_ != Stage::kDone; }
-  const MissionConfig& config() const { return config_; }
 
  private:
   void enter(Stage stage, double now);
-  Step finish(Step step, Outcome outcome, std::string text);
+  /// Ends the goal; `move_base_done`: move_base has no goal of ours left to cancel.
+  Step finish(Step step, Outcome outcome, std::string text, bool move_base_done = false);
   Step abort(std::string why) { return finish({}, Outcome::kAborted, std::move(why)); }
-  /// The abort that a time jump or an overrun limit calls for, if any.
+  /// The abort that time going back calls for, if any.
+  std::optional<Step> checkTimeJump(double now);
+  /// The abort that a time jump, a stage's limit or a missing scan calls for, if any.
   std::optional<Step> checkTime(double now);
   Step detect();
 
@@ -123,7 +125,5 @@ class Mission {
   std::string detection_frame_;
   double detection_stamp_ = 0.0;
 };
-
-const char* toString(Mission::Stage stage);
 
 }  // namespace assignment1::mission

@@ -7,7 +7,11 @@
 #include <geometry_msgs/Transform.h>
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/OccupancyGrid.h>
+#include <sensor_msgs/Image.h>
 #include <sensor_msgs/LaserScan.h>
+#include <std_msgs/Header.h>
+
+#include <opencv2/core.hpp>
 
 #include "assignment1/common/geometry.h"
 #include "assignment1/common/grid.h"
@@ -38,5 +42,8 @@ sensor_msgs::LaserScan toLaserScanMsg(const Scan& s);
 Grid toGrid(const nav_msgs::OccupancyGrid& m);
 /// Fills info (but map_load_time) and data; the header is the caller's.
 nav_msgs::OccupancyGrid toOccupancyGridMsg(const Grid& g);
+
+/// A BGR picture (CV_8UC3) as a bgr8 image message, through cv_bridge.
+sensor_msgs::ImagePtr toImageMsg(const cv::Mat& bgr, const std_msgs::Header& header);
 
 }  // namespace assignment1::ros_conversions
