@@ -22,6 +22,21 @@ void Mission::enter(Stage stage, double now) {
   stage_ = stage;
   stage_started_ = now;
   last_scan_ = now;  // the scan timeout counts from the stage's start
+  scans_taken_ = scans_rejected_ = 0;
+}
+
+std::string Mission::rejections() const {
+  if (scans_rejected_ == 0) return "";
+  return ": " + std::to_string(scans_rejected_) + " of the last " + std::to_string(scans_rejected_ + scans_taken_) +
+         " scans were rejected (" + last_rejection_ + ")";
+}
+
+Mission::Step Mission::onRejectedScan(const std::string& why, double now) {
+  if (!active()) return {};
+  if (std::optional<Step> stop = checkTime(now)) return *stop;
+  ++scans_rejected_;
+  last_rejection_ = why;
+  return {};
 }
 
 Mission::Step Mission::start(const MissionGoal& goal, double now) {
@@ -66,7 +81,7 @@ std::optional<Mission::Step> Mission::checkTime(double now) {
     case Stage::kCorridor:
       if (in_stage > config_.corridor_time_limit)
         return abort("The robot did not reach the end of the corridor within " + fixed(config_.corridor_time_limit) +
-                     " s (corridor_time_limit)");
+                     " s (corridor_time_limit)" + rejections());
       break;
     case Stage::kWaitingForMoveBase:
       if (in_stage > config_.move_base_timeout)
@@ -81,12 +96,13 @@ std::optional<Mission::Step> Mission::checkTime(double now) {
     case Stage::kDetection:
       if (in_stage > config_.detection_time_limit)
         return abort("The detection did not finish within " + fixed(config_.detection_time_limit) +
-                     " s (detection_time_limit)");
+                     " s (detection_time_limit)" + rejections());
       break;
     default: break;
   }
   if ((stage_ == Stage::kCorridor || stage_ == Stage::kDetection) && now - last_scan_ > config_.scan_timeout)
-    return abort("No laser scan on " + config_.scan_topic + " for " + fixed(config_.scan_timeout) + " s");
+    return abort("No laser scan on " + config_.scan_topic + " for " + fixed(config_.scan_timeout) + " s" +
+                 rejections());
   return std::nullopt;
 }
 
@@ -94,6 +110,7 @@ Mission::Step Mission::onScan(const Scan& scan, const std::string& frame, double
   if (!active()) return {};
   if (std::optional<Step> stop = checkTime(now)) return *stop;
   last_scan_ = now;
+  ++scans_taken_;
   Step s;
   if (stage_ == Stage::kCorridor) {
     // The end is checked before the law: the scan that shows the end commands no more.

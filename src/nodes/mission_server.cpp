@@ -112,11 +112,16 @@ MissionServer::MissionServer(const ServerConfig& config)
 }
 
 void MissionServer::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
-  if (!std::isfinite(msg->angle_min) || !std::isfinite(msg->angle_increment) || msg->ranges.empty()) {
-    ROS_WARN_THROTTLE(5.0, "ignoring a malformed scan (non-finite angles or no ranges)");
-    return;
-  }
+  std::string why = ros_conversions::scanProblem(*msg);
+  if (why.empty() && !tf_._frameExists(msg->header.frame_id))
+    why = "frame '" + msg->header.frame_id + "' is unknown to tf";
   Event e(Event::Kind::kScan, 0);
+  if (!why.empty()) {
+    // Dropped before any algorithm sees it; the mission counts it, to say why if it runs short.
+    ROS_WARN_THROTTLE(5.0, "dropping a scan on %s: %s", scan_sub_.getTopic().c_str(), why.c_str());
+    e.kind = Event::Kind::kRejectedScan;
+    e.text = why;
+  }
   e.scan = msg;
   push(std::move(e));
 }
@@ -239,11 +244,13 @@ void MissionServer::execute(const InfoGoalConstPtr& goal) {
     }
     for (const Event& e : events) {
       if (over) break;
-      if (e.kind != Event::Kind::kScan && e.move_base_goal != move_base_goal_) continue;  // an older goal's
+      const bool from_move_base = e.kind == Event::Kind::kMoveBaseFeedback || e.kind == Event::Kind::kMoveBaseDone;
+      if (from_move_base && e.move_base_goal != move_base_goal_) continue;  // an older goal's
       switch (e.kind) {
         case Event::Kind::kScan:
           over = apply(mission.onScan(ros_conversions::toScan(*e.scan), e.scan->header.frame_id, now()));
           break;
+        case Event::Kind::kRejectedScan: over = apply(mission.onRejectedScan(e.text, now())); break;
         case Event::Kind::kMoveBaseFeedback: over = apply(mission.onMoveBaseFeedback(e.robot, now())); break;
         case Event::Kind::kMoveBaseDone: over = apply(mission.onMoveBaseDone(e.succeeded, e.state, e.text, now())); break;
       }

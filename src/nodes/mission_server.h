@@ -48,14 +48,14 @@ class MissionServer {
 
   // What the callbacks hand to the goal's thread, in the order they came.
   struct Event {
-    enum class Kind { kScan, kMoveBaseFeedback, kMoveBaseDone };
+    enum class Kind { kScan, kRejectedScan, kMoveBaseFeedback, kMoveBaseDone };
     Event(Kind k, unsigned id) : kind(k), move_base_goal(id) {}
     Kind kind;
     unsigned move_base_goal;  // the move_base goal a move_base event belongs to
     sensor_msgs::LaserScan::ConstPtr scan;
     Vec2 robot;
     bool succeeded = false;
-    std::string state, text;
+    std::string state, text;  // move_base's state and text; why a scan was rejected
   };
 
   void execute(const InfoGoalConstPtr& goal);

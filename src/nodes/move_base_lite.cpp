@@ -109,8 +109,9 @@ void MoveBaseLite::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
 }
 
 void MoveBaseLite::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
-  if (!std::isfinite(msg->angle_min) || !std::isfinite(msg->angle_increment)) {
-    ROS_WARN_THROTTLE(5.0, "ignoring a scan with non-finite angles");
+  // A scan whose ranges do not fit its angles would mark phantom obstacles: never in the costmap.
+  if (const std::string why = ros_conversions::scanProblem(*msg); !why.empty()) {
+    ROS_WARN_THROTTLE(5.0, "dropping a scan on %s: %s", scan_sub_.getTopic().c_str(), why.c_str());
     return;
   }
   std::lock_guard<std::mutex> lock(mutex_);

@@ -55,6 +55,12 @@ Scan toScan(const sensor_msgs::LaserScan& m) {
   return s;
 }
 
+std::string scanProblem(const sensor_msgs::LaserScan& m) {
+  const std::string geometry =
+      scanGeometryProblem(m.angle_min, m.angle_max, m.angle_increment, m.range_min, m.range_max, m.ranges.size());
+  return geometry.empty() ? scanRangesProblem(m.ranges) : geometry;
+}
+
 sensor_msgs::LaserScan toLaserScanMsg(const Scan& s) {
   sensor_msgs::LaserScan m;
   m.angle_min = float(s.angle_min);

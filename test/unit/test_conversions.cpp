@@ -64,6 +64,24 @@ TEST(Conversions, ScanKeepsGeometryStampAndRanges) {
   EXPECT_EQ(back.ranges, m.ranges);
 }
 
+TEST(Conversions, ScanProblemChecksGeometryAndRanges) {
+  sensor_msgs::LaserScan m;
+  m.angle_min = -1.0f;
+  m.angle_increment = 0.5f;
+  m.angle_max = 0.0f;
+  m.range_min = 0.05f;
+  m.range_max = 25.0f;
+  m.ranges = {1.0f, INFINITY, 2.0f};
+  EXPECT_EQ(scanProblem(m), "");
+  m.ranges.assign(3, NAN);
+  EXPECT_EQ(scanProblem(m), "every range is NaN");
+  m.ranges.assign(9, 1.0f);
+  EXPECT_EQ(scanProblem(m), "9 ranges for 3 angles");
+  m.ranges.assign(3, 1.0f);
+  m.angle_increment = -0.5f;
+  EXPECT_NE(scanProblem(m), "");
+}
+
 TEST(Conversions, GridRoundTripsThroughAnOccupancyGrid) {
   Grid g;
   g.width = 3;

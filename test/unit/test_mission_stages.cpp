@@ -207,6 +207,19 @@ TEST(Mission, EveryStageHasItsLimit) {
   EXPECT_EQ(e.text, "The detection did not finish within 10.0 s (detection_time_limit)");
 }
 
+TEST(Mission, AStageShortOfScansSaysHowManyWereRejected) {
+  Mission m(config(), locateAtOrigin);
+  std::vector<Mission::Step> steps;
+  toDetection(&m, &steps);
+  EXPECT_EQ(m.onScan(corridorScan(1.5, 3.125), "laser", 3.125).outcome, Outcome::kActive);
+  Mission::Step s;
+  for (double t = 3.25; t < 14.0 && s.outcome == Outcome::kActive; t += 0.25)  // binary fractions: exact
+    s = m.onRejectedScan("1998 ranges for 666 angles", t);
+  EXPECT_EQ(s.outcome, Outcome::kAborted);
+  EXPECT_EQ(s.text, "No laser scan on /scan for 2.0 s: 8 of the last 9 scans were rejected (1998 ranges for 666 angles)");
+  EXPECT_TRUE(s.tables.empty()) << "never a result from scans it should not trust";
+}
+
 TEST(Mission, CancelStopsTheRobotAndMoveBase) {
   Mission m(config(), locateAtOrigin);
   m.start({2.0, 0.0, 0.5, false}, 0.0);

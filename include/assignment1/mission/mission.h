@@ -89,6 +89,9 @@ class Mission {
   Step start(const MissionGoal& goal, double now);
   /// A laser scan in `frame`, received at `now` (its stamp on the same clock).
   Step onScan(const Scan& scan, const std::string& frame, double now);
+  /// A scan the node dropped, and why (see scanGeometryProblem): it counts for nothing, but
+  /// a stage that runs out of scans says so.
+  Step onRejectedScan(const std::string& why, double now);
   /// move_base's feedback: where the robot is, in the global frame.
   Step onMoveBaseFeedback(Vec2 robot, double now);
   /// move_base's goal ended: SUCCEEDED or not, its state's name and its text.
@@ -106,6 +109,8 @@ class Mission {
   /// Ends the goal; `move_base_done`: move_base has no goal of ours left to cancel.
   Step finish(Step step, Outcome outcome, std::string text, bool move_base_done = false);
   Step abort(std::string why) { return finish({}, Outcome::kAborted, std::move(why)); }
+  /// What a stage short of scans adds to its abort text ("" when no scan was rejected).
+  std::string rejections() const;
   /// The abort that time going back calls for, if any.
   std::optional<Step> checkTimeJump(double now);
   /// The abort that a time jump, a stage's limit or a missing scan calls for, if any.
@@ -121,6 +126,8 @@ class Mission {
   CorridorEndDetector corridor_end_;
   double last_progress_ = 0.0;  // when the last "Distance to Pose_B" line went out
   bool progress_sent_ = false;
+  int scans_taken_ = 0, scans_rejected_ = 0;  // in the current stage
+  std::string last_rejection_;
   std::vector<Scan> detection_scans_;
   std::string detection_frame_;
   double detection_stamp_ = 0.0;

@@ -16,6 +16,7 @@
 #include "assignment1/common/geometry.h"
 #include "assignment1/common/grid.h"
 #include "assignment1/common/scan.h"
+#include "assignment1/common/scan_check.h"
 #include "assignment1/common/twist.h"
 
 namespace assignment1::ros_conversions {
@@ -35,6 +36,8 @@ geometry_msgs::Twist toTwistMsg(const Twist& t);
 
 /// The scan's geometry and ranges; the stamp in seconds of its clock.
 Scan toScan(const sensor_msgs::LaserScan& m);
+/// Why the scan must be dropped ("" when usable): its geometry or its ranges (scan_check.h).
+std::string scanProblem(const sensor_msgs::LaserScan& m);
 /// Fills everything but the header and the timing fields (time_increment, scan_time).
 sensor_msgs::LaserScan toLaserScanMsg(const Scan& s);
 
