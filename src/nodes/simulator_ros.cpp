@@ -153,7 +153,13 @@ void SimulatorNode::requestStop() { g_stop = 1; }
 int SimulatorNode::run() {
   publishClock();
   publishStatic();
-  publishMap();
+  try {
+    publishMap();  // ~map_resolution and ~start_* can still ask for a map too large to allocate
+  } catch (const sim::WorldError& e) {
+    ROS_FATAL("%s", e.what());
+    ros::shutdown();
+    return 1;
+  }
   publishCollisions();
   publishOdometry();
   const ros::WallTime wall0 = ros::WallTime::now();

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <initializer_list>
@@ -52,6 +54,30 @@ void Footprint::bounds(Vec2* min, Vec2* max) const {
 
 namespace {
 
+// A number for a message: short even when it is 1e308.
+std::string num(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
+// Text from the file, fit for a one-line message: control characters (a multi-line value,
+// an escaped newline in a key) are escaped and a long text is cut.
+std::string printable(const std::string& text, size_t max_size = 60) {
+  std::string out;
+  for (const char ch : text) {
+    if (out.size() >= max_size) return out + "...";
+    const auto u = static_cast<unsigned char>(ch);
+    if (ch == '\n') out += "\\n";
+    else if (u < 0x20 || u == 0x7f) {
+      char esc[8];
+      std::snprintf(esc, sizeof esc, "\\x%02x", u);
+      out += esc;
+    } else out += ch;
+  }
+  return out;
+}
+
 // Reads one entry, with the context needed to say exactly where a problem is.
 class EntryReader {
  public:
@@ -60,12 +86,13 @@ class EntryReader {
       : node_(node), source_(std::move(source)), label_(std::move(label)) {
     if (!node_.IsMap()) fail("expected a mapping of keys to values");
     for (const auto& kv : node_) {
+      std::string list;
+      for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+      if (!kv.first.IsScalar())
+        fail("keys must be plain names, got '" + printable(YAML::Dump(kv.first)) + "' (allowed: " + list + ")");
       const std::string key = kv.first.as<std::string>();
-      if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
-        std::string list;
-        for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-        fail("unknown key '" + key + "' (allowed: " + list + ")");
-      }
+      if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; }))
+        fail("unknown key '" + printable(key) + "' (allowed: " + list + ")");
     }
   }
 
@@ -82,10 +109,39 @@ class EntryReader {
     return toNumber(v, key);
   }
 
-  double positive(const char* key, double fallback) const {
+  // A size: > 0 and at most `max`.
+  double positive(const char* key, double fallback, double max) const {
     const double v = number(key, &fallback);
-    if (!(v > 0.0)) fail(std::string(key) + " must be > 0 (got " + std::to_string(v) + ")");
+    checkPositive(key, v, max);
     return v;
+  }
+
+  void checkPositive(const std::string& what, double v, double max) const {
+    if (!(v > 0.0)) fail(what + " must be > 0 (got " + num(v) + ")");
+    if (v > max) fail(what + " must be at most " + num(max) + " m (got " + num(v) + ")");
+  }
+
+  // A point: both coordinates within kMaxWorldCoordinate of the origin.
+  Vec2 point(const char* key) const {
+    const std::vector<double> v = numbers(key, 2);
+    checkCoordinates(key, v[0], v[1]);
+    return {v[0], v[1]};
+  }
+
+  void checkCoordinates(const std::string& what, double x, double y) const {
+    if (std::abs(x) > kMaxWorldCoordinate || std::abs(y) > kMaxWorldCoordinate)
+      fail(what + ": (" + num(x) + ", " + num(y) + ") is more than " + num(kMaxWorldCoordinate) +
+           " m from the origin in x or y (the limit of a world's extent)");
+  }
+
+  // The whole obstacle within the world's extent, not only its centre.
+  void checkExtent(const Footprint& f) const {
+    Vec2 lo, hi;
+    f.bounds(&lo, &hi);
+    const double reach = std::max({std::abs(lo.x), std::abs(lo.y), std::abs(hi.x), std::abs(hi.y)});
+    if (!(reach <= kMaxWorldCoordinate))
+      fail("reaches " + num(reach) + " m from the origin in x or y, beyond the limit of a world's extent (" +
+           num(kMaxWorldCoordinate) + " m)");
   }
 
   std::vector<double> numbers(const char* key, size_t count, bool required = true) const {
@@ -106,7 +162,7 @@ class EntryReader {
     if (!v) return fallback;
     bool b = false;
     if (!v.IsScalar() || !YAML::convert<bool>::decode(v, b))
-      fail(std::string(key) + ": expected true or false, got '" + YAML::Dump(v) + "'");
+      fail(std::string(key) + ": expected true or false, got '" + printable(YAML::Dump(v)) + "'");
     return b;
   }
 
@@ -114,7 +170,7 @@ class EntryReader {
   double toNumber(const YAML::Node& v, const char* key) const {
     double d = 0.0;
     if (!v.IsScalar() || !YAML::convert<double>::decode(v, d) || !std::isfinite(d))
-      fail(std::string(key) + ": expected a finite number, got '" + YAML::Dump(v) + "'");
+      fail(std::string(key) + ": expected a finite number, got '" + printable(YAML::Dump(v)) + "'");
     return d;
   }
 
@@ -122,8 +178,6 @@ class EntryReader {
   std::string source_;
   std::string label_;
 };
-
-Vec2 toVec(const std::vector<double>& v) { return {v[0], v[1]}; }
 
 void readSection(const YAML::Node& root, const char* section, const std::string& source,
                  const std::function<void(const YAML::Node&, const std::string&)>& read_entry) {
@@ -141,7 +195,7 @@ World parseWorld(const std::string& yaml_text, const std::string& source) {
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
-    throw WorldError(source + ": not valid YAML: " + e.what());
+    throw WorldError(source + ": not valid YAML: " + printable(e.what(), 300));
   }
   World world;
   world.source = source;
@@ -153,48 +207,59 @@ World parseWorld(const std::string& yaml_text, const std::string& source) {
 
   readSection(root, "walls", source, [&](const YAML::Node& n, const std::string& label) {
     const EntryReader e(n, source, label, {"from", "to", "thickness", "height", "in_map"});
-    const Vec2 a = toVec(e.numbers("from", 2)), b = toVec(e.numbers("to", 2));
+    const Vec2 a = e.point("from"), b = e.point("to");
     const double length = norm(b - a);
     if (!(length > 0.0)) e.fail("from and to are the same point");
-    const double thickness = e.positive("thickness", kDefaultWallThickness);
+    const double thickness = e.positive("thickness", kDefaultWallThickness, kMaxObstacleSize);
     // The segment is the centre line of a box of that length: no end caps, as in Gazebo.
-    world.obstacles.push_back({label,
-                               Footprint::rectangle(0.5 * (a + b), 0.5 * length, 0.5 * thickness,
-                                                    std::atan2(b.y - a.y, b.x - a.x)),
-                               e.positive("height", kDefaultWallHeight), e.flag("in_map", true)});
+    const Footprint f = Footprint::rectangle(0.5 * (a + b), 0.5 * length, 0.5 * thickness,
+                                             std::atan2(b.y - a.y, b.x - a.x));
+    e.checkExtent(f);
+    world.obstacles.push_back(
+        {label, f, e.positive("height", kDefaultWallHeight, kMaxObstacleHeight), e.flag("in_map", true)});
   });
   readSection(root, "boxes", source, [&](const YAML::Node& n, const std::string& label) {
     const EntryReader e(n, source, label, {"center", "size", "yaw", "height", "in_map"});
-    const Vec2 c = toVec(e.numbers("center", 2));
+    const Vec2 c = e.point("center");
     const std::vector<double> size = e.numbers("size", 2);
     if (!(size[0] > 0.0 && size[1] > 0.0)) e.fail("size must be > 0 in both directions");
+    e.checkPositive("size[0]", size[0], kMaxObstacleSize);
+    e.checkPositive("size[1]", size[1], kMaxObstacleSize);
     const double zero = 0.0;
-    world.obstacles.push_back({label,
-                               Footprint::rectangle(c, 0.5 * size[0], 0.5 * size[1], e.number("yaw", &zero)),
-                               e.positive("height", kDefaultBoxHeight), e.flag("in_map", true)});
+    const Footprint f = Footprint::rectangle(c, 0.5 * size[0], 0.5 * size[1], e.number("yaw", &zero));
+    e.checkExtent(f);
+    world.obstacles.push_back(
+        {label, f, e.positive("height", kDefaultBoxHeight, kMaxObstacleHeight), e.flag("in_map", true)});
   });
   readSection(root, "cylinders", source, [&](const YAML::Node& n, const std::string& label) {
     const EntryReader e(n, source, label, {"center", "radius", "height", "in_map"});
-    const Vec2 c = toVec(e.numbers("center", 2));
+    const Vec2 c = e.point("center");
     const double r = e.number("radius");
-    if (!(r > 0.0)) e.fail("radius must be > 0 (got " + std::to_string(r) + ")");
-    world.obstacles.push_back({label, Footprint::circle(c, r),
-                               e.positive("height", kDefaultCylinderHeight), e.flag("in_map", false)});
+    e.checkPositive("radius", r, kMaxObstacleSize);
+    const Footprint f = Footprint::circle(c, r);
+    e.checkExtent(f);
+    world.obstacles.push_back(
+        {label, f, e.positive("height", kDefaultCylinderHeight, kMaxObstacleHeight), e.flag("in_map", false)});
   });
 
   const YAML::Node robot = root["robot"];
   if (!robot) top.fail("missing key 'robot'");
   const EntryReader r(robot, source, "robot", {"start"});
   const std::vector<double> start = r.numbers("start", 3);
+  r.checkCoordinates("start", start[0], start[1]);
   world.start = {start[0], start[1], normalizeAngle(start[2])};
   return world;
 }
 
 World loadWorldFile(const std::string& path) {
+  // An ifstream opens a directory and then reads nothing: say what it is instead.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw WorldError(path + ": is a directory, not a world file");
   std::ifstream in(path);
   if (!in) throw WorldError(path + ": cannot open the world file");
   std::stringstream text;
   text << in.rdbuf();
+  if (in.bad()) throw WorldError(path + ": cannot read the world file");
   return parseWorld(text.str(), path);
 }
 

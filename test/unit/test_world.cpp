@@ -1,6 +1,9 @@
 // World files: the default world's contents and one error per kind of malformed entry.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "assignment1/sim/occupancy_grid.h"
 #include "assignment1/sim/simulation.h"
 #include "assignment1/sim/world.h"
 
@@ -109,4 +112,83 @@ TEST(World, StartInsideAnObstacleIsRefused) {
   }
   w.start = {-1.0, 0.0, 0.0};
   EXPECT_NO_THROW(Simulation(w, SimulationConfig{}));
+}
+
+TEST(World, ExtentBeyondTheLimitsIsRefusedNamingTheEntry) {
+  // The reported crash: an obstacle 100 km away made the map a 2-million-cell square.
+  const std::string far = parseError(std::string("walls:\n  - {from: [0, 0], to: [1, 0]}\n"
+                                                 "  - {from: [100000, 0], to: [100001, 0]}\n") + kRobot);
+  EXPECT_EQ(far.rfind("test.yaml: walls[1]: from: (100000, 0) is more than 1000 m from the origin", 0), 0u) << far;
+  EXPECT_NE(parseError(std::string("cylinders:\n  - {center: [-1e308, 0], radius: 0.2}\n") + kRobot)
+                .find("cylinders[0]: center: (-1e+308, 0) is more than 1000 m"),
+            std::string::npos);
+  EXPECT_NE(parseError(std::string("boxes:\n  - {center: [0, 5], size: [1e6, 1]}\n") + kRobot)
+                .find("boxes[0]: size[0] must be at most 1000 m (got 1e+06)"),
+            std::string::npos);
+  EXPECT_NE(parseError(std::string("cylinders:\n  - {center: [0, 5], radius: 1001}\n") + kRobot)
+                .find("cylinders[0]: radius must be at most 1000 m"),
+            std::string::npos);
+  EXPECT_NE(parseError(std::string("walls:\n  - {from: [0, 5], to: [1, 5], thickness: 5000}\n") + kRobot)
+                .find("walls[0]: thickness must be at most 1000 m"),
+            std::string::npos);
+  EXPECT_NE(parseError(std::string("walls:\n  - {from: [0, 5], to: [1, 5], height: 1e5}\n") + kRobot)
+                .find("walls[0]: height must be at most 100 m"),
+            std::string::npos);
+  // Centre within the limit, the footprint beyond it.
+  EXPECT_NE(parseError(std::string("boxes:\n  - {center: [900, 0], size: [300, 1]}\n") + kRobot)
+                .find("boxes[0]: reaches 1050 m from the origin"),
+            std::string::npos);
+  EXPECT_NE(parseError("robot: {start: [0, 2000, 0]}\n").find("test.yaml: robot: start: (0, 2000) is more than 1000 m"),
+            std::string::npos);
+  EXPECT_NE(parseError(std::string("walls:\n  - {from: [0, 0], to: [1, .inf]}\n") + kRobot)
+                .find("walls[0]: to: expected a finite number, got '.inf'"),
+            std::string::npos);
+  // At the limit is fine.
+  EXPECT_EQ(parseError(std::string("walls:\n  - {from: [-999, 0], to: [999, 0], thickness: 1, height: 100}\n") + kRobot),
+            "");
+}
+
+TEST(World, MessagesStayOnOneLine) {
+  const std::string nested = parseError(std::string("cylinders:\n  - {center: [[1, 2], [3, 4]], radius: 0.2}\n") + kRobot);
+  EXPECT_NE(nested.find("cylinders[0]: center: expected a finite number"), std::string::npos) << nested;
+  EXPECT_EQ(nested.find('\n'), std::string::npos) << nested;
+  const std::string key = parseError(std::string("walls:\n  - {\"thick\\nness\": 1, from: [0, 0], to: [1, 0]}\n") + kRobot);
+  EXPECT_NE(key.find("walls[0]: unknown key 'thick\\nness'"), std::string::npos) << key;
+  const std::string complex_key = parseError(std::string("walls:\n  - {[a, b]: 1}\n") + kRobot);
+  EXPECT_NE(complex_key.find("walls[0]: keys must be plain names"), std::string::npos) << complex_key;
+  EXPECT_EQ(complex_key.find('\n'), std::string::npos) << complex_key;
+}
+
+TEST(World, ADirectoryIsNotAWorldFile) {
+  try {
+    loadWorldFile(WORLDS_DIR);
+    FAIL() << "no error for a directory";
+  } catch (const WorldError& e) {
+    EXPECT_EQ(std::string(e.what()), std::string(WORLDS_DIR) + ": is a directory, not a world file");
+  }
+}
+
+TEST(World, RasteriseRefusesAnAbsurdGrid) {
+  // A world built in code skips parseWorld's limits; rasterise still refuses to allocate.
+  World w;
+  w.source = "code";
+  w.obstacles.push_back({"cylinders[0]", Footprint::circle({400.0, 400.0}, 1.0), 1.0, true});
+  try {
+    rasterise(w, 0.05, 0.5);  // 8000 x 8000 cells
+    FAIL() << "a 64-million-cell map was made";
+  } catch (const WorldError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("code: cannot rasterise the map: it would be ", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("more than the limit of 50000000 cells"), std::string::npos) << e.what();
+  }
+  const Grid coarse = rasterise(w, 1.0, 0.5);
+  EXPECT_EQ(coarse.cells.size(), size_t(coarse.width) * size_t(coarse.height));
+  EXPECT_EQ(coarse.atPoint({400.0, 400.0}), 100);
+  w.obstacles[0].footprint.center = {1e300, 0.0};
+  EXPECT_THROW(rasterise(w, 0.05, 0.5), WorldError);
+  w.obstacles[0].footprint.center = {std::nan(""), 0.0};
+  EXPECT_THROW(rasterise(w, 0.05, 0.5), WorldError);
+  w.obstacles[0].footprint.center = {1.0, 0.0};
+  EXPECT_THROW(rasterise(w, 0.0, 0.5), WorldError);
+  EXPECT_THROW(rasterise(w, 0.05, -1.0), WorldError);
+  EXPECT_NO_THROW(rasterise(w, 0.05, 0.5));
 }

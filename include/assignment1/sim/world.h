@@ -55,9 +55,20 @@ constexpr double kDefaultWallHeight = 2.5;
 constexpr double kDefaultBoxHeight = 1.0;
 constexpr double kDefaultCylinderHeight = 0.874;  // the reference tables
 
-/// Parses a world from YAML text; `source` names it in error messages. Throws WorldError.
+/// Limits on a world's extent, checked by parseWorld so that no later stage (the rasterised
+/// map, the Bullet scene) is asked for an absurd allocation: every coordinate (wall ends, box
+/// and cylinder centres, the start) and every obstacle's whole footprint lie within
+/// kMaxWorldCoordinate of the origin; sizes, thicknesses and radii are > 0 and at most
+/// kMaxObstacleSize; heights are > 0 and at most kMaxObstacleHeight; all numbers are finite.
+constexpr double kMaxWorldCoordinate = 1000.0;  // m, in x and in y
+constexpr double kMaxObstacleSize = 1000.0;     // m
+constexpr double kMaxObstacleHeight = 100.0;    // m
+
+/// Parses a world from YAML text; `source` names it in error messages. Throws WorldError (one
+/// line, starting with `source`) for anything malformed or outside the limits above.
 World parseWorld(const std::string& yaml_text, const std::string& source);
-/// Reads and parses a world file. Throws WorldError.
+/// Reads and parses a world file. Throws WorldError, also when the path cannot be read or is a
+/// directory.
 World loadWorldFile(const std::string& path);
 
 }  // namespace assignment1::sim
