@@ -43,15 +43,21 @@ TEST(Conversions, TwistUsesForwardAndYawRateOnly) {
   EXPECT_EQ(t.w, -0.2);
 }
 
-TEST(Conversions, ScanKeepsGeometryStampAndRanges) {
+// Three beams at -1, -0.5 and 0 rad: a return, nothing in range, a return.
+sensor_msgs::LaserScan threeBeams() {
   sensor_msgs::LaserScan m;
-  m.header.stamp = ros::Time(12, 500000000);
   m.angle_min = -1.0f;
   m.angle_increment = 0.5f;
   m.angle_max = 0.0f;
   m.range_min = 0.05f;
   m.range_max = 25.0f;
   m.ranges = {1.0f, INFINITY, 2.0f};
+  return m;
+}
+
+TEST(Conversions, ScanKeepsGeometryStampAndRanges) {
+  sensor_msgs::LaserScan m = threeBeams();
+  m.header.stamp = ros::Time(12, 500000000);
   const Scan s = toScan(m);
   EXPECT_DOUBLE_EQ(s.stamp, 12.5);
   EXPECT_DOUBLE_EQ(s.bearing(2), 0.0);
@@ -65,13 +71,7 @@ TEST(Conversions, ScanKeepsGeometryStampAndRanges) {
 }
 
 TEST(Conversions, ScanProblemChecksGeometryAndRanges) {
-  sensor_msgs::LaserScan m;
-  m.angle_min = -1.0f;
-  m.angle_increment = 0.5f;
-  m.angle_max = 0.0f;
-  m.range_min = 0.05f;
-  m.range_max = 25.0f;
-  m.ranges = {1.0f, INFINITY, 2.0f};
+  sensor_msgs::LaserScan m = threeBeams();
   EXPECT_EQ(scanProblem(m), "");
   m.ranges.assign(3, NAN);
   EXPECT_EQ(scanProblem(m), "every range is NaN");
