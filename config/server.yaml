@@ -54,6 +54,7 @@ corridor_time_limit: 200.0   # s for the corridor stage
 navigation_time_limit: 300.0 # s for move_base to reach Pose_B
 detection_time_limit: 10.0   # s for the detection
 progress_period: 1.0         # s between "Distance to Pose_B" lines (at least 1)
+move_base_lost_patience: 1.0 # s without a move_base action server while it drives: stop, abort
 time_jump_tolerance: 0.5     # s: sim time going back by more than this (a simulator
                              #   restart) aborts the goal
 feedback_grace: 0.2          # wall s from the last feedback line to the result: clients drop

@@ -187,6 +187,15 @@ Mission::Step Mission::tick(double now, bool move_base_connected) {
   // A server that answers in time is used, even on the deadline's tick.
   if (stage_ != Stage::kWaitingForMoveBase || !move_base_connected) {
     if (std::optional<Step> stop = checkTime(now)) return *stop;
+    if (stage_ == Stage::kNavigation) {
+      // A move_base that died leaves the robot with its last command: stop it, say who left.
+      if (move_base_connected) move_base_lost_since_ = -1.0;
+      else if (move_base_lost_since_ < 0.0) move_base_lost_since_ = now;
+      else if (now - move_base_lost_since_ > config_.move_base_lost_patience)
+        return abort("The move_base action server at " + config_.move_base_name +
+                     " went away while the robot drove to Pose_B (no server for " +
+                     fixed(config_.move_base_lost_patience) + " s, move_base_lost_patience); the robot was stopped");
+    }
     return {};
   }
   if (std::optional<Step> stop = checkTimeJump(now)) return *stop;
@@ -194,6 +203,7 @@ Mission::Step Mission::tick(double now, bool move_base_connected) {
   s.feedback.push_back(kStartedMoveBase);
   s.move_base_goal = Pose2D{goal_.x, goal_.y, goal_.yaw};
   enter(Stage::kNavigation, now);
+  move_base_lost_since_ = -1.0;
   return s;
 }
 

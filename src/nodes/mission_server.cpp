@@ -77,6 +77,7 @@ ServerConfig readServerConfig(ParamReader& p) {
   m.detection_time_limit = p.number("detection_time_limit", m.detection_time_limit, 0.0, 1e6);
   m.progress_period = p.number("progress_period", m.progress_period, 1.0, 1e6);
   m.time_jump_tolerance = p.number("time_jump_tolerance", m.time_jump_tolerance, 0.0, 1e6);
+  m.move_base_lost_patience = p.number("move_base_lost_patience", m.move_base_lost_patience, 0.0, 1e6);
   c.global_frame = p.text("global_frame", c.global_frame);
   c.feedback_grace = p.number("feedback_grace", c.feedback_grace, 0.0, 10.0);
   c.plot_path = p.text("plot_path", defaultPlotPath());

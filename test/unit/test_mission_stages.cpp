@@ -220,6 +220,22 @@ TEST(Mission, AStageShortOfScansSaysHowManyWereRejected) {
   EXPECT_TRUE(s.tables.empty()) << "never a result from scans it should not trust";
 }
 
+TEST(Mission, MoveBaseGoingAwayWhileDrivingStopsTheRobot) {
+  Mission m(config(), locateAtOrigin);
+  m.start({2.0, 0.0, 0.5, false}, 0.0);
+  ASSERT_TRUE(m.tick(0.0, true).move_base_goal.has_value());
+  EXPECT_EQ(m.tick(1.0, false).outcome, Outcome::kActive);
+  EXPECT_EQ(m.tick(1.5, true).outcome, Outcome::kActive) << "back within the patience: forgotten";
+  EXPECT_EQ(m.tick(2.0, false).outcome, Outcome::kActive);
+  EXPECT_EQ(m.tick(2.75, false).outcome, Outcome::kActive);
+  const Mission::Step s = m.tick(3.25, false);
+  EXPECT_EQ(s.outcome, Outcome::kAborted);
+  EXPECT_EQ(s.text, "The move_base action server at /move_base went away while the robot drove to Pose_B (no server "
+                    "for 1.0 s, move_base_lost_patience); the robot was stopped");
+  ASSERT_TRUE(s.cmd.has_value());
+  EXPECT_DOUBLE_EQ(s.cmd->v, 0.0);
+}
+
 TEST(Mission, CancelStopsTheRobotAndMoveBase) {
   Mission m(config(), locateAtOrigin);
   m.start({2.0, 0.0, 0.5, false}, 0.0);

@@ -39,6 +39,7 @@ struct MissionConfig {
   double detection_time_limit = 10.0;
   double progress_period = 1.0;        // s between two "Distance to Pose_B" lines, at least
   double time_jump_tolerance = 0.5;    // s: time going back by more than this aborts the goal
+  double move_base_lost_patience = 1.0;  // s without a move_base server while it drives: abort
   // Names for the texts only (the node knows them: resolved topic and action names).
   std::string scan_topic = "scan";
   std::string move_base_name = "move_base";
@@ -96,7 +97,8 @@ class Mission {
   Step onMoveBaseFeedback(Vec2 robot, double now);
   /// move_base's goal ended: SUCCEEDED or not, its state's name and its text.
   Step onMoveBaseDone(bool succeeded, const std::string& state, const std::string& text, double now);
-  /// Time passes (call it at a few Hz at least): limits, timeouts, move_base's arrival.
+  /// Time passes (call it at a few Hz at least): limits, timeouts, move_base's arrival, and
+  /// move_base's server going away while it drives.
   Step tick(double now, bool move_base_connected);
   /// The client cancelled, or a new goal preempts this one.
   Step cancel();
@@ -125,6 +127,7 @@ class Mission {
   CorridorLaw law_;
   CorridorEndDetector corridor_end_;
   double last_progress_ = 0.0;  // when the last "Distance to Pose_B" line went out
+  double move_base_lost_since_ = -1.0;  // when move_base's server went away; -1: it is there
   bool progress_sent_ = false;
   int scans_taken_ = 0, scans_rejected_ = 0;  // in the current stage
   std::string last_rejection_;

@@ -1,0 +1,57 @@
+#!/usr/bin/python3
+"""Faults during a mission, each caused here: move_base killed (SIGKILL, by PID) while it drives."""
+import os
+import signal
+import time
+import unittest
+import xmlrpc.client
+
+import actionlib
+import rosgraph
+import rospy
+import rostest
+from actionlib_msgs.msg import GoalStatus
+from nav_msgs.msg import Odometry
+
+from assignment1.msg import InfoAction, InfoGoal
+
+
+def pid_of(node):
+    api = rosgraph.Master(rospy.get_name()).lookupNode(node)
+    code, _, pid = xmlrpc.client.ServerProxy(api).getPid(rospy.get_name())
+    assert code == 1, "no pid for %s" % node
+    return pid
+
+
+class FaultsTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_faults")
+        cls.client = actionlib.SimpleActionClient("assignment1", InfoAction)
+        assert cls.client.wait_for_server(rospy.Duration(60)), "no assignment1 action server"
+
+    def test_move_base_killed_while_driving_aborts_naming_it_and_stops_the_robot(self):
+        feedback = []
+        self.client.send_goal(InfoGoal(pose_B_x=11.0, pose_B_y=0.0, pose_B_yaw=-0.785, motion_control_law=0),
+                              feedback_cb=lambda f: feedback.append(f.status))
+        deadline = time.time() + 60
+        while not any(l.startswith("Distance to Pose_B") for l in feedback) and time.time() < deadline:
+            time.sleep(0.05)
+        self.assertTrue(any(l.startswith("Distance to Pose_B") for l in feedback), feedback)
+        os.kill(pid_of("/move_base"), signal.SIGKILL)
+        killed = time.time()
+        while not self.client.wait_for_result(rospy.Duration(0.1)) and time.time() - killed < 10:
+            pass
+        self.assertLess(time.time() - killed, 5.0, "noticed within a few seconds of wall time")
+        self.assertEqual(self.client.get_state(), GoalStatus.ABORTED)
+        text = self.client.get_goal_status_text()
+        self.assertIn("move_base action server at /move_base went away", text)
+        # The server's stop reached the base: ground truth says it stands still.
+        time.sleep(1.0)
+        truth = rospy.wait_for_message("/base_pose_ground_truth", Odometry, timeout=10)
+        self.assertLess(abs(truth.twist.twist.linear.x), 0.01)
+        self.assertLess(abs(truth.twist.twist.angular.z), 0.01)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("assignment1", "faults", FaultsTest)
