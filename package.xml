@@ -48,6 +48,7 @@
   <build_depend>benchmark</build_depend>
 
   <test_depend>rostest</test_depend>
+  <test_depend>tf2_msgs</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
   <!-- test/ros/*.py (rosdep/python.yaml keys) -->

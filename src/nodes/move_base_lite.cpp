@@ -195,6 +195,10 @@ std::string MoveBaseLite::accept(const MoveBaseGoal& goal, Pose2D* target) {
     return "Aborting on goal because it was sent with an invalid quaternion";
   if (!std::isfinite(goal.target_pose.pose.position.x) || !std::isfinite(goal.target_pose.pose.position.y))
     return "Aborting on goal because its position is not a finite number";
+  // tf2 would warn at every try for a whole second before failing on an empty frame.
+  if (goal.target_pose.header.frame_id.empty())
+    return "Aborting on goal because its target_pose has an empty frame_id (it should name a frame such as '" +
+           cfg_.global_frame + "')";
   geometry_msgs::PoseStamped in_map;
   try {
     in_map = tf_.transform(goal.target_pose, cfg_.global_frame, ros::Duration(1.0));

@@ -86,6 +86,7 @@ class SimulatorNode {
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
   int64_t odom_every_ = 1;
+  ros::Time last_odom_stamp_;  // the stamp of the last odometry and tf sent
 };
 
 }  // namespace assignment1

@@ -107,6 +107,9 @@ class MoveBaseLiteTest(unittest.TestCase):
         state, text = self.run_goal(goal(3.0, 0.0, 0.0, frame="no_such_frame"), timeout=20)
         self.assertEqual(state, GoalStatus.ABORTED)
         self.assertIn("Failed to transform", text)
+        state, text = self.run_goal(goal(3.0, 0.0, 0.0, frame=""), timeout=20)
+        self.assertEqual(state, GoalStatus.ABORTED)
+        self.assertIn("empty frame_id", text)
         self.assertLess(abs(self.truth().twist.twist.linear.x), 1e-6, "the robot did not move")
 
     def test_4_cancel_stops_the_robot_within_half_a_second(self):

@@ -17,6 +17,7 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import UInt32
 from std_srvs.srv import Empty
+from tf2_msgs.msg import TFMessage
 
 from assignment1.srv import SetPose
 
@@ -106,6 +107,30 @@ class SimulatorTest(unittest.TestCase):
         self.reset()
         rospy.sleep(0.2)
         self.assertAlmostEqual(self.truth().pose.pose.position.x, 0.0, places=3)
+
+    def test_teleports_never_repeat_a_tf_stamp(self):
+        # tf listeners refuse a second transform with a stamp they have (TF_REPEATED_DATA).
+        seen, repeated = set(), []
+
+        def on_tf(msg):
+            for t in msg.transforms:
+                key = (t.header.frame_id, t.child_frame_id, t.header.stamp.to_nsec())
+                if key in seen:
+                    repeated.append(key)
+                seen.add(key)
+        sub = rospy.Subscriber("/tf", TFMessage, on_tf)
+        rospy.sleep(0.3)
+        for i in range(30):
+            if i % 2:
+                self.set_pose(2.0 + 0.01 * i, 0.0, 0.0)
+            else:
+                self.reset()
+        rospy.sleep(0.3)
+        sub.unregister()
+        self.assertGreater(len(seen), 10)
+        self.assertEqual(repeated, [])
+        self.reset()
+        rospy.sleep(0.3)  # the reset pose out on every topic before the next test reads one
 
     def test_cmd_vel_drives_and_the_watchdog_stops(self):
         self.set_pose(2.0, 0.0, 0.0)
