@@ -57,6 +57,8 @@ progress_period: 1.0         # s between "Distance to Pose_B" lines (at least 1)
 move_base_lost_patience: 1.0 # s without a move_base action server while it drives: stop, abort
 time_jump_tolerance: 0.5     # s: sim time going back by more than this (a simulator
                              #   restart) aborts the goal
+clock_stall_timeout: 5.0     # wall s of sim time standing still during a goal (a dead or hung
+                             #   simulator): stop the robot, abort; 0: never
 feedback_grace: 0.2          # wall s from the last feedback line to the result: clients drop
                              #   feedback that arrives after the result
 move_base_action: move_base

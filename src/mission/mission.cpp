@@ -207,6 +207,12 @@ Mission::Step Mission::tick(double now, bool move_base_connected) {
   return s;
 }
 
+Mission::Step Mission::onClockStalled(double wall_seconds) {
+  if (!active()) return {};
+  return abort("Sim time stood still for " + fixed(wall_seconds) +
+               " s of wall time (is the simulator running?); the robot was told to stop");
+}
+
 Mission::Step Mission::cancel() {
   if (!active()) return {};
   return finish({}, Outcome::kPreempted, "Canceled");

@@ -80,6 +80,7 @@ ServerConfig readServerConfig(ParamReader& p) {
   m.move_base_lost_patience = p.number("move_base_lost_patience", m.move_base_lost_patience, 0.0, 1e6);
   c.global_frame = p.text("global_frame", c.global_frame);
   c.feedback_grace = p.number("feedback_grace", c.feedback_grace, 0.0, 10.0);
+  c.clock_stall_timeout = p.number("clock_stall_timeout", c.clock_stall_timeout, 0.0, 1e6);
   c.plot_path = p.text("plot_path", defaultPlotPath());
   c.plot.size = p.integer("plot_size", c.plot.size, 50, 5000);
   c.plot.range = p.number("plot_range", c.plot.range, 0.5, 100.0);
@@ -236,6 +237,8 @@ void MissionServer::execute(const InfoGoalConstPtr& goal) {
     accepting_ = true;
   }
   bool over = apply(mission.start(g, now()));
+  ros::Time last_time = ros::Time::now();
+  ros::WallTime last_time_change = ros::WallTime::now();
   while (!over) {
     std::deque<Event> events;
     {
@@ -257,7 +260,16 @@ void MissionServer::execute(const InfoGoalConstPtr& goal) {
       }
     }
     if (over) break;
+    // Sim time that stands still (a dead simulator) would keep every limit from firing.
+    const ros::WallTime wall = ros::WallTime::now();
+    if (ros::Time::now() != last_time) {
+      last_time = ros::Time::now();
+      last_time_change = wall;
+    }
+    const bool stalled = cfg_.clock_stall_timeout > 0.0 && ros::Time::isSimTime() &&
+                         (wall - last_time_change).toSec() > cfg_.clock_stall_timeout;
     if (server_.isPreemptRequested() || !ros::ok()) over = apply(mission.cancel());
+    else if (stalled) over = apply(mission.onClockStalled(cfg_.clock_stall_timeout));
     else over = apply(mission.tick(now(), move_base_.isServerConnected()));
   }
   std::lock_guard<std::mutex> lock(mutex_);

@@ -28,6 +28,7 @@ struct ServerConfig {
   mission::MissionConfig mission;
   std::string global_frame = "map";  // Pose_B's frame
   double feedback_grace = 0.2;       // wall s between the last feedback line and the result
+  double clock_stall_timeout = 5.0;  // wall s of sim time standing still during a goal: abort; 0: never
   std::string plot_path;             // default: $ROS_HOME/assignment1_clusters.png
   mission::PlotConfig plot;
   std::string move_base_action = "move_base";

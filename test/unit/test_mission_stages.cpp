@@ -236,6 +236,17 @@ TEST(Mission, MoveBaseGoingAwayWhileDrivingStopsTheRobot) {
   EXPECT_DOUBLE_EQ(s.cmd->v, 0.0);
 }
 
+TEST(Mission, AStalledClockEndsTheGoal) {
+  Mission m(config(), locateAtOrigin);
+  m.start({2.0, 0.0, 0.5, false}, 0.0);
+  ASSERT_TRUE(m.tick(0.0, true).move_base_goal.has_value());
+  const Mission::Step s = m.onClockStalled(5.0);
+  EXPECT_EQ(s.outcome, Outcome::kAborted);
+  EXPECT_EQ(s.text, "Sim time stood still for 5.0 s of wall time (is the simulator running?); the robot was told to stop");
+  EXPECT_TRUE(s.cancel_move_base);
+  ASSERT_TRUE(s.cmd.has_value());
+}
+
 TEST(Mission, CancelStopsTheRobotAndMoveBase) {
   Mission m(config(), locateAtOrigin);
   m.start({2.0, 0.0, 0.5, false}, 0.0);

@@ -100,6 +100,9 @@ class Mission {
   /// Time passes (call it at a few Hz at least): limits, timeouts, move_base's arrival, and
   /// move_base's server going away while it drives.
   Step tick(double now, bool move_base_connected);
+  /// The node saw sim time stand still for `wall_seconds` of wall time (a simulator that died
+  /// or hangs): nothing the mission waits for can happen, so the goal ends now.
+  Step onClockStalled(double wall_seconds);
   /// The client cancelled, or a new goal preempts this one.
   Step cancel();
 
