@@ -1,9 +1,12 @@
 #!/usr/bin/python3
 """The mission through its action, as a client sees it: feedback in the report's order, the
 tables where the world file has them, failures with their reasons, and cancel."""
+import copy
 import math
 import os
 import sys
+import threading
+import time
 import unittest
 
 import actionlib
@@ -11,6 +14,7 @@ import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
 from nav_msgs.msg import Odometry
+from sensor_msgs.msg import LaserScan
 from std_msgs.msg import UInt32
 from std_srvs.srv import Empty
 
@@ -126,6 +130,43 @@ class MissionTest(unittest.TestCase):
         self.assertTrue(other.wait_for_result(rospy.Duration(200)))
         self.assertEqual(other.get_state(), GoalStatus.SUCCEEDED, other.get_goal_status_text())
         self.assertEqual([f for f in feedback if not f.startswith("Distance")], FIXED[2:])
+
+    def test_8_malformed_scans_all_along_never_mislead_the_mission(self):
+        # Between the simulator's scans, malformed ones of every kind a driver or a bag can send.
+        real = rospy.wait_for_message("/scan", LaserScan, timeout=10)
+        bad = []
+        for change in ("triple", "negated", "nan", "zero", "frame"):
+            m = copy.deepcopy(real)
+            if change == "triple":
+                m.ranges = list(m.ranges) * 3  # 1998 ranges for 666 angles
+            elif change == "negated":
+                m.angle_increment = -m.angle_increment
+            elif change == "nan":
+                m.ranges = [float("nan")] * len(m.ranges)
+            elif change == "zero":
+                m.angle_increment = 0.0
+            else:
+                m.header.frame_id = "no_such_frame"
+            bad.append(m)
+        pub = rospy.Publisher("/scan", LaserScan, queue_size=10)
+        stop = threading.Event()
+
+        def flood():
+            i = 0
+            while not stop.is_set():
+                m = bad[i % len(bad)]
+                m.header.stamp = rospy.Time.now()
+                pub.publish(m)
+                i += 1
+                time.sleep(0.02)
+        thread = threading.Thread(target=flood, daemon=True)
+        thread.start()
+        try:
+            self.check_full_mission(law=True)
+        finally:
+            stop.set()
+            thread.join()
+            pub.unregister()
 
 
 if __name__ == "__main__":
