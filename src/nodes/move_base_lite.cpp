@@ -2,10 +2,13 @@
 
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Path.h>
+#include <ros/network.h>
+#include <xmlrpcpp/XmlRpcClient.h>
 #include <tf2/LinearMath/Matrix3x3.h>
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -36,6 +39,7 @@ MoveBaseLiteConfig readMoveBaseLiteConfig(ParamReader& p) {
   MoveBaseLiteConfig c;
   c.controller_frequency = p.number("controller_frequency", c.controller_frequency, 1.0, 1000.0);
   c.scan_timeout = p.number("scan_timeout", c.scan_timeout, 0.01, 1e6);
+  c.sender_check_period = p.number("sender_check_period", c.sender_check_period, 0.0, 1e6);
   c.map_timeout = p.number("map_timeout", c.map_timeout, 0.0, 1e6);
   c.global_frame = p.text("global_frame", c.global_frame);
   c.robot_base_frame = p.text("robot_base_frame", c.robot_base_frame);
@@ -86,6 +90,7 @@ MoveBaseLite::MoveBaseLite(MoveBaseLiteConfig config)
   odom_sub_ = nh_.subscribe("odom", 1, &MoveBaseLite::onOdom, this);
   collisions_sub_ = nh_.subscribe("collisions", 1, &MoveBaseLite::onCollisions, this);
   simple_goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &MoveBaseLite::onSimpleGoal, this);
+  goal_sender_sub_ = nh_.subscribe("move_base/goal", 10, &MoveBaseLite::onGoalSent, this);
   server_.start();
 }
 
@@ -242,9 +247,39 @@ void MoveBaseLite::publishFeedback(const Pose2D& pose, const ros::Time& now) {
   server_.publishFeedback(feedback);
 }
 
+void MoveBaseLite::onGoalSent(const ros::MessageEvent<move_base_msgs::MoveBaseActionGoal const>& event) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  latest_goal_sender_ = event.getPublisherName();
+}
+
+std::string MoveBaseLite::latestGoalSender() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return latest_goal_sender_;
+}
+
+bool MoveBaseLite::leftTheGraph(const std::string& sender) {
+  // The master keeps a node that was killed registered: ask the node itself, as rosnode ping.
+  XmlRpc::XmlRpcValue args, result, payload;
+  args[0] = ros::this_node::getName();
+  args[1] = sender;
+  if (!ros::master::execute("lookupNode", args, result, payload, false)) return true;  // unregistered
+  std::string host;
+  uint32_t port = 0;
+  if (!ros::network::splitURI(std::string(payload), host, port)) return false;
+  XmlRpc::XmlRpcClient node(host.c_str(), int(port), "/");
+  XmlRpc::XmlRpcValue ping, answer;
+  ping[0] = ros::this_node::getName();
+  const bool alive = node.execute("getPid", ping, answer);
+  node.close();
+  return !alive;
+}
+
 void MoveBaseLite::execute(const MoveBaseGoalConstPtr& first) {
   Pose2D target;
   if (std::string why = accept(*first, &target); !why.empty()) return abort(why);
+  // A robot must not drive on for a node that is gone. The goal being run is the latest one
+  // received (a newer one preempts it), so its sender is the node that published that one.
+  ros::WallTime sender_checked = ros::WallTime::now();
   if (!waitForMap()) return;
   nav::Navigator navigator(cfg_.navigator);
   navigator.setGoal(target, ros::Time::now().toSec());
@@ -264,6 +299,12 @@ void MoveBaseLite::execute(const MoveBaseGoalConstPtr& first) {
       if (std::string why = accept(*server_.acceptNewGoal(), &target); !why.empty()) return abort(why);
       navigator.setGoal(target, ros::Time::now().toSec());
       collisions_at_start = collisionCount();
+    }
+    if (cfg_.sender_check_period > 0.0 && (ros::WallTime::now() - sender_checked).toSec() >= cfg_.sender_check_period) {
+      sender_checked = ros::WallTime::now();
+      const std::string sender = latestGoalSender();
+      if (!sender.empty() && leftTheGraph(sender))
+        return abort("The node that sent this goal (" + sender + ") left the ROS graph: the goal was dropped");
     }
     const ros::Time now = ros::Time::now();
     nav::Navigator::Step step;

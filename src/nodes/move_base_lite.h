@@ -30,6 +30,7 @@ namespace assignment1 {
 struct MoveBaseLiteConfig {
   double controller_frequency = 20.0;
   double scan_timeout = 1.0;  // s: an older scan is stale, the robot stops
+  double sender_check_period = 1.0;  // wall s between checks that the goal's sender is still in the graph; 0: never
   double map_timeout = 10.0;  // s: how long a goal waits for the first map
   std::string global_frame = "map", robot_base_frame = "base_footprint";
   nav::CostmapConfig costmap;
@@ -53,6 +54,11 @@ class MoveBaseLite {
   void onOdom(const nav_msgs::Odometry::ConstPtr& msg);
   void onCollisions(const std_msgs::UInt32::ConstPtr& msg);
   void onSimpleGoal(const geometry_msgs::PoseStamped::ConstPtr& msg);
+  /// Who sent each goal (actionlib does not say): the node that published it on move_base/goal.
+  void onGoalSent(const ros::MessageEvent<move_base_msgs::MoveBaseActionGoal const>& event);
+  std::string latestGoalSender();
+  /// Whether `sender` has left the ROS graph (false when the master cannot be asked).
+  static bool leftTheGraph(const std::string& sender);
 
   /// Folds the newest scan into the obstacle layer, once tf knows where the laser was.
   void updateCostmap(const Pose2D& robot);
@@ -77,7 +83,7 @@ class MoveBaseLite {
   tf2_ros::TransformListener listener_;
   Server server_;
   ros::Publisher cmd_pub_, plan_pub_, goal_pub_, own_goal_pub_;
-  ros::Subscriber map_sub_, scan_sub_, odom_sub_, collisions_sub_, simple_goal_sub_;
+  ros::Subscriber map_sub_, scan_sub_, odom_sub_, collisions_sub_, simple_goal_sub_, goal_sender_sub_;
 
   std::mutex mutex_;  // guards what the callbacks write and the control loop reads
   std::unique_ptr<nav::Costmap> costmap_;
@@ -85,6 +91,7 @@ class MoveBaseLite {
   ros::Time last_scan_time_;
   Twist measured_;
   uint32_t collisions_ = 0;
+  std::string latest_goal_sender_;
   std::vector<Vec2> beam_ends_;  // scratch for updateCostmap
   std::vector<bool> beam_hits_;
 };

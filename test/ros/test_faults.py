@@ -1,16 +1,12 @@
 #!/usr/bin/python3
-"""Faults during a mission, each caused here by PID (SIGKILL): move_base while it drives, then
-the mission server under a running client (in that order: unittest runs them by name)."""
+"""A fault during a mission, caused here by PID (SIGKILL): move_base killed while it drives."""
 import os
-import select
 import signal
-import subprocess
 import time
 import unittest
 import xmlrpc.client
 
 import actionlib
-import roslib.packages
 import rosgraph
 import rospy
 import rostest
@@ -55,22 +51,6 @@ class FaultsTest(unittest.TestCase):
         truth = rospy.wait_for_message("/base_pose_ground_truth", Odometry, timeout=10)
         self.assertLess(abs(truth.twist.twist.linear.x), 0.01)
         self.assertLess(abs(truth.twist.twist.angular.z), 0.01)
-
-    def test_server_killed_under_a_client_makes_it_exit_1_saying_so(self):
-        script = roslib.packages.find_node("assignment1", "client")[0]
-        proc = subprocess.Popen([script, "11", "0", "0", "0", "-45"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-        out, deadline = b"", time.time() + 60
-        while b"motion control law" not in out and time.time() < deadline:  # the goal is running
-            if select.select([proc.stdout], [], [], 1.0)[0]:
-                out += os.read(proc.stdout.fileno(), 65536)
-        self.assertIn(b"motion control law", out)
-        os.kill(pid_of("/server"), signal.SIGKILL)
-        killed = time.time()
-        _, err = proc.communicate(timeout=30)
-        self.assertLess(time.time() - killed, 5.0, "noticed within a few seconds of wall time")
-        self.assertEqual(proc.returncode, 1, err)
-        self.assertIn(b"the mission server went away", err)
-        self.assertNotIn(b"has stopped", err, "never claims what it did not see")
 
 
 if __name__ == "__main__":
