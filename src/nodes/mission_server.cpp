@@ -95,7 +95,7 @@ MissionServer::MissionServer(const ServerConfig& config)
       pnh_("~"),
       listener_(tf_),
       move_base_(cfg_.move_base_action, true),
-      server_(nh_, "assignment1", [this](const InfoGoalConstPtr& goal) { execute(goal); }, false) {
+      server_(makeActionServer()) {
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
   image_pub_ = pnh_.advertise<sensor_msgs::Image>("clusters_image", 1, true);
   markers_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("tables", 1, true);
@@ -105,12 +105,35 @@ MissionServer::MissionServer(const ServerConfig& config)
   // Clients print the frame of the positions they get: it lives beside the action.
   nh_.setParam("assignment1/result_frame", cfg_.mission.result_frame);
   nh_.setParam("assignment1/cluster_image", cfg_.plot_path);
-  server_.start();
+  server_->start();
+  // Sim time going back (a simulator restart) must not leave the action server refusing every
+  // new goal as older than the last one (actionlib's goal-stamp rule): watch it in wall time.
+  clock_watch_ = nh_.createWallTimer(ros::WallDuration(0.25), [this](const ros::WallTimerEvent&) { watchClock(); });
   ROS_INFO("mission server ready at %s (control law: %s, detector: %s, results in %s)",
            nh_.resolveName("assignment1").c_str(),
            cfg_.mission.law.mode == mission::CorridorLawConfig::Mode::kReport ? "report" : "centering",
            cfg_.mission.detector.mode == mission::DetectorConfig::Mode::kReport ? "report" : "circle_fit",
            cfg_.mission.result_frame.c_str());
+}
+
+std::unique_ptr<MissionServer::ActionServer> MissionServer::makeActionServer() {
+  return std::make_unique<ActionServer>(
+      nh_, "assignment1", [this](const InfoGoalConstPtr& goal) { execute(goal); }, false);
+}
+
+void MissionServer::watchClock() {
+  const ros::Time now = ros::Time::now();
+  if (now.toSec() < clock_seen_.toSec() - cfg_.mission.time_jump_tolerance) jumped_back_ = true;
+  clock_seen_ = now;
+  // A running goal aborts on the jump by itself (the mission checks time); once none runs,
+  // a fresh action server forgets the old goals' stamps, so the next goal is taken.
+  if (!jumped_back_ || server_->isActive()) return;
+  jumped_back_ = false;
+  server_.reset();  // joins the old one's goal thread, which is done
+  server_ = makeActionServer();
+  server_->start();
+  ROS_WARN("sim time went back (did the simulator restart?): the action server was restarted, so that new "
+           "goals are not refused as older than the last one");
 }
 
 void MissionServer::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
@@ -186,7 +209,7 @@ bool MissionServer::apply(const mission::Mission::Step& step) {
     ROS_INFO("%s", line.c_str());
     InfoFeedback f;
     f.status = line;
-    server_.publishFeedback(f);
+    server_->publishFeedback(f);
   }
   if (step.move_base_goal) sendMoveBaseGoal(*step.move_base_goal);
   if (step.outcome == mission::Mission::Outcome::kActive) return false;
@@ -197,12 +220,12 @@ bool MissionServer::apply(const mission::Mission::Step& step) {
 void MissionServer::finish(const mission::Mission::Step& step) {
   using Outcome = mission::Mission::Outcome;
   if (step.outcome == Outcome::kPreempted) {
-    server_.setPreempted(InfoResult(), step.text);
+    server_->setPreempted(InfoResult(), step.text);
     return;
   }
   if (step.outcome == Outcome::kAborted) {
     ROS_WARN("goal aborted: %s", step.text.c_str());
-    server_.setAborted(InfoResult(), step.text);
+    server_->setAborted(InfoResult(), step.text);
     return;
   }
   InfoResult result;
@@ -217,14 +240,14 @@ void MissionServer::finish(const mission::Mission::Step& step) {
   // Feedback and result travel on separate topics, and actionlib clients drop feedback
   // that arrives after the result: give the last line time to get there first.
   ros::WallDuration(cfg_.feedback_grace).sleep();
-  server_.setSucceeded(result, step.text);
+  server_->setSucceeded(result, step.text);
 }
 
 void MissionServer::execute(const InfoGoalConstPtr& goal) {
   const mission::MissionGoal g{goal->pose_B_x, goal->pose_B_y, goal->pose_B_yaw, goal->motion_control_law != 0};
   if (std::string why = mission::Mission::goalProblem(g); !why.empty()) {
     ROS_WARN("%s", why.c_str());
-    server_.setAborted(InfoResult(), why);
+    server_->setAborted(InfoResult(), why);
     return;
   }
   ROS_INFO("new goal: Pose_B (%.3f, %.3f, %.3f rad), control law %s", g.x, g.y, g.yaw,
@@ -268,7 +291,7 @@ void MissionServer::execute(const InfoGoalConstPtr& goal) {
     }
     const bool stalled = cfg_.clock_stall_timeout > 0.0 && ros::Time::isSimTime() &&
                          (wall - last_time_change).toSec() > cfg_.clock_stall_timeout;
-    if (server_.isPreemptRequested() || !ros::ok()) over = apply(mission.cancel());
+    if (server_->isPreemptRequested() || !ros::ok()) over = apply(mission.cancel());
     else if (stalled) over = apply(mission.onClockStalled(cfg_.clock_stall_timeout));
     else over = apply(mission.tick(now(), move_base_.isServerConnected()));
   }

@@ -14,6 +14,7 @@
 
 #include <condition_variable>
 #include <deque>
+#include <memory>
 #include <mutex>
 #include <string>
 
@@ -41,7 +42,10 @@ class MissionServer {
  public:
   explicit MissionServer(const ServerConfig& config);
   /// Waits for the goal's thread (which ends at shutdown) before the members go.
-  ~MissionServer() { server_.shutdown(); }
+  ~MissionServer() {
+    clock_watch_.stop();
+    server_->shutdown();
+  }
 
  private:
   using ActionServer = actionlib::SimpleActionServer<InfoAction>;
@@ -59,6 +63,9 @@ class MissionServer {
     std::string state, text;  // move_base's state and text; why a scan was rejected
   };
 
+  std::unique_ptr<ActionServer> makeActionServer();
+  /// Restarts the action server after sim time went back, once no goal runs.
+  void watchClock();
   void execute(const InfoGoalConstPtr& goal);
   void onScan(const sensor_msgs::LaserScan::ConstPtr& msg);
   void push(Event event);
@@ -82,7 +89,10 @@ class MissionServer {
   tf2_ros::Buffer tf_;
   tf2_ros::TransformListener listener_;
   MoveBaseClient move_base_;
-  ActionServer server_;
+  std::unique_ptr<ActionServer> server_;
+  ros::WallTimer clock_watch_;
+  ros::Time clock_seen_;     // sim time at the last look of watchClock
+  bool jumped_back_ = false;  // it went back since; the action server is to be restarted
   ros::Publisher cmd_pub_, image_pub_, markers_pub_;
   ros::Subscriber scan_sub_;
 };
