@@ -137,9 +137,7 @@ void MissionServer::watchClock() {
 }
 
 void MissionServer::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
-  std::string why = ros_conversions::scanProblem(*msg);
-  if (why.empty() && !tf_._frameExists(msg->header.frame_id))
-    why = "frame '" + msg->header.frame_id + "' is unknown to tf";
+  const std::string why = ros_conversions::scanProblem(*msg, tf_);
   Event e(Event::Kind::kScan, 0);
   if (!why.empty()) {
     // Dropped before any algorithm sees it; the mission counts it, to say why if it runs short.

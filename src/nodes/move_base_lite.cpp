@@ -115,7 +115,7 @@ void MoveBaseLite::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
 
 void MoveBaseLite::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   // A scan whose ranges do not fit its angles would mark phantom obstacles: never in the costmap.
-  if (const std::string why = ros_conversions::scanProblem(*msg); !why.empty()) {
+  if (const std::string why = ros_conversions::scanProblem(*msg, tf_); !why.empty()) {
     ROS_WARN_THROTTLE(5.0, "dropping a scan on %s: %s", scan_sub_.getTopic().c_str(), why.c_str());
     return;
   }

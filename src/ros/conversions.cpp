@@ -61,6 +61,12 @@ std::string scanProblem(const sensor_msgs::LaserScan& m) {
   return geometry.empty() ? scanRangesProblem(m.ranges) : geometry;
 }
 
+std::string scanProblem(const sensor_msgs::LaserScan& m, const tf2::BufferCore& tf) {
+  std::string why = scanProblem(m);
+  if (why.empty() && !tf._frameExists(m.header.frame_id)) why = "frame '" + m.header.frame_id + "' is unknown to tf";
+  return why;
+}
+
 sensor_msgs::LaserScan toLaserScanMsg(const Scan& s) {
   sensor_msgs::LaserScan m;
   m.angle_min = float(s.angle_min);

@@ -169,14 +169,18 @@ class SimulatorTest(unittest.TestCase):
         self.reset()
 
     def test_malformed_world_file_stops_the_node_with_one_line(self):
-        with tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False) as f:
-            f.write("walls:\n  - {from: [0, 0], to: [1, 0], thikness: 0.2}\nrobot: {start: [0, 0, 0]}\n")
-        env = dict(os.environ, ROS_NAMESPACE="bad_world_check")
-        proc = subprocess.run(["rosrun", "assignment1", "simulator", "_world:=" + f.name],
-                              env=env, capture_output=True, text=True, timeout=30)
-        os.unlink(f.name)
-        self.assertEqual(proc.returncode, 1)
-        self.assertIn("walls[0]: unknown key 'thikness'", proc.stderr + proc.stdout)
+        cases = [("walls:\n  - {from: [0, 0], to: [1, 0], thikness: 0.2}\n", "walls[0]: unknown key 'thikness'"),
+                 # 100 km away: a map of 10^13 cells, which once ended the node with std::bad_alloc
+                 ("walls:\n  - {from: [100000, 0], to: [100001, 0]}\n", "walls[0]: from: (100000, 0) is more than")]
+        for text, expected in cases:
+            with tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False) as f:
+                f.write(text + "robot: {start: [0, 0, 0]}\n")
+            env = dict(os.environ, ROS_NAMESPACE="bad_world_check")
+            proc = subprocess.run(["rosrun", "assignment1", "simulator", "_world:=" + f.name],
+                                  env=env, capture_output=True, text=True, timeout=30)
+            os.unlink(f.name)
+            self.assertEqual(proc.returncode, 1, "exit code, not a signal: " + proc.stderr)
+            self.assertIn(expected, proc.stderr + proc.stdout)
 
 
 if __name__ == "__main__":

@@ -78,6 +78,16 @@ TEST(Conversions, ScanProblemChecksGeometryAndRanges) {
   m.ranges.assign(9, 1.0f);
   EXPECT_EQ(scanProblem(m), "9 ranges for 3 angles");
   m.ranges.assign(3, 1.0f);
+  tf2::BufferCore tf;
+  geometry_msgs::TransformStamped t;
+  t.header.frame_id = "base_link";
+  t.child_frame_id = "laser";
+  t.transform.rotation.w = 1.0;
+  ASSERT_TRUE(tf.setTransform(t, "test", true));
+  m.header.frame_id = "laser";
+  EXPECT_EQ(scanProblem(m, tf), "");
+  m.header.frame_id = "no_such_frame";
+  EXPECT_EQ(scanProblem(m, tf), "frame 'no_such_frame' is unknown to tf");
   m.angle_increment = -0.5f;
   EXPECT_NE(scanProblem(m), "");
 }

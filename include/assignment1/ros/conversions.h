@@ -10,6 +10,7 @@
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/LaserScan.h>
 #include <std_msgs/Header.h>
+#include <tf2/buffer_core.h>
 
 #include <opencv2/core.hpp>
 
@@ -38,6 +39,8 @@ geometry_msgs::Twist toTwistMsg(const Twist& t);
 Scan toScan(const sensor_msgs::LaserScan& m);
 /// Why the scan must be dropped ("" when usable): its geometry or its ranges (scan_check.h).
 std::string scanProblem(const sensor_msgs::LaserScan& m);
+/// The same, and its frame must be one `tf` knows: every node that reads scans drops these.
+std::string scanProblem(const sensor_msgs::LaserScan& m, const tf2::BufferCore& tf);
 /// Fills everything but the header and the timing fields (time_increment, scan_time).
 sensor_msgs::LaserScan toLaserScanMsg(const Scan& s);
 
