@@ -129,7 +129,9 @@ void MissionServer::watchClock() {
   // a fresh action server forgets the old goals' stamps, so the next goal is taken.
   if (!jumped_back_ || server_->isActive()) return;
   jumped_back_ = false;
-  server_.reset();  // joins the old one's goal thread, which is done
+  // The old server's destructor joins its goal thread, which may still be finishing a goal
+  // (it holds its own pointer, goal_server_); a goal it took meanwhile ends with it.
+  server_.reset();
   server_ = makeActionServer();
   server_->start();
   ROS_WARN("sim time went back (did the simulator restart?): the action server was restarted, so that new "
@@ -207,7 +209,7 @@ bool MissionServer::apply(const mission::Mission::Step& step) {
     ROS_INFO("%s", line.c_str());
     InfoFeedback f;
     f.status = line;
-    server_->publishFeedback(f);
+    goal_server_->publishFeedback(f);
   }
   if (step.move_base_goal) sendMoveBaseGoal(*step.move_base_goal);
   if (step.outcome == mission::Mission::Outcome::kActive) return false;
@@ -218,12 +220,12 @@ bool MissionServer::apply(const mission::Mission::Step& step) {
 void MissionServer::finish(const mission::Mission::Step& step) {
   using Outcome = mission::Mission::Outcome;
   if (step.outcome == Outcome::kPreempted) {
-    server_->setPreempted(InfoResult(), step.text);
+    goal_server_->setPreempted(InfoResult(), step.text);
     return;
   }
   if (step.outcome == Outcome::kAborted) {
     ROS_WARN("goal aborted: %s", step.text.c_str());
-    server_->setAborted(InfoResult(), step.text);
+    goal_server_->setAborted(InfoResult(), step.text);
     return;
   }
   InfoResult result;
@@ -238,14 +240,17 @@ void MissionServer::finish(const mission::Mission::Step& step) {
   // Feedback and result travel on separate topics, and actionlib clients drop feedback
   // that arrives after the result: give the last line time to get there first.
   ros::WallDuration(cfg_.feedback_grace).sleep();
-  server_->setSucceeded(result, step.text);
+  goal_server_->setSucceeded(result, step.text);
 }
 
 void MissionServer::execute(const InfoGoalConstPtr& goal) {
+  // The server running this goal: watchClock may replace server_ while the old one still
+  // finishes this goal (its destructor joins this thread).
+  goal_server_ = server_.get();
   const mission::MissionGoal g{goal->pose_B_x, goal->pose_B_y, goal->pose_B_yaw, goal->motion_control_law != 0};
   if (std::string why = mission::Mission::goalProblem(g); !why.empty()) {
     ROS_WARN("%s", why.c_str());
-    server_->setAborted(InfoResult(), why);
+    goal_server_->setAborted(InfoResult(), why);
     return;
   }
   ROS_INFO("new goal: Pose_B (%.3f, %.3f, %.3f rad), control law %s", g.x, g.y, g.yaw,
@@ -283,13 +288,13 @@ void MissionServer::execute(const InfoGoalConstPtr& goal) {
     if (over) break;
     // Sim time that stands still (a dead simulator) would keep every limit from firing.
     const ros::WallTime wall = ros::WallTime::now();
-    if (ros::Time::now() != last_time) {
-      last_time = ros::Time::now();
+    if (const ros::Time t = ros::Time::now(); t != last_time) {
+      last_time = t;
       last_time_change = wall;
     }
     const bool stalled = cfg_.clock_stall_timeout > 0.0 && ros::Time::isSimTime() &&
                          (wall - last_time_change).toSec() > cfg_.clock_stall_timeout;
-    if (server_->isPreemptRequested() || !ros::ok()) over = apply(mission.cancel());
+    if (goal_server_->isPreemptRequested() || !ros::ok()) over = apply(mission.cancel());
     else if (stalled) over = apply(mission.onClockStalled(cfg_.clock_stall_timeout));
     else over = apply(mission.tick(now(), move_base_.isServerConnected()));
   }

@@ -90,6 +90,7 @@ class MissionServer {
   tf2_ros::TransformListener listener_;
   MoveBaseClient move_base_;
   std::unique_ptr<ActionServer> server_;
+  ActionServer* goal_server_ = nullptr;  // the one whose goal thread runs execute(); only that thread uses it
   ros::WallTimer clock_watch_;
   ros::Time clock_seen_;     // sim time at the last look of watchClock
   bool jumped_back_ = false;  // it went back since; the action server is to be restarted

@@ -91,10 +91,19 @@ MoveBaseLite::MoveBaseLite(MoveBaseLiteConfig config)
   collisions_sub_ = nh_.subscribe("collisions", 1, &MoveBaseLite::onCollisions, this);
   simple_goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &MoveBaseLite::onSimpleGoal, this);
   goal_sender_sub_ = nh_.subscribe("move_base/goal", 10, &MoveBaseLite::onGoalSent, this);
+  if (cfg_.sender_check_period > 0.0) {
+    ros::NodeHandle sender_nh;
+    sender_nh.setCallbackQueue(&sender_queue_);
+    sender_timer_ = sender_nh.createWallTimer(ros::WallDuration(cfg_.sender_check_period),
+                                              [this](const ros::WallTimerEvent&) { checkSender(); });
+    sender_spinner_.start();
+  }
   server_.start();
 }
 
 MoveBaseLite::~MoveBaseLite() {
+  sender_timer_.stop();
+  sender_spinner_.stop();
   server_.shutdown();  // the goal's thread (which ends at shutdown) first, then the members
   publishStop();
 }
@@ -258,6 +267,7 @@ std::string MoveBaseLite::latestGoalSender() {
 }
 
 bool MoveBaseLite::leftTheGraph(const std::string& sender) {
+  if (!ros::master::check()) return false;  // no master to ask: assume nothing
   // The master keeps a node that was killed registered: ask the node itself, as rosnode ping.
   XmlRpc::XmlRpcValue args, result, payload;
   args[0] = ros::this_node::getName();
@@ -274,12 +284,35 @@ bool MoveBaseLite::leftTheGraph(const std::string& sender) {
   return !alive;
 }
 
+void MoveBaseLite::checkSender() {
+  std::string sender;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!goal_running_) return;
+    sender = latest_goal_sender_;
+  }
+  if (sender.empty() || sender == ros::this_node::getName()) return;  // an RViz goal is our own
+  if (!leftTheGraph(sender)) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  gone_sender_ = sender;
+}
+
 void MoveBaseLite::execute(const MoveBaseGoalConstPtr& first) {
   Pose2D target;
   if (std::string why = accept(*first, &target); !why.empty()) return abort(why);
   // A robot must not drive on for a node that is gone. The goal being run is the latest one
-  // received (a newer one preempts it), so its sender is the node that published that one.
-  ros::WallTime sender_checked = ros::WallTime::now();
+  // received (a newer one preempts it), so its sender is the node that published that one;
+  // checkSender pings it on its own thread.
+  struct Running {
+    MoveBaseLite* self;
+    explicit Running(MoveBaseLite* s) : self(s) { set(true); }
+    ~Running() { set(false); }
+    void set(bool on) {
+      std::lock_guard<std::mutex> lock(self->mutex_);
+      self->goal_running_ = on;
+      self->gone_sender_.clear();
+    }
+  } running(this);
   if (!waitForMap()) return;
   nav::Navigator navigator(cfg_.navigator);
   navigator.setGoal(target, ros::Time::now().toSec());
@@ -300,11 +333,13 @@ void MoveBaseLite::execute(const MoveBaseGoalConstPtr& first) {
       navigator.setGoal(target, ros::Time::now().toSec());
       collisions_at_start = collisionCount();
     }
-    if (cfg_.sender_check_period > 0.0 && (ros::WallTime::now() - sender_checked).toSec() >= cfg_.sender_check_period) {
-      sender_checked = ros::WallTime::now();
-      const std::string sender = latestGoalSender();
-      if (!sender.empty() && leftTheGraph(sender))
-        return abort("The node that sent this goal (" + sender + ") left the ROS graph: the goal was dropped");
+    {
+      std::string gone;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (gone_sender_ == latest_goal_sender_) gone = gone_sender_;  // not a newer goal's sender
+      }
+      if (!gone.empty()) return abort("The node that sent this goal (" + gone + ") left the ROS graph: the goal was dropped");
     }
     const ros::Time now = ros::Time::now();
     nav::Navigator::Step step;

@@ -9,6 +9,7 @@
 #include <move_base_msgs/MoveBaseAction.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 #include <std_msgs/UInt32.h>
@@ -59,6 +60,8 @@ class MoveBaseLite {
   std::string latestGoalSender();
   /// Whether `sender` has left the ROS graph (false when the master cannot be asked).
   static bool leftTheGraph(const std::string& sender);
+  /// On its own thread (a ping can block): notes a goal sender that has left the graph.
+  void checkSender();
 
   /// Folds the newest scan into the obstacle layer, once tf knows where the laser was.
   void updateCostmap(const Pose2D& robot);
@@ -84,6 +87,9 @@ class MoveBaseLite {
   Server server_;
   ros::Publisher cmd_pub_, plan_pub_, goal_pub_, own_goal_pub_;
   ros::Subscriber map_sub_, scan_sub_, odom_sub_, collisions_sub_, simple_goal_sub_, goal_sender_sub_;
+  ros::CallbackQueue sender_queue_;  // checkSender's own queue and thread
+  ros::AsyncSpinner sender_spinner_{1, &sender_queue_};
+  ros::WallTimer sender_timer_;
 
   std::mutex mutex_;  // guards what the callbacks write and the control loop reads
   std::unique_ptr<nav::Costmap> costmap_;
@@ -92,6 +98,8 @@ class MoveBaseLite {
   Twist measured_;
   uint32_t collisions_ = 0;
   std::string latest_goal_sender_;
+  std::string gone_sender_;      // a sender checkSender found gone
+  bool goal_running_ = false;    // checkSender only pings while a goal runs
   std::vector<Vec2> beam_ends_;  // scratch for updateCostmap
   std::vector<bool> beam_hits_;
 };

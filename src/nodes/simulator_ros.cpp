@@ -273,8 +273,9 @@ nav_msgs::Odometry SimulatorNode::odometry(const std::string& frame, const Pose2
 void SimulatorNode::publishOdometry() {
   // A teleport between two steps comes at a time whose odometry and tf are out already: tf
   // listeners refuse a second transform with the same stamp (TF_REPEATED_DATA), so the new
-  // pose goes out with the next step, odometry and tf together.
-  if (now() == last_odom_stamp_) return;
+  // pose goes out with the next odometry, odometry and tf together.
+  if (odom_sent_ && now() == last_odom_stamp_) return;
+  odom_sent_ = true;
   last_odom_stamp_ = now();
   const Pose2D odom = sim_->odomPose();
   odom_pub_.publish(odometry(cfg_.frames.odom, odom, sim_->odomTwist()));

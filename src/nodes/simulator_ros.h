@@ -86,7 +86,8 @@ class SimulatorNode {
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
   int64_t odom_every_ = 1;
-  ros::Time last_odom_stamp_;  // the stamp of the last odometry and tf sent
+  ros::Time last_odom_stamp_;  // the stamp of the last odometry and tf sent,
+  bool odom_sent_ = false;     //   if any
 };
 
 }  // namespace assignment1

@@ -63,7 +63,10 @@ std::string scanProblem(const sensor_msgs::LaserScan& m) {
 
 std::string scanProblem(const sensor_msgs::LaserScan& m, const tf2::BufferCore& tf) {
   std::string why = scanProblem(m);
-  if (why.empty() && !tf._frameExists(m.header.frame_id)) why = "frame '" + m.header.frame_id + "' is unknown to tf";
+  // tf2 strips a legacy leading '/' when it looks frames up: so does this check.
+  const std::string& frame = m.header.frame_id;
+  const std::string bare = !frame.empty() && frame[0] == '/' ? frame.substr(1) : frame;
+  if (why.empty() && !tf._frameExists(bare)) why = "frame '" + frame + "' is unknown to tf";
   return why;
 }
 

@@ -86,6 +86,8 @@ TEST(Conversions, ScanProblemChecksGeometryAndRanges) {
   ASSERT_TRUE(tf.setTransform(t, "test", true));
   m.header.frame_id = "laser";
   EXPECT_EQ(scanProblem(m, tf), "");
+  m.header.frame_id = "/laser";  // a legacy leading slash, which tf2 strips
+  EXPECT_EQ(scanProblem(m, tf), "");
   m.header.frame_id = "no_such_frame";
   EXPECT_EQ(scanProblem(m, tf), "frame 'no_such_frame' is unknown to tf");
   m.angle_increment = -0.5f;
