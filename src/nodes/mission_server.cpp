@@ -117,8 +117,12 @@ MissionServer::MissionServer(const ServerConfig& config)
 }
 
 std::unique_ptr<MissionServer::ActionServer> MissionServer::makeActionServer() {
-  return std::make_unique<ActionServer>(
-      nh_, "assignment1", [this](const InfoGoalConstPtr& goal) { execute(goal); }, false);
+  // Each server's goals run against that server, even while watchClock replaces server_.
+  auto self = std::make_shared<ActionServer*>(nullptr);
+  auto server = std::make_unique<ActionServer>(
+      nh_, "assignment1", [this, self](const InfoGoalConstPtr& goal) { execute(*self, goal); }, false);
+  *self = server.get();
+  return server;
 }
 
 void MissionServer::watchClock() {
@@ -243,10 +247,10 @@ void MissionServer::finish(const mission::Mission::Step& step) {
   goal_server_->setSucceeded(result, step.text);
 }
 
-void MissionServer::execute(const InfoGoalConstPtr& goal) {
+void MissionServer::execute(ActionServer* server, const InfoGoalConstPtr& goal) {
   // The server running this goal: watchClock may replace server_ while the old one still
   // finishes this goal (its destructor joins this thread).
-  goal_server_ = server_.get();
+  goal_server_ = server;
   const mission::MissionGoal g{goal->pose_B_x, goal->pose_B_y, goal->pose_B_yaw, goal->motion_control_law != 0};
   if (std::string why = mission::Mission::goalProblem(g); !why.empty()) {
     ROS_WARN("%s", why.c_str());

@@ -66,7 +66,7 @@ class MissionServer {
   std::unique_ptr<ActionServer> makeActionServer();
   /// Restarts the action server after sim time went back, once no goal runs.
   void watchClock();
-  void execute(const InfoGoalConstPtr& goal);
+  void execute(ActionServer* server, const InfoGoalConstPtr& goal);
   void onScan(const sensor_msgs::LaserScan::ConstPtr& msg);
   void push(Event event);
   /// Carries out one step of the mission; true when the goal is over.
