@@ -10,7 +10,7 @@ add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp roslib rospy actionlib actionlib_msgs std_msgs std_srvs geometry_msgs sensor_msgs
-  nav_msgs rosgraph_msgs move_base_msgs visualization_msgs tf2 tf2_ros tf2_geometry_msgs
+  nav_msgs rosgraph_msgs move_base_msgs visualization_msgs tf2 tf2_msgs tf2_ros tf2_geometry_msgs
   cv_bridge message_generation)
 find_package(PkgConfig REQUIRED)
 # Debian's BulletConfig.cmake carries relative paths; its pkg-config file is right.
@@ -20,6 +20,7 @@ find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
 add_action_files(DIRECTORY action FILES Info.action)
+add_message_files(DIRECTORY msg FILES LockstepTick.msg LockstepReport.msg)
 add_service_files(DIRECTORY srv FILES SetPose.srv)
 generate_messages(DEPENDENCIES actionlib_msgs std_msgs geometry_msgs)
 
@@ -29,13 +30,13 @@ catkin_package(
   LIBRARIES assignment1_sim assignment1_nav assignment1_mission assignment1_ros_conversions
   CATKIN_DEPENDS message_runtime actionlib actionlib_msgs std_msgs std_srvs geometry_msgs
     sensor_msgs nav_msgs rosgraph_msgs move_base_msgs visualization_msgs roscpp rospy
-    tf2 tf2_ros tf2_geometry_msgs cv_bridge
+    tf2 tf2_msgs tf2_ros tf2_geometry_msgs cv_bridge
   DEPENDS OpenCV)
 
 # ---- ROS-free core: no ros:: below this line until the nodes ----
 add_library(assignment1_sim
   src/sim/world.cpp src/sim/scene.cpp src/sim/laser.cpp src/sim/unicycle.cpp
-  src/sim/simulation.cpp src/sim/occupancy_grid.cpp)
+  src/sim/simulation.cpp src/sim/occupancy_grid.cpp src/sim/lockstep.cpp)
 target_include_directories(assignment1_sim PUBLIC include PRIVATE ${BULLET_INCLUDE_DIRS})
 target_link_libraries(assignment1_sim PUBLIC ${BULLET_LIBRARIES} yaml-cpp)
 
@@ -59,10 +60,12 @@ add_executable(simulator src/nodes/simulator_node.cpp src/nodes/simulator_ros.cp
 target_link_libraries(simulator assignment1_sim assignment1_ros_conversions ${catkin_LIBRARIES})
 add_dependencies(simulator ${PROJECT_NAME}_generate_messages_cpp)
 
-add_executable(move_base_lite src/nodes/move_base_lite_node.cpp src/nodes/move_base_lite.cpp)
+add_executable(move_base_lite src/nodes/move_base_lite_node.cpp src/nodes/move_base_lite.cpp
+  src/nodes/lockstep_participant.cpp)
 target_link_libraries(move_base_lite assignment1_nav assignment1_ros_conversions ${catkin_LIBRARIES})
+add_dependencies(move_base_lite ${PROJECT_NAME}_generate_messages_cpp)
 
-add_executable(server src/nodes/server_node.cpp src/nodes/mission_server.cpp)
+add_executable(server src/nodes/server_node.cpp src/nodes/mission_server.cpp src/nodes/lockstep_participant.cpp)
 target_link_libraries(server assignment1_mission assignment1_ros_conversions opencv_imgcodecs ${catkin_LIBRARIES})
 add_dependencies(server ${PROJECT_NAME}_generate_messages_cpp)
 
@@ -100,7 +103,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_sim_core
     test/unit/test_world.cpp test/unit/test_world_fuzz.cpp test/unit/test_scene.cpp test/unit/test_kinematics.cpp
     test/unit/test_simulation.cpp test/unit/test_nav.cpp test/unit/test_mission.cpp
-    test/unit/test_mission_stages.cpp test/unit/test_scan_check.cpp test/unit/main.cpp)
+    test/unit/test_mission_stages.cpp test/unit/test_scan_check.cpp test/unit/test_lockstep.cpp test/unit/main.cpp)
   target_include_directories(test_sim_core PRIVATE test)
   if(NOT TARGET test_sim_core)
     message(FATAL_ERROR "gtest not found: install libgtest-dev (tests would be skipped silently)")
@@ -115,6 +118,9 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/mission.test)
   add_rostest(test/ros/server_alone.test)
   add_rostest(test/ros/client.test)
+  add_rostest(test/ros/first_feedback.test)
+  add_rostest(test/ros/lockstep_protocol.test)
+  add_rostest(test/ros/lockstep_mission.test)
   add_rostest(test/ros/mission_launch.test)
   add_rostest(test/ros/defaults.test)
   add_rostest(test/ros/unknown_params.test)

@@ -29,6 +29,7 @@
   <depend>move_base_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>tf2</depend>
+  <depend>tf2_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>tf2_geometry_msgs</depend>
   <depend>cv_bridge</depend>
@@ -48,7 +49,6 @@
   <build_depend>benchmark</build_depend>
 
   <test_depend>rostest</test_depend>
-  <test_depend>tf2_msgs</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
   <!-- test/ros/*.py (rosdep/python.yaml keys) -->

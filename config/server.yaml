@@ -62,3 +62,6 @@ clock_stall_timeout: 5.0     # wall s of sim time standing still during a goal (
 feedback_grace: 0.2          # wall s from the last feedback line to the result: clients drop
                              #   feedback that arrives after the result
 move_base_action: move_base
+lockstep: false              # take part in the simulator's lockstep (README "Lockstep")
+lockstep_period: 0.25        # sim s between its turns while a goal runs, besides one per scan in
+                             #   the corridor and at detection, and one at move_base's result

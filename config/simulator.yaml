@@ -5,7 +5,12 @@ world: robotics_library     # a name in worlds/ or a path to a world file
 real_time_factor: 1.0       # 1 real time, N N times faster, 0 as fast as the machine allows
 physics_rate: 100.0         # Hz of sim time; /clock ticks at this rate
 odom_rate: 50.0             # Hz of sim time for /odom, /base_pose_ground_truth and tf
-seed: 1                     # laser noise generator
+seed: 1                     # laser noise: each sweep's noise is drawn from (seed, its start time)
+
+# lockstep (README "Lockstep"): sim time advances only when every participant has done its turn
+lockstep: false             # true: the protocol on lockstep/tick and lockstep/report
+lockstep_timeout: 2.0       # wall s a participant may hold sim time up before it is dropped
+lockstep_wait_for: ""       # space-separated node names: sim time stands still until they joined
 
 # start_x, start_y, start_yaw: override the world file's start pose when set (m, m, rad)
 

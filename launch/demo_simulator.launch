@@ -4,9 +4,11 @@
   <arg name="world" default="robotics_library"/>
   <arg name="rtf" default="5.0"/>
   <arg name="duration" default="10.0"/>
+  <arg name="lockstep" default="false" doc="passed to the simulator; sim_monitor does not take part, so sim time would stand still"/>
   <include file="$(find assignment1)/launch/simulator.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="rtf" value="$(arg rtf)"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
   </include>
   <node pkg="assignment1" type="sim_monitor" name="sim_monitor" required="true" output="screen">
     <param name="duration" value="$(arg duration)"/>

@@ -14,6 +14,7 @@
   <!-- the simulation's -->
   <arg name="world" default="robotics_library"/>
   <arg name="rtf" default="1.0"/>
+  <arg name="lockstep" default="$(eval float(arg('rtf')) == 0)" doc="sim time waits for the server and move_base_lite at every instant: the same answer on every run, as fast as the machine allows (README &quot;Lockstep&quot;); on by default at rtf 0"/>
   <arg name="rviz" default="false"/>
   <arg name="start_x" default=""/>
   <arg name="start_y" default=""/>
@@ -23,6 +24,8 @@
   <include file="$(find assignment1)/launch/simulation.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="rtf" value="$(arg rtf)"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
+    <arg name="lockstep_wait_for" value="move_base server"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="start_x" value="$(arg start_x)"/>
     <arg name="start_y" value="$(arg start_y)"/>
@@ -33,6 +36,7 @@
     <arg name="result_frame" value="$(arg result_frame)"/>
     <arg name="control_law_mode" value="$(arg control_law_mode)"/>
     <arg name="detector_mode" value="$(arg detector_mode)"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="output" value="$(arg output)"/>
   </include>
   <arg name="law_flag" value="$(eval '' if arg('control_law') else '--no-control-law')"/>

@@ -3,11 +3,13 @@
   <arg name="result_frame" default="base_link" doc="base_link (the robot's frame) or map"/>
   <arg name="control_law_mode" default="centering" doc="centering or report"/>
   <arg name="detector_mode" default="circle_fit" doc="circle_fit or report"/>
+  <arg name="lockstep" default="false" doc="take part in the simulator's lockstep (README &quot;Lockstep&quot;)"/>
   <arg name="output" default="screen" doc="where the node's log lines go: screen or log"/>
   <node pkg="assignment1" type="server" name="server" output="$(arg output)">
     <rosparam file="$(find assignment1)/config/server.yaml" command="load"/>
     <param name="result_frame" value="$(arg result_frame)"/>
     <param name="control_law_mode" value="$(arg control_law_mode)"/>
     <param name="detector_mode" value="$(arg detector_mode)"/>
+    <param name="lockstep" value="$(arg lockstep)" type="bool"/>
   </node>
 </launch>

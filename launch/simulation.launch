@@ -3,6 +3,8 @@
 <launch>
   <arg name="world" default="robotics_library" doc="a name in worlds/ or a path to a world file"/>
   <arg name="rtf" default="1.0" doc="real-time factor: 1 real time, N faster, 0 as fast as possible"/>
+  <arg name="lockstep" default="$(eval float(arg('rtf')) == 0)" doc="sim time waits for move_base_lite and the server (if started with lockstep:=true) at every instant: the same answer on every run, as fast as the machine allows (README &quot;Lockstep&quot;); on by default at rtf 0"/>
+  <arg name="lockstep_wait_for" default="move_base" doc="in lockstep, sim time stands still until these nodes (space-separated) have joined"/>
   <arg name="rviz" default="false"/>
   <arg name="start_x" default=""/>
   <arg name="start_y" default=""/>
@@ -12,6 +14,8 @@
   <include file="$(find assignment1)/launch/simulator.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="rtf" value="$(arg rtf)"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
+    <arg name="lockstep_wait_for" value="$(arg lockstep_wait_for)"/>
     <arg name="start_x" value="$(arg start_x)"/>
     <arg name="start_y" value="$(arg start_y)"/>
     <arg name="start_yaw" value="$(arg start_yaw)"/>
@@ -19,6 +23,7 @@
   </include>
   <node pkg="assignment1" type="move_base_lite" name="move_base" output="$(arg output)">
     <rosparam file="$(find assignment1)/config/move_base_lite.yaml" command="load"/>
+    <param name="lockstep" value="$(arg lockstep)" type="bool"/>
     <remap from="collisions" to="simulator/collisions"/>
   </node>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find assignment1)/rviz/mission.rviz"/>

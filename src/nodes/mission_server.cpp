@@ -1,6 +1,7 @@
 #include "mission_server.h"
 
 #include <geometry_msgs/Twist.h>
+#include <tf2_msgs/TFMessage.h>
 #include <sensor_msgs/Image.h>
 #include <visualization_msgs/MarkerArray.h>
 
@@ -22,6 +23,8 @@ std::string defaultPlotPath() {
 }
 
 double now() { return ros::Time::now().toSec(); }
+
+
 
 }  // namespace
 
@@ -87,25 +90,49 @@ ServerConfig readServerConfig(ParamReader& p) {
   c.plot.robot_radius = p.number("plot_robot_radius", c.plot.robot_radius, 0.0, 10.0);
   c.plot.table_radius = d.table_radius;
   c.move_base_action = p.text("move_base_action", c.move_base_action);
+  c.lockstep = p.flag("lockstep", c.lockstep);
+  c.lockstep_period = p.number("lockstep_period", c.lockstep_period, 0.01, 1e3);
   return c;
 }
 
 MissionServer::MissionServer(const ServerConfig& config)
     : cfg_(config),
       pnh_("~"),
-      listener_(tf_),
-      move_base_(cfg_.move_base_action, true),
+      lockstep_(cfg_.lockstep),
+      no_delay_(noDelayInputs()),
+      listener_(tf_, nh_, false),
+      move_base_nh_([this] {
+        ros::NodeHandle nh;
+        nh.setCallbackQueue(&move_base_queue_);
+        return nh;
+      }()),
+      move_base_(move_base_nh_, cfg_.move_base_action, false),
       server_(makeActionServer()) {
-  cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
+  cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   image_pub_ = pnh_.advertise<sensor_msgs::Image>("clusters_image", 1, true);
   markers_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("tables", 1, true);
-  scan_sub_ = nh_.subscribe("scan", 5, &MissionServer::onScan, this);
+  scan_sub_ = nh_.subscribe("scan", 5, &MissionServer::onScan, this, ros::TransportHints().tcpNoDelay());
+  // Lockstep: each counter after the subscription it counts for, on the same queue.
+  const std::string mb = cfg_.move_base_action;
+  lockstep_.countReceived<sensor_msgs::LaserScan>(nh_, "scan");
+  lockstep_.countReceived<tf2_msgs::TFMessage>(nh_, "/tf");
+  lockstep_.countReceived<tf2_msgs::TFMessage>(nh_, "/tf_static");
+  lockstep_.countReceived<move_base_msgs::MoveBaseActionFeedback>(move_base_nh_, mb + "/feedback");
+  lockstep_.countReceived<move_base_msgs::MoveBaseActionResult>(move_base_nh_, mb + "/result", [this] {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (accepting_) lockstep_.turnSoon();  // the next stage starts at once, not at the next period
+  });
+  lockstep_.publishes(cmd_pub_.getTopic());
+  lockstep_.countOwn<move_base_msgs::MoveBaseActionGoal>(nh_, mb + "/goal");
+  lockstep_.countOwn<actionlib_msgs::GoalID>(nh_, mb + "/cancel");
+  move_base_spinner_.start();
   cfg_.mission.scan_topic = scan_sub_.getTopic();
   cfg_.mission.move_base_name = nh_.resolveName(cfg_.move_base_action);
   // Clients print the frame of the positions they get: it lives beside the action.
   nh_.setParam("assignment1/result_frame", cfg_.mission.result_frame);
   nh_.setParam("assignment1/cluster_image", cfg_.plot_path);
   server_->start();
+  lockstep_.start();
   // Sim time going back (a simulator restart) must not leave the action server refusing every
   // new goal as older than the last one (actionlib's goal-stamp rule): watch it in wall time.
   clock_watch_ = nh_.createWallTimer(ros::WallDuration(0.25), [this](const ros::WallTimerEvent&) { watchClock(); });
@@ -114,6 +141,14 @@ MissionServer::MissionServer(const ServerConfig& config)
            cfg_.mission.law.mode == mission::CorridorLawConfig::Mode::kReport ? "report" : "centering",
            cfg_.mission.detector.mode == mission::DetectorConfig::Mode::kReport ? "report" : "circle_fit",
            cfg_.mission.result_frame.c_str());
+  if (cfg_.lockstep) ROS_INFO("taking part in the simulator's lockstep");
+}
+
+bool MissionServer::noDelayInputs() {
+  noDelayTf(lockstep_, nh_);
+  lockstep_.noDelay<move_base_msgs::MoveBaseActionFeedback>(nh_, cfg_.move_base_action + "/feedback");
+  lockstep_.noDelay<move_base_msgs::MoveBaseActionResult>(nh_, cfg_.move_base_action + "/result");
+  return true;
 }
 
 std::unique_ptr<MissionServer::ActionServer> MissionServer::makeActionServer() {
@@ -207,7 +242,10 @@ void MissionServer::sendMoveBaseGoal(const Pose2D& pose_b) {
 }
 
 bool MissionServer::apply(const mission::Mission::Step& step) {
-  if (step.cmd) cmd_pub_.publish(ros_conversions::toTwistMsg(*step.cmd));
+  if (step.cmd) {
+    cmd_pub_.publish(ros_conversions::toTwistMsg(*step.cmd));
+    lockstep_.sent(cmd_pub_.getTopic());
+  }
   if (step.cancel_move_base) move_base_.cancelGoal();
   for (const std::string& line : step.feedback) {
     ROS_INFO("%s", line.c_str());
@@ -217,8 +255,16 @@ bool MissionServer::apply(const mission::Mission::Step& step) {
   }
   if (step.move_base_goal) sendMoveBaseGoal(*step.move_base_goal);
   if (step.outcome == mission::Mission::Outcome::kActive) return false;
+  endTurn(0.0);  // the result's wait for the last feedback line holds up no one
   finish(step);
   return true;
+}
+
+void MissionServer::endTurn(double next) {
+  if (next <= 0.0) lockstep_.wakeOn({});
+  if (in_turn_) lockstep_.finishTurn(turn_time_, next);
+  else lockstep_.schedule(next);
+  in_turn_ = false;
 }
 
 void MissionServer::finish(const mission::Mission::Step& step) {
@@ -266,12 +312,27 @@ void MissionServer::execute(ActionServer* server, const InfoGoalConstPtr& goal) 
     events_.clear();
     accepting_ = true;
   }
+  // Lockstep: a turn at each scan while scans steer the mission, at move_base's result, and
+  // every lockstep_period; the mission sees only what came before the turn, and sim time
+  // stands still until the turn is done.
+  const auto wake = [&] {
+    lockstep_.wakeOn(mission.readsEveryScan() ? std::vector<std::string>{scan_sub_.getTopic()}
+                                              : std::vector<std::string>{});
+  };
   bool over = apply(mission.start(g, now()));
+  wake();
+  if (!over) lockstep_.schedule(now() + cfg_.lockstep_period);
   ros::Time last_time = ros::Time::now();
   ros::WallTime last_time_change = ros::WallTime::now();
   while (!over) {
     std::deque<Event> events;
-    {
+    if (lockstep_.enabled()) {
+      in_turn_ = lockstep_.waitTurn(&turn_time_, ros::WallDuration(0.02));
+      if (in_turn_) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        events.swap(events_);
+      }
+    } else {
       std::unique_lock<std::mutex> lock(mutex_);
       events_cv_.wait_for(lock, std::chrono::milliseconds(20), [this] { return !events_.empty(); });
       events.swap(events_);
@@ -300,8 +361,13 @@ void MissionServer::execute(ActionServer* server, const InfoGoalConstPtr& goal) 
                          (wall - last_time_change).toSec() > cfg_.clock_stall_timeout;
     if (goal_server_->isPreemptRequested() || !ros::ok()) over = apply(mission.cancel());
     else if (stalled) over = apply(mission.onClockStalled(cfg_.clock_stall_timeout));
-    else over = apply(mission.tick(now(), move_base_.isServerConnected()));
+    else if (in_turn_ || !lockstep_.enabled()) over = apply(mission.tick(now(), move_base_.isServerConnected()));
+    if (!over && in_turn_) {
+      wake();
+      endTurn(turn_time_ + cfg_.lockstep_period);
+    }
   }
+  endTurn(0.0);
   std::lock_guard<std::mutex> lock(mutex_);
   accepting_ = false;
   events_.clear();

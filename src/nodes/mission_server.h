@@ -6,6 +6,7 @@
 
 #include <actionlib/client/simple_action_client.h>
 #include <actionlib/server/simple_action_server.h>
+#include <ros/callback_queue.h>
 #include <move_base_msgs/MoveBaseAction.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
@@ -21,6 +22,7 @@
 #include "assignment1/InfoAction.h"
 #include "assignment1/mission/cluster_plot.h"
 #include "assignment1/mission/mission.h"
+#include "lockstep_participant.h"
 #include "param_reader.h"
 
 namespace assignment1 {
@@ -33,6 +35,8 @@ struct ServerConfig {
   std::string plot_path;             // default: $ROS_HOME/assignment1_clusters.png
   mission::PlotConfig plot;
   std::string move_base_action = "move_base";
+  bool lockstep = false;          // take part in the simulator's lockstep (README "Lockstep")
+  double lockstep_period = 0.25;  // sim s between turns while a goal runs, besides one per scan
 };
 
 /// Every private parameter of the server, with its default (config/server.yaml lists them).
@@ -45,6 +49,7 @@ class MissionServer {
   ~MissionServer() {
     clock_watch_.stop();
     server_->shutdown();
+    move_base_spinner_.stop();
   }
 
  private:
@@ -63,6 +68,8 @@ class MissionServer {
     std::string state, text;  // move_base's state and text; why a scan was rejected
   };
 
+  /// Lockstep: the inputs that tf and actionlib subscribe to, without Nagle's delay.
+  bool noDelayInputs();
   std::unique_ptr<ActionServer> makeActionServer();
   /// Restarts the action server after sim time went back, once no goal runs.
   void watchClock();
@@ -75,6 +82,8 @@ class MissionServer {
   void finish(const mission::Mission::Step& step);
   void publishPictures(const mission::Mission::Step& step);
   bool locateLaser(const std::string& frame, double stamp, Pose2D* laser, std::string* why);
+  /// Lockstep: ends the goal thread's turn, if it is in one, asking for the next at >= `next`.
+  void endTurn(double next);
 
   ServerConfig cfg_;
   // What the callbacks share with the goal's thread: declared before the action client and
@@ -86,9 +95,17 @@ class MissionServer {
   unsigned move_base_goal_ = 0;  // our latest move_base goal; events of older ones are dropped
 
   ros::NodeHandle nh_, pnh_;
+  LockstepParticipant lockstep_;
+  bool no_delay_;  // noDelayInputs() ran, before the tf listener and move_base client subscribe
+  bool in_turn_ = false;  // the goal thread is in a lockstep turn, at turn_time_
+  double turn_time_ = 0.0;
   tf2_ros::Buffer tf_;
-  tf2_ros::TransformListener listener_;
+  tf2_ros::TransformListener listener_;  // on the global queue, served by one thread (lockstep counts)
+  // move_base's news on a queue and thread of their own, in the order they came.
+  ros::CallbackQueue move_base_queue_;
+  ros::NodeHandle move_base_nh_;
   MoveBaseClient move_base_;
+  ros::AsyncSpinner move_base_spinner_{1, &move_base_queue_};
   std::unique_ptr<ActionServer> server_;
   ActionServer* goal_server_ = nullptr;  // the one whose goal thread runs execute(); only that thread uses it
   ros::WallTimer clock_watch_;

@@ -2,6 +2,7 @@
 
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Path.h>
+#include <tf2_msgs/TFMessage.h>
 #include <ros/network.h>
 #include <xmlrpcpp/XmlRpcClient.h>
 #include <tf2/LinearMath/Matrix3x3.h>
@@ -43,6 +44,7 @@ MoveBaseLiteConfig readMoveBaseLiteConfig(ParamReader& p) {
   c.map_timeout = p.number("map_timeout", c.map_timeout, 0.0, 1e6);
   c.global_frame = p.text("global_frame", c.global_frame);
   c.robot_base_frame = p.text("robot_base_frame", c.robot_base_frame);
+  c.lockstep = p.flag("lockstep", c.lockstep);
   nav::NavigatorConfig& n = c.navigator;
   n.planner_patience = p.number("planner_patience", n.planner_patience, 0.0, 1e6);
   n.controller_patience = p.number("controller_patience", n.controller_patience, 0.0, 1e6);
@@ -79,18 +81,20 @@ MoveBaseLiteConfig readMoveBaseLiteConfig(ParamReader& p) {
 MoveBaseLite::MoveBaseLite(MoveBaseLiteConfig config)
     : cfg_(std::move(config)),
       pnh_("~"),
-      listener_(tf_),
+      lockstep_(cfg_.lockstep),
+      no_delay_(noDelayTf(lockstep_, nh_)),
+      listener_(tf_, nh_, false),
       server_(nh_, "move_base", [this](const MoveBaseGoalConstPtr& goal) { execute(goal); }, false) {
-  cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
+  cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   plan_pub_ = pnh_.advertise<nav_msgs::Path>("plan", 1, true);
   goal_pub_ = pnh_.advertise<geometry_msgs::PoseStamped>("current_goal", 1, true);
   own_goal_pub_ = nh_.advertise<move_base_msgs::MoveBaseActionGoal>("move_base/goal", 1);
-  map_sub_ = nh_.subscribe("map", 1, &MoveBaseLite::onMap, this);
-  scan_sub_ = nh_.subscribe("scan", 1, &MoveBaseLite::onScan, this);
-  odom_sub_ = nh_.subscribe("odom", 1, &MoveBaseLite::onOdom, this);
-  collisions_sub_ = nh_.subscribe("collisions", 1, &MoveBaseLite::onCollisions, this);
+  map_sub_ = nh_.subscribe("map", 1, &MoveBaseLite::onMap, this, ros::TransportHints().tcpNoDelay());
+  scan_sub_ = nh_.subscribe("scan", 1, &MoveBaseLite::onScan, this, ros::TransportHints().tcpNoDelay());
+  odom_sub_ = nh_.subscribe("odom", 1, &MoveBaseLite::onOdom, this, ros::TransportHints().tcpNoDelay());
+  collisions_sub_ = nh_.subscribe("collisions", 1, &MoveBaseLite::onCollisions, this, ros::TransportHints().tcpNoDelay());
   simple_goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &MoveBaseLite::onSimpleGoal, this);
-  goal_sender_sub_ = nh_.subscribe("move_base/goal", 10, &MoveBaseLite::onGoalSent, this);
+  goal_sender_sub_ = nh_.subscribe("move_base/goal", 10, &MoveBaseLite::onGoalSent, this, ros::TransportHints().tcpNoDelay());
   if (cfg_.sender_check_period > 0.0) {
     ros::NodeHandle sender_nh;
     sender_nh.setCallbackQueue(&sender_queue_);
@@ -98,7 +102,39 @@ MoveBaseLite::MoveBaseLite(MoveBaseLiteConfig config)
                                               [this](const ros::WallTimerEvent&) { checkSender(); });
     sender_spinner_.start();
   }
+  lockstep_.noDelay<actionlib_msgs::GoalID>(nh_, "move_base/cancel");
   server_.start();
+  // Lockstep: each counter after the subscription it counts for (the action server's subscribes
+  // in start()), all on the global queue, which ros::spin serves with one thread.
+  lockstep_.countReceived<nav_msgs::OccupancyGrid>(nh_, "map");
+  lockstep_.countReceived<sensor_msgs::LaserScan>(nh_, "scan");
+  lockstep_.countReceived<nav_msgs::Odometry>(nh_, "odom");
+  lockstep_.countReceived<std_msgs::UInt32>(nh_, "collisions");
+  lockstep_.countReceived<tf2_msgs::TFMessage>(nh_, "/tf");
+  lockstep_.countReceived<tf2_msgs::TFMessage>(nh_, "/tf_static");
+  // A goal gets a turn at once; so does a cancel while one runs (else there is nothing to cancel).
+  lockstep_.countReceived<move_base_msgs::MoveBaseActionGoal>(nh_, "move_base/goal", [this] { lockstep_.turnSoon(); });
+  lockstep_.countReceived<actionlib_msgs::GoalID>(nh_, "move_base/cancel", [this] {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (goal_running_) lockstep_.turnSoon();
+  });
+  lockstep_.publishes(cmd_pub_.getTopic());
+  lockstep_.countOwn<move_base_msgs::MoveBaseActionFeedback>(nh_, "move_base/feedback");
+  lockstep_.countOwn<move_base_msgs::MoveBaseActionResult>(nh_, "move_base/result");
+  lockstep_.start();
+  if (cfg_.lockstep) ROS_INFO("taking part in the simulator's lockstep");
+}
+
+bool MoveBaseLite::waitTurn() {
+  if (!lockstep_.enabled()) return true;
+  while (ros::ok())
+    if (lockstep_.waitTurn(&turn_time_, ros::WallDuration(0.5))) return in_turn_ = true;
+  return false;
+}
+
+void MoveBaseLite::endTurn(double next) {
+  if (in_turn_) lockstep_.finishTurn(turn_time_, next);
+  in_turn_ = false;
 }
 
 MoveBaseLite::~MoveBaseLite() {
@@ -130,7 +166,8 @@ void MoveBaseLite::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   }
   std::lock_guard<std::mutex> lock(mutex_);
   pending_scan_ = msg;
-  last_scan_time_ = ros::Time::now();
+  // In lockstep, /clock may not have caught up with the scan yet: its own stamp is the time.
+  last_scan_time_ = lockstep_.enabled() ? msg->header.stamp : ros::Time::now();
 }
 
 void MoveBaseLite::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
@@ -183,7 +220,10 @@ bool MoveBaseLite::robotPose(Pose2D* pose, std::string* why) {
   }
 }
 
-void MoveBaseLite::publishStop() { cmd_pub_.publish(ros_conversions::toTwistMsg(Twist{})); }
+void MoveBaseLite::publishStop() {
+  cmd_pub_.publish(ros_conversions::toTwistMsg(Twist{}));
+  lockstep_.sent(cmd_pub_.getTopic());
+}
 
 void MoveBaseLite::publishPlan(const std::vector<Vec2>& path) {
   nav_msgs::Path msg;
@@ -298,6 +338,12 @@ void MoveBaseLite::checkSender() {
 }
 
 void MoveBaseLite::execute(const MoveBaseGoalConstPtr& first) {
+  // Lockstep: all of a goal's work happens in this node's turns, the last one ends with the goal.
+  struct LastTurn {
+    MoveBaseLite* self;
+    ~LastTurn() { self->endTurn(0.0); }
+  } last_turn{this};
+  if (!waitTurn()) return;
   Pose2D target;
   if (std::string why = accept(*first, &target); !why.empty()) return abort(why);
   // A robot must not drive on for a node that is gone. The goal being run is the latest one
@@ -321,7 +367,15 @@ void MoveBaseLite::execute(const MoveBaseGoalConstPtr& first) {
   ros::Rate rate(cfg_.controller_frequency);
   bool warned_stale = false;
 
-  for (; ros::ok(); rate.sleep()) {
+  for (bool first_cycle = true; ros::ok(); first_cycle = false) {
+    if (!first_cycle) {
+      if (lockstep_.enabled()) {
+        endTurn(turn_time_ + dt);
+        if (!waitTurn()) break;
+      } else {
+        rate.sleep();
+      }
+    }
     if (server_.isPreemptRequested()) {
       if (!server_.isNewGoalAvailable()) {
         publishStop();
@@ -375,6 +429,7 @@ void MoveBaseLite::execute(const MoveBaseGoalConstPtr& first) {
       return;
     }
     cmd_pub_.publish(ros_conversions::toTwistMsg(step.cmd));
+    lockstep_.sent(cmd_pub_.getTopic());
     if (have_pose) publishFeedback(pose, now);
   }
   publishStop();

@@ -24,6 +24,7 @@
 
 #include "assignment1/nav/costmap.h"
 #include "assignment1/nav/navigator.h"
+#include "lockstep_participant.h"
 #include "param_reader.h"
 
 namespace assignment1 {
@@ -34,6 +35,7 @@ struct MoveBaseLiteConfig {
   double sender_check_period = 1.0;  // wall s between checks that the goal's sender is still in the graph; 0: never
   double map_timeout = 10.0;  // s: how long a goal waits for the first map
   std::string global_frame = "map", robot_base_frame = "base_footprint";
+  bool lockstep = false;  // take part in the simulator's lockstep (README "Lockstep")
   nav::CostmapConfig costmap;
   nav::NavigatorConfig navigator;
 };
@@ -71,6 +73,11 @@ class MoveBaseLite {
   void publishPlan(const std::vector<Vec2>& path);
   void publishFeedback(const Pose2D& pose, const ros::Time& now);
 
+  /// Lockstep: waits for this node's next turn (false at shutdown); a no-op otherwise.
+  bool waitTurn();
+  /// Lockstep: ends the current turn, if any, asking for the next at >= `next` (0: none).
+  void endTurn(double next);
+
   // ---- one goal, from acceptance to its end ----
   void execute(const move_base_msgs::MoveBaseGoalConstPtr& first);
   void abort(const std::string& why);
@@ -82,8 +89,12 @@ class MoveBaseLite {
 
   MoveBaseLiteConfig cfg_;
   ros::NodeHandle nh_, pnh_;
+  LockstepParticipant lockstep_;
+  bool no_delay_;  // noDelayTf ran, before the tf listener subscribes
+  bool in_turn_ = false;  // the goal's thread is in a lockstep turn, at turn_time_
+  double turn_time_ = 0.0;
   tf2_ros::Buffer tf_;
-  tf2_ros::TransformListener listener_;
+  tf2_ros::TransformListener listener_;  // on the global queue, served by one thread (lockstep counts)
   Server server_;
   ros::Publisher cmd_pub_, plan_pub_, goal_pub_, own_goal_pub_;
   ros::Subscriber map_sub_, scan_sub_, odom_sub_, collisions_sub_, simple_goal_sub_, goal_sender_sub_;

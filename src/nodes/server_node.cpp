@@ -12,7 +12,8 @@ int main(int argc, char** argv) {
   const assignment1::ServerConfig config = assignment1::readServerConfig(params);
   if (params.failed()) return 1;
   assignment1::MissionServer server(config);
-  ros::AsyncSpinner spinner(2);  // callbacks keep flowing while a goal's thread waits
+  // One thread: lockstep counts a message as handled once the callbacks before it have run.
+  ros::AsyncSpinner spinner(1);
   spinner.start();
   ros::waitForShutdown();
   return 0;

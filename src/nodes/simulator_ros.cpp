@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <csignal>
+#include <sstream>
 
 #include "assignment1/ros/conversions.h"
 #include "assignment1/sim/occupancy_grid.h"
@@ -62,6 +63,10 @@ SimulatorConfig readSimulatorConfig(ParamReader& p) {
   c.world = p.text("world", c.world);
   c.world_path = resolveWorld(c.world);
   c.real_time_factor = p.number("real_time_factor", c.real_time_factor, 0.0, 1e6);
+  c.lockstep = p.flag("lockstep", c.lockstep);
+  c.lockstep_timeout = p.number("lockstep_timeout", c.lockstep_timeout, 0.01, 1e6);
+  std::istringstream wait_for(p.text("lockstep_wait_for", ""));
+  for (std::string name; wait_for >> name;) c.lockstep_wait_for.push_back(ros::names::resolve(name));
   c.odom_rate = p.number("odom_rate", c.odom_rate, 1e-3, 1e4);
   c.base_link_height = p.number("base_link_height", c.base_link_height, 0.0, 10.0);
   c.map_resolution = p.number("map_resolution", c.map_resolution, 1e-3, 10.0);
@@ -126,9 +131,10 @@ std::unique_ptr<sim::Simulation> loadSimulation(const SimulatorConfig& c) {
     return nullptr;
   }
   const sim::World& w = sim->world();
-  ROS_INFO("world '%s' from %s: %zu obstacles, start (%.3f, %.3f, %.3f rad), real-time factor %g%s",
+  ROS_INFO("world '%s' from %s: %zu obstacles, start (%.3f, %.3f, %.3f rad), real-time factor %g%s%s",
            w.name.c_str(), c.world_path.c_str(), w.obstacles.size(), w.start.x, w.start.y, w.start.yaw,
-           c.real_time_factor, c.real_time_factor == 0.0 ? " (as fast as possible)" : "");
+           c.real_time_factor, c.real_time_factor == 0.0 ? " (as fast as possible)" : "",
+           c.lockstep ? ", lockstep" : "");
   return sim;
 }
 
@@ -142,7 +148,13 @@ SimulatorNode::SimulatorNode(SimulatorConfig config, std::unique_ptr<sim::Simula
   truth_pub_ = nh_.advertise<nav_msgs::Odometry>("base_pose_ground_truth", 10);
   map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, /*latch=*/true);
   collisions_pub_ = pnh_.advertise<std_msgs::UInt32>("collisions", 1, /*latch=*/true);
-  cmd_sub_ = nh_.subscribe("cmd_vel", 10, &SimulatorNode::onCmdVel, this, ros::TransportHints().tcpNoDelay());
+  cmd_sub_ = nh_.subscribe("cmd_vel", 100, &SimulatorNode::onCmdVel, this, ros::TransportHints().tcpNoDelay());
+  if (cfg_.lockstep) {
+    lockstep_ = std::make_unique<sim::LockstepScheduler>(ros::this_node::getName(), std::set<std::string>{cmd_sub_.getTopic()});
+    tick_pub_ = nh_.advertise<LockstepTick>("lockstep/tick", 100);
+    report_sub_ = nh_.subscribe("lockstep/report", 1000, &SimulatorNode::onLockstepReport, this,
+                                ros::TransportHints().tcpNoDelay());
+  }
   reset_srv_ = pnh_.advertiseService("reset", &SimulatorNode::onReset, this);
   set_pose_srv_ = pnh_.advertiseService("set_pose", &SimulatorNode::onSetPose, this);
   odom_every_ = std::max<int64_t>(1, std::llround(1.0 / (cfg_.odom_rate * sim_->config().step)));
@@ -169,9 +181,34 @@ int SimulatorNode::run() {
   int64_t step = 0;
   while (ros::ok() && !g_stop) {
     queue->callAvailable();
+    if (lockstep_) {
+      if (!settleInstant()) break;
+      // Time 0 means "no time yet" to ROS (actionlib clients wait for more): stand still after
+      // the first step, which no participant can have asked anything of.
+      if ((!lockstep_->timeNeeded() || !waitingFor().empty()) && sim_->time() > 0.0) {
+        if (!standStill()) break;
+        anchor = ros::WallTime::now();  // no racing to catch up after standing still
+        sim0 = sim_->time();
+        continue;
+      }
+      said_standing_ = false;
+      published_now_.clear();
+    }
     const sim::StepEvents ev = sim_->step();
     ++step;
-    publishClock();
+    // In lockstep every node would receive 100 ticks per sim second that nothing waits for:
+    // there /clock goes out at each turn's instant and at least every 0.1 s of sim time.
+    if (!lockstep_ || step % 10 == 0) publishClock();
+    else setOwnTime();
+    if (lockstep_) {
+      // The first turn due at this instant hears of it before the instant's data, which it
+      // waits for: its wake-up overlaps their transfer.
+      std::set<std::string> coming;
+      if (!ev.collision.empty()) coming.insert(collisions_pub_.getTopic());
+      if (step % odom_every_ == 0) coming.insert({odom_pub_.getTopic(), truth_pub_.getTopic(), "/tf"});
+      if (ev.scan_ready) coming.insert(scan_pub_.getTopic());
+      if (const std::string turn = lockstep_->nextTurn(sim_->time(), coming); !turn.empty()) publishTick(turn, coming);
+    }
     if (!ev.collision.empty()) {
       ROS_WARN("collision with %s at (%.3f, %.3f): the robot stopped at contact (%u so far)",
                ev.collision.c_str(), sim_->pose().x, sim_->pose().y, sim_->collisions());
@@ -197,7 +234,109 @@ int SimulatorNode::run() {
   return 0;
 }
 
-void SimulatorNode::onCmdVel(const geometry_msgs::Twist::ConstPtr& msg) {
+bool SimulatorNode::settleInstant() {
+  ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
+  const double now = sim_->time();
+  while (ros::ok() && !g_stop) {
+    const double wall = ros::WallTime::now().toSec();
+    std::string who;
+    const std::string why = lockstep_->blocker(now, wall, &who);
+    if (!who.empty()) {
+      if (lockstep_->waitedFor(who, wall) > cfg_.lockstep_timeout) {
+        ROS_WARN("lockstep: dropped %s, which kept sim time waiting for %.1f s of wall time (%s); the simulation "
+                 "goes on without waiting for it",
+                 who.c_str(), cfg_.lockstep_timeout, why.c_str());
+        lockstep_->drop(who);
+        continue;
+      }
+      queue->callAvailable(ros::WallDuration(0.001));  // returns as soon as something arrives
+      continue;
+    }
+    const std::string turn = lockstep_->nextTurn(now, published_now_);
+    if (turn.empty()) return true;
+    publishTick(turn, {});
+  }
+  return false;
+}
+
+void SimulatorNode::publishTick(const std::string& node, const std::set<std::string>& coming) {
+  if (clock_sent_ != now()) publishClock();
+  LockstepTick tick;
+  tick.stamp = now();
+  tick.node = node;
+  std::map<std::string, uint64_t> counts = published_;
+  for (const std::string& topic : coming) ++counts[topic];
+  const std::map<std::string, int64_t>& missed = missed_[node];
+  for (const auto& [topic, count] : counts) {
+    const auto m = missed.find(topic);
+    tick.topics.push_back(topic);
+    tick.counts.push_back(uint64_t(std::max<int64_t>(0, int64_t(count) - (m == missed.end() ? 0 : m->second))));
+  }
+  tick_pub_.publish(tick);
+}
+
+std::string SimulatorNode::waitingFor() const {
+  std::string names;
+  for (const std::string& name : cfg_.lockstep_wait_for)
+    if (!lockstep_->has(name)) names += (names.empty() ? "" : ", ") + name;
+  // A command sent before this node is connected to its sender would be lost.
+  if (names.empty() && cmd_sub_.getNumPublishers() < lockstep_->senders(cmd_sub_.getTopic()))
+    names = "this node is connected to every participant's " + cmd_sub_.getTopic() + " publisher";
+  return names;
+}
+
+bool SimulatorNode::standStill() {
+  if (!said_standing_) {
+    const std::string absent = waitingFor();
+    if (!absent.empty())
+      ROS_INFO("lockstep: sim time stands at %.3f s until %s joined", sim_->time(), absent.c_str());
+    else
+      ROS_INFO("lockstep: sim time stands at %.3f s until a participant asks for time (%zu joined)", sim_->time(),
+               lockstep_->participants());
+    said_standing_ = true;
+  }
+  // Late joiners still learn the time; everything else waits for a report.
+  for (int i = 0; i < 20 && ros::ok() && !g_stop; ++i) {
+    ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.01));
+    if (lockstep_->timeNeeded() && waitingFor().empty()) return true;
+  }
+  publishClock();
+  return ros::ok() && !g_stop;
+}
+
+void SimulatorNode::onLockstepReport(const LockstepReport::ConstPtr& m) {
+  sim::LockstepReport r;
+  r.node = m->node;
+  r.incarnation = m->incarnation;
+  r.done = m->done.isZero() ? -1.0 : m->done.toSec();
+  r.next = m->next.toSec();
+  r.wake_topics = m->wake_topics;
+  for (size_t i = 0; i < m->sent_topics.size() && i < m->sent_counts.size(); ++i) r.sent[m->sent_topics[i]] = m->sent_counts[i];
+  r.inputs.insert(m->input_topics.begin(), m->input_topics.end());
+  const size_t n = std::min({m->received_topics.size(), m->received_publishers.size(), m->received_counts.size()});
+  for (size_t i = 0; i < n; ++i) r.received[{m->received_topics[i], m->received_publishers[i]}] = m->received_counts[i];
+  const std::string joined = lockstep_->onReport(r, ros::WallTime::now().toSec());
+  if (joined.empty()) return;
+  ROS_INFO("%s", joined.c_str());
+  // What it missed of this node's data before it subscribed, it will never receive.
+  std::map<std::string, int64_t>& missed = missed_[r.node];
+  missed.clear();
+  for (const auto& [topic, count] : published_) {
+    const auto got = r.received.find({topic, ros::this_node::getName()});
+    missed[topic] = int64_t(count) - int64_t(got == r.received.end() ? 0 : got->second);
+  }
+}
+
+void SimulatorNode::published(const ros::Publisher& pub) { published(pub.getTopic()); }
+
+void SimulatorNode::published(const std::string& topic) {
+  ++published_[topic];
+  published_now_.insert(topic);
+}
+
+void SimulatorNode::onCmdVel(const ros::MessageEvent<geometry_msgs::Twist const>& event) {
+  if (lockstep_) lockstep_->onReceived(cmd_sub_.getTopic(), event.getPublisherName());
+  const geometry_msgs::Twist::ConstPtr& msg = event.getConstMessage();
   if (!std::isfinite(msg->linear.x) || !std::isfinite(msg->angular.z)) {
     ROS_WARN_THROTTLE(5.0, "ignoring a cmd_vel that is not finite (linear.x %f, angular.z %f)", msg->linear.x,
                       msg->angular.z);
@@ -229,7 +368,12 @@ void SimulatorNode::publishClock() {
   rosgraph_msgs::Clock c;
   c.clock = now();
   clock_pub_.publish(c);
-  if (ros::Time::isSimTime()) ros::Time::setNow(c.clock);  // this node's own time, without a round trip
+  clock_sent_ = c.clock;
+  setOwnTime();
+}
+
+void SimulatorNode::setOwnTime() {
+  if (ros::Time::isSimTime()) ros::Time::setNow(now());  // this node's own time, without a round trip
 }
 
 void SimulatorNode::publishStatic() {
@@ -238,6 +382,7 @@ void SimulatorNode::publishStatic() {
       {transform(cfg_.frames.base_footprint, cfg_.frames.base_link, {}, cfg_.base_link_height, now()),
        transform(cfg_.frames.base_link, cfg_.frames.laser, {l.mount_x, l.mount_y, 0.0},
                  l.height - cfg_.base_link_height, now())});
+  published("/tf_static");
 }
 
 void SimulatorNode::publishMap() {
@@ -247,12 +392,14 @@ void SimulatorNode::publishMap() {
   m.header.frame_id = cfg_.frames.map;
   m.info.map_load_time = now();
   map_pub_.publish(m);
+  published(map_pub_);
 }
 
 void SimulatorNode::publishCollisions() {
   std_msgs::UInt32 c;
   c.data = sim_->collisions();
   collisions_pub_.publish(c);
+  published(collisions_pub_);
 }
 
 nav_msgs::Odometry SimulatorNode::odometry(const std::string& frame, const Pose2D& pose, const Twist& twist) const {
@@ -279,11 +426,14 @@ void SimulatorNode::publishOdometry() {
   last_odom_stamp_ = now();
   const Pose2D odom = sim_->odomPose();
   odom_pub_.publish(odometry(cfg_.frames.odom, odom, sim_->odomTwist()));
+  published(odom_pub_);
   truth_pub_.publish(odometry(cfg_.frames.map, sim_->pose(), sim_->twist()));
+  published(truth_pub_);
   // map -> odom from ground truth, as fake_localization does: map->base = map->odom * odom->base.
   const Pose2D map_to_odom = sim_->pose().compose(odom.inverse());
   tf_.sendTransform({transform(cfg_.frames.map, cfg_.frames.odom, map_to_odom, 0.0, now()),
                      transform(cfg_.frames.odom, cfg_.frames.base_footprint, odom, 0.0, now())});
+  published("/tf");
 }
 
 void SimulatorNode::publishScan() {
@@ -296,6 +446,7 @@ void SimulatorNode::publishScan() {
   m.time_increment = float(l.timeIncrement());
   m.scan_time = float(1.0 / l.rate);
   scan_pub_.publish(m);
+  published(scan_pub_);
 }
 
 }  // namespace assignment1

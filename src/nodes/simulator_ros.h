@@ -11,10 +11,16 @@
 
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <memory>
+#include <set>
 #include <string>
+#include <vector>
 
+#include "assignment1/LockstepReport.h"
+#include "assignment1/LockstepTick.h"
 #include "assignment1/SetPose.h"
+#include "assignment1/sim/lockstep.h"
 #include "assignment1/sim/simulation.h"
 #include "param_reader.h"
 
@@ -32,6 +38,9 @@ struct SimulatorConfig {
   std::string world = "robotics_library";  // a name in worlds/ or a path to a world file
   std::string world_path;                  // the file `world` names
   double real_time_factor = 1.0;           // 0: as fast as possible
+  bool lockstep = false;                   // sim time waits for the participants (README "Lockstep")
+  double lockstep_timeout = 2.0;           // wall s a participant may keep sim time waiting before it is dropped
+  std::vector<std::string> lockstep_wait_for;  // sim time stands still until these nodes have joined
   double odom_rate = 50.0;                 // Hz of sim time
   double base_link_height = 0.0985;
   double map_resolution = 0.05, map_margin = 0.5;
@@ -65,11 +74,24 @@ class SimulatorNode {
  private:
   ros::Time now() const { return ros::Time(sim_->time()); }
 
-  void onCmdVel(const geometry_msgs::Twist::ConstPtr& msg);
+  void onCmdVel(const ros::MessageEvent<geometry_msgs::Twist const>& event);
+  void onLockstepReport(const LockstepReport::ConstPtr& msg);
+  /// Lockstep: gives the turns due at this instant and waits until they are done and every
+  /// message between participants has arrived; false at shutdown.
+  bool settleInstant();
+  /// It is `node`'s turn at this instant; `coming`: the topics about to get their message of it.
+  void publishTick(const std::string& node, const std::set<std::string>& coming);
+  /// Lockstep with no participant asking for time: sim time stands still; false at shutdown.
+  bool standStill();
+  /// The nodes of ~lockstep_wait_for that have not joined yet ("" when all have).
+  std::string waitingFor() const;
+  void published(const ros::Publisher& pub);
+  void published(const std::string& topic);
   bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   bool onSetPose(SetPose::Request& req, SetPose::Response& res);
 
   void publishClock();
+  void setOwnTime();
   void publishStatic();
   void publishMap();
   void publishCollisions();
@@ -80,14 +102,21 @@ class SimulatorNode {
   SimulatorConfig cfg_;
   std::unique_ptr<sim::Simulation> sim_;
   ros::NodeHandle nh_, pnh_;
-  ros::Publisher clock_pub_, scan_pub_, odom_pub_, truth_pub_, map_pub_, collisions_pub_;
-  ros::Subscriber cmd_sub_;
+  ros::Publisher clock_pub_, scan_pub_, odom_pub_, truth_pub_, map_pub_, collisions_pub_, tick_pub_;
+  ros::Subscriber cmd_sub_, report_sub_;
   ros::ServiceServer reset_srv_, set_pose_srv_;
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
   int64_t odom_every_ = 1;
   ros::Time last_odom_stamp_;  // the stamp of the last odometry and tf sent,
   bool odom_sent_ = false;     //   if any
+  // Lockstep: the participants, and what this node published (per topic, and at this instant).
+  std::unique_ptr<sim::LockstepScheduler> lockstep_;
+  std::map<std::string, uint64_t> published_;
+  std::set<std::string> published_now_;
+  std::map<std::string, std::map<std::string, int64_t>> missed_;  // participant -> topic -> messages it joined too late for
+  bool said_standing_ = false;
+  ros::Time clock_sent_;  // the last /clock published
 };
 
 }  // namespace assignment1

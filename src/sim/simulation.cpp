@@ -93,6 +93,12 @@ StepEvents Simulation::step() {
   }
   if (sweep_start_step_ >= 0 && steps_ - sweep_start_step_ == sweep_steps_) {
     const Pose2D end = lerp(before, pose_, sweep_fraction_last_step_);
+    // The noise of a sweep is a function of the seed and of its start time alone, not of how
+    // many scans came before (a teleport drops the sweep under way): the same run gives the
+    // same scans however it got there.
+    const uint64_t start = uint64_t(sweep_start_step_);
+    std::seed_seq seed{config_.seed, uint32_t(start), uint32_t(start >> 32)};
+    rng_.seed(seed);
     laser_.scan(*scene_, sweep_start_, end, &rng_, &scan_);
     scan_.stamp = double(sweep_start_step_) * dt;
     sweep_start_step_ = -1;

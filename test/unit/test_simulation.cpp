@@ -106,6 +106,27 @@ TEST(Simulation, LastScanCarriesTheLasersGeometry) {
   EXPECT_NEAR(s.ranges[333], 1.925 - l.mount_x, 0.03) << "the wall straight ahead";
 }
 
+TEST(Simulation, LaserNoiseDependsOnSeedAndTimeNotOnHistory) {
+  // B's first sweep is cut short by a reset, so B makes one scan fewer than A before t = 1 s:
+  // a single random stream would give all later scans other noise.
+  Simulation a(wallAhead(), SimulationConfig{}), b(wallAhead(), SimulationConfig{});
+  run(a, 1.0);
+  b.step();
+  b.step();
+  b.reset();
+  run(b, 0.98);
+  ASSERT_DOUBLE_EQ(a.lastScan().stamp, b.lastScan().stamp);
+  EXPECT_EQ(a.lastScan().ranges, b.lastScan().ranges);
+  SimulationConfig other;
+  other.seed = 2;
+  Simulation c(wallAhead(), other);
+  run(c, 1.0);
+  EXPECT_NE(a.lastScan().ranges, c.lastScan().ranges);
+  const std::vector<float> before = a.lastScan().ranges;
+  run(a, 0.1);  // and the next sweep, from the same pose, is not a copy of the last
+  EXPECT_NE(before, a.lastScan().ranges);
+}
+
 TEST(Simulation, TeleportRefusesObstaclesAndStopsTheRobot) {
   Simulation sim(wallAhead(), SimulationConfig{});
   sim.command({0.5, 0.0});

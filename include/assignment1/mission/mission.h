@@ -108,6 +108,9 @@ class Mission {
 
   Stage stage() const { return stage_; }
   bool active() const { return stage_ != Stage::kIdle && stage_ != Stage::kDone; }
+  /// Whether each scan may change what the mission does (in the corridor and at detection);
+  /// while move_base drives, only its news and time do.
+  bool readsEveryScan() const { return stage_ == Stage::kCorridor || stage_ == Stage::kDetection; }
 
  private:
   void enter(Stage stage, double now);

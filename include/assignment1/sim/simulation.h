@@ -25,7 +25,7 @@ struct SimulationConfig {
   double contact_clearance = 0.01; // a contact ends when the robot is this far from everything
   double odom_scale_error_linear = 0.0;   // odometry drift: relative error of distance
   double odom_scale_error_angular = 0.0;  // and of rotation
-  unsigned seed = 1;               // laser noise
+  unsigned seed = 1;               // laser noise: each sweep's is drawn from (seed, its start time)
   UnicycleLimits limits;
   LaserConfig laser;
 };
@@ -73,7 +73,7 @@ class Simulation {
   SimulationConfig config_;
   std::unique_ptr<Scene> scene_;
   Laser laser_;
-  std::mt19937 rng_;
+  std::mt19937 rng_;  // reseeded for each sweep
 
   int64_t steps_ = 0;
   Pose2D pose_, odom_;

@@ -1,0 +1,74 @@
+// Lockstep time management for the simulator, without ROS: conservative, as in co-simulation.
+// Participants (controllers) tell the simulator when they must act next and how many messages
+// they sent and received; the simulator gives each one its turn at the instants it asked for,
+// one after the other, and advances sim time only when every turn due is done and every
+// message a participant sent has reached every participant (or the simulator) that reads it.
+// So what each participant sees at each instant, and in which order, does not depend on the
+// wall clock, the machine's load or thread scheduling. The protocol is in the README.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <set>
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace assignment1::sim {
+
+/// What a participant said in its latest report (the LockstepReport message, as plain data).
+struct LockstepReport {
+  std::string node, incarnation;
+  double done = -1.0;  // the instant of its last finished turn; < 0: none yet
+  double next = 0.0;   // its next turn at the first instant >= next; <= 0: none
+  std::vector<std::string> wake_topics;
+  std::map<std::string, uint64_t> sent;  // topic -> messages published there
+  std::set<std::string> inputs;          // topics it reads from other participants
+  std::map<std::pair<std::string, std::string>, uint64_t> received;  // (topic, publisher) -> count
+};
+
+class LockstepScheduler {
+ public:
+  /// `self`: the simulator's node name; `inputs`: the topics it reads from participants (cmd_vel).
+  LockstepScheduler(std::string self, std::set<std::string> inputs);
+
+  /// A report arrived at wall time `wall`; returns a line to log when a participant joined.
+  std::string onReport(const LockstepReport& report, double wall);
+  /// The simulator itself received a message on one of its inputs.
+  void onReceived(const std::string& topic, const std::string& publisher);
+
+  /// What sim time waits for at instant `now`: "" when nothing; otherwise why, and in *node
+  /// the participant it waits for. `wall` starts the guard's count for that wait.
+  std::string blocker(double now, double wall, std::string* node);
+  /// How long (wall s) the current wait on `node` has lasted.
+  double waitedFor(const std::string& node, double wall) const;
+  /// Forgets a participant (dead or hanging); returns whether it was one.
+  bool drop(const std::string& node);
+
+  /// The participant whose turn comes next at `now` ("" for none), given the topics the
+  /// simulator published at this instant; marks that turn as given.
+  std::string nextTurn(double now, const std::set<std::string>& published_now);
+  /// Whether some participant has asked for a future turn: only then does sim time run.
+  bool timeNeeded() const;
+
+  size_t participants() const { return reports_.size(); }
+  /// How many participants publish on `topic`.
+  size_t senders(const std::string& topic) const;
+  bool has(const std::string& node) const { return reports_.count(node) != 0; }
+
+ private:
+  uint64_t receivedBy(const std::string& receiver, const std::string& topic, const std::string& sender) const;
+  void resetBaselines(const std::string& node);
+
+  std::string self_;
+  LockstepReport own_;                          // the simulator as a receiver
+  std::map<std::string, LockstepReport> reports_;
+  std::map<std::string, double> turn_given_;    // node -> the instant it was given a turn at
+  // Counts from before a node (re)joined, which no one can deliver any more:
+  // (receiver, topic, sender) -> sent minus received at that moment.
+  std::map<std::tuple<std::string, std::string, std::string>, int64_t> baseline_;
+  std::string waiting_on_;  // the node the current wait is for, and since when (wall)
+  double waiting_since_ = 0.0;
+};
+
+}  // namespace assignment1::sim

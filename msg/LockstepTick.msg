@@ -1,0 +1,7 @@
+# From the simulator in lockstep mode (topic lockstep/tick): it is `node`'s turn at sim time
+# `stamp`. Before acting, the participant waits until /clock has reached `stamp` and it has
+# received, of each simulator topic it reads, as many messages as `counts` says were published.
+time stamp
+string node
+string[] topics   # resolved names, with
+uint64[] counts   #   the number of messages the simulator has published on each so far

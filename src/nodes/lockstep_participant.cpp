@@ -1,0 +1,193 @@
+#include "lockstep_participant.h"
+
+#include <unistd.h>
+
+#include <tf2_msgs/TFMessage.h>
+
+#include <chrono>
+
+
+namespace assignment1 {
+
+namespace {
+constexpr double kSoon = 1e-3;  // "as soon as possible": the first instant after the last turn
+}
+
+LockstepParticipant::LockstepParticipant(bool enabled) : enabled_(enabled) {
+  if (!enabled_) return;
+  incarnation_ = std::to_string(getpid()) + "@" + std::to_string(ros::WallTime::now().toNSec());
+  ros::NodeHandle nh;
+  report_pub_ = nh.advertise<LockstepReport>("lockstep/report", 1000, ros::AdvertiseOptions().latch);
+  // Ticks on a queue of their own, which the thread waiting for its turn serves itself: one
+  // thread hand-over less per turn, and a turn is noticed however busy the node's callbacks are.
+  ros::NodeHandle tick_nh;
+  tick_nh.setCallbackQueue(&tick_queue_);
+  tick_sub_ = tick_nh.subscribe("lockstep/tick", 100, &LockstepParticipant::onTick, this,
+                                ros::TransportHints().tcpNoDelay());
+  ros::NodeHandle heartbeat_nh;
+  heartbeat_nh.setCallbackQueue(&heartbeat_queue_);
+  heartbeat_ = heartbeat_nh.createWallTimer(ros::WallDuration(0.5), [this](const ros::WallTimerEvent&) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (last_report_) report_pub_.publish(last_report_);
+  });
+  heartbeat_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &heartbeat_queue_);
+  heartbeat_spinner_->start();
+}
+
+LockstepParticipant::~LockstepParticipant() {
+  if (heartbeat_spinner_) heartbeat_spinner_->stop();
+  std::lock_guard<std::mutex> lock(mutex_);
+  cv_.notify_all();
+}
+
+void LockstepParticipant::publishes(const std::string& topic) {
+  if (!enabled_) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  sent_.emplace(topic, 0);
+}
+
+void LockstepParticipant::sent(const std::string& topic) {
+  if (!enabled_) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++sent_[topic];
+}
+
+void LockstepParticipant::wakeOn(const std::vector<std::string>& topics) {
+  if (!enabled_) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  wake_ = topics;
+}
+
+void LockstepParticipant::start() {
+  if (!enabled_) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  report();
+}
+
+void LockstepParticipant::turnSoon() {
+  if (!enabled_) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  soon_ = true;
+  next_ = std::max(done_, 0.0) + kSoon;
+  report();
+}
+
+void LockstepParticipant::schedule(double next) {
+  if (!enabled_) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  next_ = next;
+  report();
+}
+
+void LockstepParticipant::onTick(const ros::MessageEvent<LockstepTick const>& event) {
+  const LockstepTick::ConstPtr& tick = event.getConstMessage();
+  if (tick->node != ros::this_node::getName()) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  // A turn given just before this node said it needs none, and taken by no one: sim time has
+  // moved on (or it would not be idle).
+  if (tick->stamp < ros::Time::now() || (next_ <= 0.0 && wake_.empty())) return;
+  simulator_ = event.getPublisherName();
+  turn_ = tick;
+  cv_.notify_all();
+}
+
+void LockstepParticipant::received(const std::string& topic, const std::string& publisher,
+                                   const std::function<void()>& then) {
+  bool from_participant;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++received_[{topic, publisher}];
+    from_participant = publisher != simulator_ && publisher != ros::this_node::getName();
+    if (turn_) cv_.notify_all();  // only a turn waits for data
+  }
+  // The simulator's data only has to be in when a turn begins; what another participant sent
+  // has to be acknowledged, with whatever it changed in this node's schedule.
+  if (!from_participant) return;
+  if (then) then();
+  std::lock_guard<std::mutex> lock(mutex_);
+  report();
+}
+
+std::string LockstepParticipant::missingData(const LockstepTick& tick) const {
+  for (size_t i = 0; i < tick.topics.size() && i < tick.counts.size(); ++i) {
+    if (!inputs_.count(tick.topics[i])) continue;
+    const auto it = received_.find({tick.topics[i], simulator_});
+    const uint64_t got = it == received_.end() ? 0 : it->second;
+    if (got < tick.counts[i])
+      return std::to_string(got) + " of the " + std::to_string(tick.counts[i]) + " messages on " + tick.topics[i];
+  }
+  if (ros::Time::now() < tick.stamp) return "/clock at " + std::to_string(ros::Time::now().toSec()) + " s";
+  return "";
+}
+
+bool LockstepParticipant::waitTurn(double* now, ros::WallDuration timeout) {
+  if (!enabled_) return false;
+  const ros::WallTime deadline = ros::WallTime::now() + timeout;
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (ros::ok() && ros::WallTime::now() < deadline) {
+    if (!turn_) {
+      lock.unlock();
+      tick_queue_.callAvailable(std::min(deadline - ros::WallTime::now(), ros::WallDuration(0.005)));
+      lock.lock();
+      continue;
+    }
+    const std::string missing = missingData(*turn_);
+    if (missing.empty()) {
+      *now = turn_->stamp.toSec();
+      turn_.reset();
+      soon_ = false;
+      turn_wait_complaint_ = ros::WallTime();
+      return true;
+    }
+    // (ROS's throttled logging counts sim time, which stands still here.)
+    if (ros::WallTime::now() > turn_wait_complaint_) {
+      if (!turn_wait_complaint_.isZero())
+        ROS_WARN("lockstep: the turn at %.3f s waits for %s from %s", turn_->stamp.toSec(), missing.c_str(),
+                 simulator_.c_str());
+      turn_wait_complaint_ = ros::WallTime::now() + ros::WallDuration(1.0);
+    }
+    // The data's counters notify; /clock is read by roscpp on a thread of its own, so it is polled.
+    cv_.wait_for(lock, std::chrono::microseconds(100));
+  }
+  return false;
+}
+
+void LockstepParticipant::finishTurn(double now, double next) {
+  if (!enabled_) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  done_ = now;
+  next_ = next;
+  if (soon_ && (next_ <= 0.0 || next_ > now + kSoon)) next_ = now + kSoon;  // asked for during the turn
+  report();
+}
+
+void LockstepParticipant::report() {
+  own_queue_.callAvailable();  // this node's own publications through others' publishers, counted
+  auto report = boost::make_shared<LockstepReport>();
+  LockstepReport& r = *report;
+  r.node = ros::this_node::getName();
+  r.incarnation = incarnation_;
+  if (done_ >= 0.0) r.done = ros::Time(done_);
+  if (next_ > 0.0) r.next = ros::Time(next_);
+  r.wake_topics = wake_;
+  for (const auto& [topic, count] : sent_) {
+    r.sent_topics.push_back(topic);
+    r.sent_counts.push_back(count);
+  }
+  r.input_topics.assign(inputs_.begin(), inputs_.end());
+  for (const auto& [key, count] : received_) {
+    r.received_topics.push_back(key.first);
+    r.received_publishers.push_back(key.second);
+    r.received_counts.push_back(count);
+  }
+  report_pub_.publish(report);
+  last_report_ = report;
+}
+
+bool noDelayTf(LockstepParticipant& lockstep, ros::NodeHandle& nh) {
+  lockstep.noDelay<tf2_msgs::TFMessage>(nh, "/tf");
+  lockstep.noDelay<tf2_msgs::TFMessage>(nh, "/tf_static");
+  return true;
+}
+
+}  // namespace assignment1

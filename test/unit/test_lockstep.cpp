@@ -1,0 +1,128 @@
+// The simulator's lockstep scheduler on plain data: turns, delivery, joining, dropping.
+#include <gtest/gtest.h>
+
+#include "assignment1/sim/lockstep.h"
+
+using namespace assignment1::sim;
+
+namespace {
+const char* kSim = "/simulator";
+const char* kCmd = "/cmd_vel";
+
+LockstepReport participant(const std::string& name, double done, double next) {
+  LockstepReport r;
+  r.node = name;
+  r.incarnation = "1";
+  r.done = done;
+  r.next = next;
+  return r;
+}
+}  // namespace
+
+TEST(Lockstep, TimeStandsStillWithoutAParticipantAskingForIt) {
+  LockstepScheduler s(kSim, {kCmd});
+  EXPECT_FALSE(s.timeNeeded());
+  EXPECT_NE(s.onReport(participant("/idle", -1, 0), 0.0).find("/idle joined"), std::string::npos);
+  EXPECT_FALSE(s.timeNeeded());
+  EXPECT_EQ(s.nextTurn(1.0, {"/scan"}), "");
+  s.onReport(participant("/busy", -1, 0.5), 0.0);
+  EXPECT_TRUE(s.timeNeeded());
+}
+
+TEST(Lockstep, ATurnComesAtTheInstantAskedForAndHoldsTimeUntilDone) {
+  LockstepScheduler s(kSim, {kCmd});
+  s.onReport(participant("/p", 0.0, 0.05), 0.0);
+  std::string who;
+  EXPECT_EQ(s.nextTurn(0.04, {}), "");
+  EXPECT_EQ(s.nextTurn(0.05, {}), "/p");
+  EXPECT_EQ(s.nextTurn(0.05, {}), "") << "one turn per instant";
+  EXPECT_NE(s.blocker(0.05, 1.0, &who), "");
+  EXPECT_EQ(who, "/p");
+  EXPECT_DOUBLE_EQ(s.waitedFor("/p", 1.5), 0.5);
+  s.onReport(participant("/p", 0.05, 0.10), 1.6);
+  EXPECT_EQ(s.blocker(0.05, 1.6, &who), "");
+  EXPECT_EQ(who, "");
+  EXPECT_EQ(s.nextTurn(0.06, {}), "");
+  EXPECT_EQ(s.nextTurn(0.10, {}), "/p");
+}
+
+TEST(Lockstep, WakeTopicsGiveATurnWhenTheSimulatorPublishesOnThem) {
+  LockstepScheduler s(kSim, {kCmd});
+  LockstepReport r = participant("/server", 0.0, 10.0);
+  r.wake_topics = {"/scan"};
+  s.onReport(r, 0.0);
+  EXPECT_EQ(s.nextTurn(0.17, {"/odom"}), "");
+  EXPECT_EQ(s.nextTurn(0.17, {"/odom", "/scan"}), "/server");
+}
+
+TEST(Lockstep, TurnsAtOneInstantGoOneAfterTheOtherInNameOrder) {
+  LockstepScheduler s(kSim, {kCmd});
+  s.onReport(participant("/server", 0.0, 0.1), 0.0);
+  s.onReport(participant("/move_base", 0.0, 0.1), 0.0);
+  std::string who;
+  EXPECT_EQ(s.nextTurn(0.1, {}), "/move_base");
+  s.blocker(0.1, 0.0, &who);
+  EXPECT_EQ(who, "/move_base");
+  s.onReport(participant("/move_base", 0.1, 0.15), 0.0);
+  s.blocker(0.1, 0.0, &who);
+  EXPECT_EQ(who, "");
+  EXPECT_EQ(s.nextTurn(0.1, {}), "/server");
+}
+
+TEST(Lockstep, TimeWaitsUntilWhatAParticipantSentHasArrived) {
+  LockstepScheduler s(kSim, {kCmd});
+  LockstepReport server = participant("/server", 0.0, 0.1), mbl = participant("/move_base", 0.0, 0.0);
+  mbl.inputs = {"/move_base/goal"};
+  s.onReport(server, 0.0);
+  s.onReport(mbl, 0.0);
+  server.sent = {{"/move_base/goal", 1}, {kCmd, 2}};
+  s.onReport(server, 1.0);
+  std::string who;
+  EXPECT_NE(s.blocker(0.1, 1.0, &who).find("received 0 of the 2 messages /server sent on /cmd_vel"), std::string::npos);
+  EXPECT_EQ(who, "/server") << "for the simulator's own input, the sender is the one waited for";
+  s.onReceived(kCmd, "/server");
+  s.onReceived(kCmd, "/someone_else");  // counts only what a participant sent
+  s.blocker(0.1, 1.1, &who);
+  EXPECT_EQ(who, "/server");
+  s.onReceived(kCmd, "/server");
+  EXPECT_NE(s.blocker(0.1, 1.2, &who).find("received 0 of the 1 messages /server sent on /move_base/goal"),
+            std::string::npos);
+  EXPECT_EQ(who, "/move_base") << "a receiver is the one that has to say it got it";
+  mbl.received = {{{"/move_base/goal", "/server"}, 1}};
+  s.onReport(mbl, 1.3);
+  EXPECT_EQ(s.blocker(0.1, 1.3, &who), "");
+}
+
+TEST(Lockstep, WhatWasSentBeforeAReceiverJoinedIsNotWaitedFor) {
+  LockstepScheduler s(kSim, {kCmd});
+  LockstepReport server = participant("/server", 0.0, 0.0);
+  server.sent = {{"/move_base/goal", 3}};
+  s.onReport(server, 0.0);
+  LockstepReport mbl = participant("/move_base", -1, 0.0);
+  mbl.inputs = {"/move_base/goal"};
+  s.onReport(mbl, 0.0);
+  std::string who;
+  EXPECT_EQ(s.blocker(0.0, 0.0, &who), "");
+  server.sent["/move_base/goal"] = 4;
+  s.onReport(server, 0.0);
+  s.blocker(0.0, 0.0, &who);
+  EXPECT_EQ(who, "/move_base");
+  // It restarts: a new incarnation counts from zero, and the old counts are forgotten.
+  mbl.incarnation = "2";
+  EXPECT_NE(s.onReport(mbl, 0.0), "");
+  EXPECT_EQ(s.blocker(0.0, 0.0, &who), "");
+}
+
+TEST(Lockstep, ADroppedParticipantHoldsNothingUp) {
+  LockstepScheduler s(kSim, {kCmd});
+  s.onReport(participant("/p", 0.0, 0.1), 0.0);
+  EXPECT_EQ(s.nextTurn(0.1, {}), "/p");
+  std::string who;
+  s.blocker(0.1, 5.0, &who);
+  EXPECT_EQ(who, "/p");
+  EXPECT_TRUE(s.drop("/p"));
+  EXPECT_FALSE(s.drop("/p"));
+  EXPECT_EQ(s.blocker(0.1, 5.0, &who), "");
+  EXPECT_FALSE(s.timeNeeded());
+  EXPECT_EQ(s.participants(), 0u);
+}
