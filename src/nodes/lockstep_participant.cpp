@@ -69,6 +69,7 @@ void LockstepParticipant::turnSoon() {
   std::lock_guard<std::mutex> lock(mutex_);
   soon_ = true;
   next_ = std::max(done_, 0.0) + kSoon;
+  no_turn_since_ = ros::WallTime();
   report();
 }
 
@@ -76,6 +77,7 @@ void LockstepParticipant::schedule(double next) {
   if (!enabled_) return;
   std::lock_guard<std::mutex> lock(mutex_);
   next_ = next;
+  no_turn_since_ = ros::WallTime();
   report();
 }
 
@@ -126,6 +128,13 @@ bool LockstepParticipant::waitTurn(double* now, ros::WallDuration timeout) {
   std::unique_lock<std::mutex> lock(mutex_);
   while (ros::ok() && ros::WallTime::now() < deadline) {
     if (!turn_) {
+      const ros::WallTime wall = ros::WallTime::now();
+      if (no_turn_since_.isZero()) no_turn_since_ = wall;
+      if ((wall - no_turn_since_).toSec() > 5.0 && wall > turn_wait_complaint_) {
+        ROS_WARN("lockstep: no turn from the simulator for %.0f s of wall time (does it run with ~lockstep?)",
+                 (wall - no_turn_since_).toSec());
+        turn_wait_complaint_ = wall + ros::WallDuration(10.0);
+      }
       lock.unlock();
       tick_queue_.callAvailable(std::min(deadline - ros::WallTime::now(), ros::WallDuration(0.005)));
       lock.lock();
@@ -136,7 +145,7 @@ bool LockstepParticipant::waitTurn(double* now, ros::WallDuration timeout) {
       *now = turn_->stamp.toSec();
       turn_.reset();
       soon_ = false;
-      turn_wait_complaint_ = ros::WallTime();
+      turn_wait_complaint_ = no_turn_since_ = ros::WallTime();
       return true;
     }
     // (ROS's throttled logging counts sim time, which stands still here.)
@@ -157,6 +166,7 @@ void LockstepParticipant::finishTurn(double now, double next) {
   std::lock_guard<std::mutex> lock(mutex_);
   done_ = now;
   next_ = next;
+  no_turn_since_ = ros::WallTime();
   if (soon_ && (next_ <= 0.0 || next_ > now + kSoon)) next_ = now + kSoon;  // asked for during the turn
   report();
 }

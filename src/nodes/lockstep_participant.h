@@ -114,7 +114,8 @@ class LockstepParticipant {
   std::string simulator_;  // the node that sends the ticks
   LockstepTick::ConstPtr turn_;  // a turn given and not yet taken
   bool soon_ = false;            // turnSoon since the last turn began
-  ros::WallTime turn_wait_complaint_;  // when a turn that waits for data is worth a warning
+  ros::WallTime turn_wait_complaint_;  // when a wait is worth a(nother) warning
+  ros::WallTime no_turn_since_;        // waitTurn has seen no turn since
   double done_ = -1.0, next_ = 0.0;
   std::vector<std::string> wake_;
   std::map<std::string, uint64_t> sent_;
