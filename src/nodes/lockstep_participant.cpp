@@ -95,16 +95,15 @@ void LockstepParticipant::onTick(const ros::MessageEvent<LockstepTick const>& ev
 
 void LockstepParticipant::received(const std::string& topic, const std::string& publisher,
                                    const std::function<void()>& then) {
-  bool from_participant;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     ++received_[{topic, publisher}];
-    from_participant = publisher != simulator_ && publisher != ros::this_node::getName();
     if (turn_) cv_.notify_all();  // only a turn waits for data
+    // The simulator's data only has to be in when a turn begins; what another node sent has
+    // to be acknowledged, with whatever it changed in this node's schedule (this node's own
+    // messages too: move_base_lite sends itself RViz's goals).
+    if (publisher == simulator_) return;
   }
-  // The simulator's data only has to be in when a turn begins; what another participant sent
-  // has to be acknowledged, with whatever it changed in this node's schedule.
-  if (!from_participant) return;
   if (then) then();
   std::lock_guard<std::mutex> lock(mutex_);
   report();

@@ -32,8 +32,8 @@ class LockstepParticipant {
   /// Counts the messages of `topic` this node handles, per publisher. Call it after the
   /// node's own subscription to `topic` on the same NodeHandle (so the same callback queue,
   /// which must be served by one thread): the count then says a message was handled, not
-  /// merely that it arrived. A message from another participant is reported at once, after
-  /// `then` (for example a schedule change) has run.
+  /// merely that it arrived. A message from any node but the simulator is reported at once,
+  /// after `then` (for example a schedule change) has run.
   template <class M>
   void countReceived(ros::NodeHandle nh, const std::string& topic, std::function<void()> then = {}) {
     if (!enabled_) return;
