@@ -1,4 +1,5 @@
-# From the simulator in lockstep mode (topic lockstep/tick): it is `node`'s turn at sim time
+# From the simulator in lockstep mode, on lockstep/tick/<node> (lockstep/tick/server for the node
+# /server), one topic per participant: it is `node`'s turn at sim time
 # `stamp`. Before acting, the participant waits until /clock has reached `stamp` and it has
 # received, of each simulator topic it reads, as many messages as `counts` says were published.
 time stamp

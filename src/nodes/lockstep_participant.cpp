@@ -22,7 +22,7 @@ LockstepParticipant::LockstepParticipant(bool enabled) : enabled_(enabled) {
   // thread hand-over less per turn, and a turn is noticed however busy the node's callbacks are.
   ros::NodeHandle tick_nh;
   tick_nh.setCallbackQueue(&tick_queue_);
-  tick_sub_ = tick_nh.subscribe("lockstep/tick", 100, &LockstepParticipant::onTick, this,
+  tick_sub_ = tick_nh.subscribe(sim::lockstepTickTopic(ros::this_node::getName()), 100, &LockstepParticipant::onTick, this,
                                 ros::TransportHints().tcpNoDelay());
   ros::NodeHandle heartbeat_nh;
   heartbeat_nh.setCallbackQueue(&heartbeat_queue_);

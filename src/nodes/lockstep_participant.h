@@ -18,6 +18,7 @@
 
 #include "assignment1/LockstepReport.h"
 #include "assignment1/LockstepTick.h"
+#include "assignment1/sim/lockstep.h"
 
 namespace assignment1 {
 

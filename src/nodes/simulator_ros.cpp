@@ -151,7 +151,6 @@ SimulatorNode::SimulatorNode(SimulatorConfig config, std::unique_ptr<sim::Simula
   cmd_sub_ = nh_.subscribe("cmd_vel", 100, &SimulatorNode::onCmdVel, this, ros::TransportHints().tcpNoDelay());
   if (cfg_.lockstep) {
     lockstep_ = std::make_unique<sim::LockstepScheduler>(ros::this_node::getName(), std::set<std::string>{cmd_sub_.getTopic()});
-    tick_pub_ = nh_.advertise<LockstepTick>("lockstep/tick", 100);
     report_sub_ = nh_.subscribe("lockstep/report", 1000, &SimulatorNode::onLockstepReport, this,
                                 ros::TransportHints().tcpNoDelay());
   }
@@ -272,13 +271,21 @@ void SimulatorNode::publishTick(const std::string& node, const std::set<std::str
     tick.topics.push_back(topic);
     tick.counts.push_back(uint64_t(std::max<int64_t>(0, int64_t(count) - (m == missed.end() ? 0 : m->second))));
   }
-  tick_pub_.publish(tick);
+  ros::Publisher& pub = tick_pubs_[node];
+  // A participant that joined while sim time ran may not be connected to its tick topic yet.
+  const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(cfg_.lockstep_timeout);
+  while (pub.getNumSubscribers() == 0 && ros::WallTime::now() < give_up && ros::ok())
+    ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.001));
+  pub.publish(tick);
 }
 
 std::string SimulatorNode::waitingFor() const {
   std::string names;
-  for (const std::string& name : cfg_.lockstep_wait_for)
-    if (!lockstep_->has(name)) names += (names.empty() ? "" : ", ") + name;
+  for (const std::string& name : cfg_.lockstep_wait_for) {
+    const auto pub = tick_pubs_.find(name);
+    if (!lockstep_->has(name) || pub == tick_pubs_.end() || pub->second.getNumSubscribers() == 0)
+      names += (names.empty() ? "" : ", ") + name;
+  }
   // A command sent before this node is connected to its sender would be lost.
   if (names.empty() && cmd_sub_.getNumPublishers() < lockstep_->senders(cmd_sub_.getTopic()))
     names = "this node is connected to every participant's " + cmd_sub_.getTopic() + " publisher";
@@ -318,6 +325,8 @@ void SimulatorNode::onLockstepReport(const LockstepReport::ConstPtr& m) {
   const std::string joined = lockstep_->onReport(r, ros::WallTime::now().toSec());
   if (joined.empty()) return;
   ROS_INFO("%s", joined.c_str());
+  // Each participant its own tick topic, so that no one wakes up for another's turn.
+  if (!tick_pubs_.count(r.node)) tick_pubs_[r.node] = nh_.advertise<LockstepTick>(sim::lockstepTickTopic(r.node), 10);
   // What it missed of this node's data before it subscribed, it will never receive.
   std::map<std::string, int64_t>& missed = missed_[r.node];
   missed.clear();

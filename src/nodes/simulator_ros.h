@@ -102,7 +102,8 @@ class SimulatorNode {
   SimulatorConfig cfg_;
   std::unique_ptr<sim::Simulation> sim_;
   ros::NodeHandle nh_, pnh_;
-  ros::Publisher clock_pub_, scan_pub_, odom_pub_, truth_pub_, map_pub_, collisions_pub_, tick_pub_;
+  ros::Publisher clock_pub_, scan_pub_, odom_pub_, truth_pub_, map_pub_, collisions_pub_;
+  std::map<std::string, ros::Publisher> tick_pubs_;  // per participant
   ros::Subscriber cmd_sub_, report_sub_;
   ros::ServiceServer reset_srv_, set_pose_srv_;
   tf2_ros::TransformBroadcaster tf_;

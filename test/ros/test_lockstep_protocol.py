@@ -24,7 +24,7 @@ class Participant:
     def __init__(self, name):
         self.name, self.ticks, self.cv = name, [], threading.Condition()
         self.pub = rospy.Publisher("/lockstep/report", LockstepReport, queue_size=10, latch=True)
-        rospy.Subscriber("/lockstep/tick", LockstepTick, self.on_tick, queue_size=100)
+        rospy.Subscriber("/lockstep/tick" + name, LockstepTick, self.on_tick, queue_size=100)
 
     def on_tick(self, tick):
         if tick.node == self.name:

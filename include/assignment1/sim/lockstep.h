@@ -16,6 +16,10 @@
 
 namespace assignment1::sim {
 
+/// The topic on which the simulator gives `node` (a node's full name) its turns, one per
+/// participant so that none wakes up for another's: lockstep/tick/<node>, e.g. lockstep/tick/server.
+inline std::string lockstepTickTopic(const std::string& node) { return "lockstep/tick" + node; }
+
 /// What a participant said in its latest report (the LockstepReport message, as plain data).
 struct LockstepReport {
   std::string node, incarnation;
