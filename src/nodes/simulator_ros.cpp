@@ -196,8 +196,8 @@ int SimulatorNode::run() {
     const sim::StepEvents ev = sim_->step();
     ++step;
     // In lockstep every node would receive 100 ticks per sim second that nothing waits for:
-    // there /clock goes out at each turn's instant and at least every 0.1 s of sim time.
-    if (!lockstep_ || step % 10 == 0) publishClock();
+    // there /clock goes out at each turn's instant, and 0.1 s of sim time after the last.
+    if (!lockstep_ || (now() - clock_sent_).toSec() > 0.1 - 1e-6) publishClock();
     else setOwnTime();
     if (lockstep_) {
       // The first turn due at this instant hears of it before the instant's data, which it
