@@ -126,6 +126,12 @@ bool LockstepParticipant::waitTurn(double* now, ros::WallDuration timeout) {
   const ros::WallTime deadline = ros::WallTime::now() + timeout;
   std::unique_lock<std::mutex> lock(mutex_);
   while (ros::ok() && ros::WallTime::now() < deadline) {
+    if (const double t = ros::Time::now().toSec(); done_ > 0.0 && t > 0.0 && t < done_ - 0.5) {
+      // Sim time went back (the simulator restarted): the turns asked for were of the old run.
+      done_ = -1.0;
+      if (next_ > 0.0) next_ = t + kSoon;
+      report();
+    }
     if (!turn_) {
       const ros::WallTime wall = ros::WallTime::now();
       if (no_turn_since_.isZero()) no_turn_since_ = wall;

@@ -1,6 +1,7 @@
 #include "assignment1/sim/lockstep.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace assignment1::sim {
@@ -72,7 +73,7 @@ std::string LockstepScheduler::blocker(double now, double wall, std::string* nod
   for (const auto& [name, r] : reports_) {
     const auto given = turn_given_.find(name);
     const bool idle = r.next <= 0.0 && r.wake_topics.empty();  // it will not take the turn
-    if (given != turn_given_.end() && given->second >= now - kEps && r.done < now - kEps && !idle) {
+    if (given != turn_given_.end() && std::abs(given->second - now) <= kEps && std::abs(r.done - now) > kEps && !idle) {
       who = name;
       why = name + " has not finished its turn at " + atTime(now);
       break;
@@ -123,9 +124,9 @@ bool LockstepScheduler::drop(const std::string& node) {
 
 std::string LockstepScheduler::nextTurn(double now, const std::set<std::string>& published_now) {
   for (const auto& [name, r] : reports_) {  // in name order: the same order on every run
-    if (r.done >= now - kEps) continue;
+    if (std::abs(r.done - now) <= kEps) continue;  // (a later `done` is from before a restart)
     const auto given = turn_given_.find(name);
-    if (given != turn_given_.end() && given->second >= now - kEps) continue;
+    if (given != turn_given_.end() && std::abs(given->second - now) <= kEps) continue;
     const bool asked = r.next > 0.0 && r.next <= now + kEps;
     const bool woken = std::any_of(r.wake_topics.begin(), r.wake_topics.end(),
                                    [&](const std::string& t) { return published_now.count(t) != 0; });

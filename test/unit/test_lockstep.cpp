@@ -126,3 +126,16 @@ TEST(Lockstep, ADroppedParticipantHoldsNothingUp) {
   EXPECT_FALSE(s.timeNeeded());
   EXPECT_EQ(s.participants(), 0u);
 }
+
+TEST(Lockstep, AfterARestartTurnsOfTheOldRunAreForgotten) {
+  // The simulator restarted: it is at 0.2 s, the participant's last turn was at 50 s.
+  LockstepScheduler s(kSim, {kCmd});
+  s.onReport(participant("/p", 50.0, 0.1), 0.0);
+  EXPECT_EQ(s.nextTurn(0.2, {}), "/p");
+  std::string who;
+  s.blocker(0.2, 0.0, &who);
+  EXPECT_EQ(who, "/p");
+  s.onReport(participant("/p", 0.2, 0.3), 0.0);
+  s.blocker(0.2, 0.0, &who);
+  EXPECT_EQ(who, "");
+}
