@@ -4,6 +4,7 @@
 # participant sent has been received by every other one that reads its topic.
 string node          # the participant's node name
 string incarnation   # differs each time the node starts: a restarted node joins afresh
+uint64 seq           # counts this incarnation's reports; a repeated report keeps its number
 time done            # the instant of its last finished turn
 time next            # its next turn is at the first instant >= next (after `done`); zero: none
 string[] wake_topics # it also takes a turn at each instant the simulator publishes on these

@@ -26,9 +26,12 @@ LockstepParticipant::LockstepParticipant(bool enabled) : enabled_(enabled) {
                                 ros::TransportHints().tcpNoDelay());
   ros::NodeHandle heartbeat_nh;
   heartbeat_nh.setCallbackQueue(&heartbeat_queue_);
+  // Every 0.5 s the latest report again, in case a connection lost it; an idle node sends a
+  // fresh one, from which the simulator, standing still, learns exactly what reached it.
   heartbeat_ = heartbeat_nh.createWallTimer(ros::WallDuration(0.5), [this](const ros::WallTimerEvent&) {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (last_report_) report_pub_.publish(last_report_);
+    if (next_ <= 0.0 && wake_.empty() && !turn_) report();
+    else if (last_report_) report_pub_.publish(last_report_);
   });
   heartbeat_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &heartbeat_queue_);
   heartbeat_spinner_->start();
@@ -77,6 +80,7 @@ void LockstepParticipant::schedule(double next) {
   if (!enabled_) return;
   std::lock_guard<std::mutex> lock(mutex_);
   next_ = next;
+  if (next_ <= 0.0 && wake_.empty()) turn_.reset();  // no one will take it
   no_turn_since_ = ros::WallTime();
   report();
 }
@@ -85,9 +89,10 @@ void LockstepParticipant::onTick(const ros::MessageEvent<LockstepTick const>& ev
   const LockstepTick::ConstPtr& tick = event.getConstMessage();
   if (tick->node != ros::this_node::getName()) return;
   std::lock_guard<std::mutex> lock(mutex_);
-  // A turn given just before this node said it needs none, and taken by no one: sim time has
-  // moved on (or it would not be idle).
-  if (tick->stamp < ros::Time::now() || (next_ <= 0.0 && wake_.empty())) return;
+  // A turn given just before this node said it needs none, or one of an instant it is past,
+  // is taken by no one: sim time has moved on.
+  if (tick->stamp < ros::Time::now() || tick->stamp.toSec() <= done_ + 1e-6 || (next_ <= 0.0 && wake_.empty()))
+    return;
   simulator_ = event.getPublisherName();
   turn_ = tick;
   cv_.notify_all();
@@ -129,6 +134,7 @@ bool LockstepParticipant::waitTurn(double* now, ros::WallDuration timeout) {
     if (const double t = ros::Time::now().toSec(); done_ > 0.0 && t > 0.0 && t < done_ - 0.5) {
       // Sim time went back (the simulator restarted): the turns asked for were of the old run.
       done_ = -1.0;
+      turn_.reset();
       if (next_ > 0.0) next_ = t + kSoon;
       report();
     }
@@ -171,17 +177,32 @@ void LockstepParticipant::finishTurn(double now, double next) {
   std::lock_guard<std::mutex> lock(mutex_);
   done_ = now;
   next_ = next;
+  if (next_ <= 0.0 && wake_.empty()) turn_.reset();
   no_turn_since_ = ros::WallTime();
   if (soon_ && (next_ <= 0.0 || next_ > now + kSoon)) next_ = now + kSoon;  // asked for during the turn
   report();
 }
 
+void LockstepParticipant::expectOwn(const std::string& topic) {
+  if (!enabled_) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  expected_own_[topic] = sent_[topic] + 1;
+}
+
 void LockstepParticipant::report() {
   own_queue_.callAvailable();  // this node's own publications through others' publishers, counted
+  // A message published by value reaches this node's own subscription through the poll thread,
+  // a moment later: wait a little for one that may have gone out.
+  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(0.05);
+  for (auto it = expected_own_.begin(); it != expected_own_.end();) {
+    while (sent_[it->first] < it->second && ros::WallTime::now() < until) own_queue_.callAvailable(ros::WallDuration(0.002));
+    it = expected_own_.erase(it);
+  }
   auto report = boost::make_shared<LockstepReport>();
   LockstepReport& r = *report;
   r.node = ros::this_node::getName();
   r.incarnation = incarnation_;
+  r.seq = ++seq_;
   if (done_ >= 0.0) r.done = ros::Time(done_);
   if (next_ > 0.0) r.next = ros::Time(next_);
   r.wake_topics = wake_;

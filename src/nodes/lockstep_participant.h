@@ -70,6 +70,9 @@ class LockstepParticipant {
   /// that the simulator can wait for its connection to it), and one message went out.
   void publishes(const std::string& resolved_topic);
   void sent(const std::string& resolved_topic);
+  /// A message on `topic`, counted by countOwn, may have just gone out by value (actionlib's
+  /// cancel): the next report waits for it a moment (50 ms at most) before counting.
+  void expectOwn(const std::string& resolved_topic);
   /// The simulator's topics whose messages give this node a turn at that instant.
   void wakeOn(const std::vector<std::string>& resolved_topics);
 
@@ -123,6 +126,8 @@ class LockstepParticipant {
   std::set<std::string> inputs_;
   std::map<std::pair<std::string, std::string>, uint64_t> received_;
   LockstepReport::Ptr last_report_;
+  uint64_t seq_ = 0;
+  std::map<std::string, uint64_t> expected_own_;  // topic -> the count expectOwn waits for
 };
 
 /// noDelay for tf's two topics (before a tf2_ros::TransformListener subscribes to them).

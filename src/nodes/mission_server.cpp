@@ -24,8 +24,6 @@ std::string defaultPlotPath() {
 
 double now() { return ros::Time::now().toSec(); }
 
-
-
 }  // namespace
 
 ServerConfig readServerConfig(ParamReader& p) {
@@ -108,6 +106,8 @@ MissionServer::MissionServer(const ServerConfig& config)
       }()),
       move_base_(move_base_nh_, cfg_.move_base_action, false),
       server_(makeActionServer()) {
+  // The listener's queue is the global one, which the node's spinner thread serves: lookups may wait.
+  tf_.setUsingDedicatedThread(true);
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   image_pub_ = pnh_.advertise<sensor_msgs::Image>("clusters_image", 1, true);
   markers_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("tables", 1, true);
@@ -202,7 +202,8 @@ void MissionServer::push(Event event) {
 bool MissionServer::locateLaser(const std::string& frame, double stamp, Pose2D* laser, std::string* why) {
   try {
     const geometry_msgs::TransformStamped t =
-        tf_.lookupTransform(cfg_.mission.result_frame, frame, ros::Time(stamp), ros::Duration(1.0));
+        // In lockstep the data is in before the turn, and sim time stands still: no wait.
+        tf_.lookupTransform(cfg_.mission.result_frame, frame, ros::Time(stamp), ros::Duration(cfg_.lockstep ? 0.0 : 1.0));
     *laser = ros_conversions::toPose2D(t.transform);
     return true;
   } catch (const tf2::TransformException& e) {
@@ -246,7 +247,10 @@ bool MissionServer::apply(const mission::Mission::Step& step) {
     cmd_pub_.publish(ros_conversions::toTwistMsg(*step.cmd));
     lockstep_.sent(cmd_pub_.getTopic());
   }
-  if (step.cancel_move_base) move_base_.cancelGoal();
+  if (step.cancel_move_base) {
+    lockstep_.expectOwn(move_base_nh_.resolveName(cfg_.move_base_action + "/cancel"));
+    move_base_.cancelGoal();
+  }
   for (const std::string& line : step.feedback) {
     ROS_INFO("%s", line.c_str());
     InfoFeedback f;

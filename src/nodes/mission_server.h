@@ -95,14 +95,13 @@ class MissionServer {
   unsigned move_base_goal_ = 0;  // our latest move_base goal; events of older ones are dropped
 
   ros::NodeHandle nh_, pnh_;
-  LockstepParticipant lockstep_;
+  ros::CallbackQueue move_base_queue_;  // move_base's news on a queue and thread of their own
+  LockstepParticipant lockstep_;        //   (declared first: lockstep_ subscribes on it)
   bool no_delay_;  // noDelayInputs() ran, before the tf listener and move_base client subscribe
   bool in_turn_ = false;  // the goal thread is in a lockstep turn, at turn_time_
   double turn_time_ = 0.0;
   tf2_ros::Buffer tf_;
   tf2_ros::TransformListener listener_;  // on the global queue, served by one thread (lockstep counts)
-  // move_base's news on a queue and thread of their own, in the order they came.
-  ros::CallbackQueue move_base_queue_;
   ros::NodeHandle move_base_nh_;
   MoveBaseClient move_base_;
   ros::AsyncSpinner move_base_spinner_{1, &move_base_queue_};

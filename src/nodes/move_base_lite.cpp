@@ -85,6 +85,8 @@ MoveBaseLite::MoveBaseLite(MoveBaseLiteConfig config)
       no_delay_(noDelayTf(lockstep_, nh_)),
       listener_(tf_, nh_, false),
       server_(nh_, "move_base", [this](const MoveBaseGoalConstPtr& goal) { execute(goal); }, false) {
+  // The listener's queue is the global one, which ros::spin serves: lookups may wait.
+  tf_.setUsingDedicatedThread(true);
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   plan_pub_ = pnh_.advertise<nav_msgs::Path>("plan", 1, true);
   goal_pub_ = pnh_.advertise<geometry_msgs::PoseStamped>("current_goal", 1, true);
@@ -112,8 +114,11 @@ MoveBaseLite::MoveBaseLite(MoveBaseLiteConfig config)
   lockstep_.countReceived<std_msgs::UInt32>(nh_, "collisions");
   lockstep_.countReceived<tf2_msgs::TFMessage>(nh_, "/tf");
   lockstep_.countReceived<tf2_msgs::TFMessage>(nh_, "/tf_static");
-  // A goal gets a turn at once; so does a cancel while one runs (else there is nothing to cancel).
-  lockstep_.countReceived<move_base_msgs::MoveBaseActionGoal>(nh_, "move_base/goal", [this] { lockstep_.turnSoon(); });
+  // A goal actionlib took (it refuses some, e.g. one older than the last cancel) gets a turn at
+  // once; so does a cancel while a goal runs. The counters run after actionlib's callbacks.
+  lockstep_.countReceived<move_base_msgs::MoveBaseActionGoal>(nh_, "move_base/goal", [this] {
+    if (server_.isNewGoalAvailable() || server_.isActive()) lockstep_.turnSoon();
+  });
   lockstep_.countReceived<actionlib_msgs::GoalID>(nh_, "move_base/cancel", [this] {
     std::lock_guard<std::mutex> lock(mutex_);
     if (goal_running_) lockstep_.turnSoon();
@@ -255,7 +260,8 @@ std::string MoveBaseLite::accept(const MoveBaseGoal& goal, Pose2D* target) {
            cfg_.global_frame + "')";
   geometry_msgs::PoseStamped in_map;
   try {
-    in_map = tf_.transform(goal.target_pose, cfg_.global_frame, ros::Duration(1.0));
+    // In lockstep the data is in before the turn, and sim time stands still: no wait.
+    in_map = tf_.transform(goal.target_pose, cfg_.global_frame, ros::Duration(cfg_.lockstep ? 0.0 : 1.0));
   } catch (const tf2::TransformException& e) {
     return "Failed to transform the goal pose from '" + goal.target_pose.header.frame_id + "' into the '" +
            cfg_.global_frame + "' frame: " + e.what();
@@ -374,6 +380,7 @@ void MoveBaseLite::execute(const MoveBaseGoalConstPtr& first) {
         if (!waitTurn()) break;
       } else {
         rate.sleep();
+        if (!ros::ok()) break;
       }
     }
     if (server_.isPreemptRequested()) {

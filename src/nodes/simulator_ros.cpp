@@ -191,6 +191,7 @@ int SimulatorNode::run() {
         continue;
       }
       said_standing_ = false;
+      standing_since_ = ros::WallTime();
       published_now_.clear();
     }
     const sim::StepEvents ev = sim_->step();
@@ -279,7 +280,9 @@ void SimulatorNode::publishTick(const std::string& node, const std::set<std::str
   pub.publish(tick);
 }
 
-std::string SimulatorNode::waitingFor() const {
+std::string SimulatorNode::waitingFor() {
+  // Only at the start: a participant that dies later, while it needs no time, holds up nothing.
+  if (all_joined_) return "";
   std::string names;
   for (const std::string& name : cfg_.lockstep_wait_for) {
     const auto pub = tick_pubs_.find(name);
@@ -289,10 +292,12 @@ std::string SimulatorNode::waitingFor() const {
   // A command sent before this node is connected to its sender would be lost.
   if (names.empty() && cmd_sub_.getNumPublishers() < lockstep_->senders(cmd_sub_.getTopic()))
     names = "this node is connected to every participant's " + cmd_sub_.getTopic() + " publisher";
+  all_joined_ = names.empty();
   return names;
 }
 
 bool SimulatorNode::standStill() {
+  if (standing_since_.isZero()) standing_since_ = ros::WallTime::now();
   if (!said_standing_) {
     const std::string absent = waitingFor();
     if (!absent.empty())
@@ -315,6 +320,7 @@ void SimulatorNode::onLockstepReport(const LockstepReport::ConstPtr& m) {
   sim::LockstepReport r;
   r.node = m->node;
   r.incarnation = m->incarnation;
+  r.seq = m->seq;
   r.done = m->done.isZero() ? -1.0 : m->done.toSec();
   r.next = m->next.toSec();
   r.wake_topics = m->wake_topics;
@@ -322,12 +328,15 @@ void SimulatorNode::onLockstepReport(const LockstepReport::ConstPtr& m) {
   r.inputs.insert(m->input_topics.begin(), m->input_topics.end());
   const size_t n = std::min({m->received_topics.size(), m->received_publishers.size(), m->received_counts.size()});
   for (size_t i = 0; i < n; ++i) r.received[{m->received_topics[i], m->received_publishers[i]}] = m->received_counts[i];
-  const std::string joined = lockstep_->onReport(r, ros::WallTime::now().toSec());
-  if (joined.empty()) return;
-  ROS_INFO("%s", joined.c_str());
+  const std::string joined = lockstep_->onReport(r);
+  // What it missed of this node's data before it subscribed it will never receive: learnt when
+  // it joins, and again from each report while sim time has stood still for a moment (nothing
+  // of this node's is in flight then).
+  const bool quiet = !standing_since_.isZero() && (ros::WallTime::now() - standing_since_).toSec() > 0.1;
+  if (!joined.empty()) ROS_INFO("%s", joined.c_str());
+  if (joined.empty() && !(quiet && lockstep_->has(r.node))) return;
   // Each participant its own tick topic, so that no one wakes up for another's turn.
   if (!tick_pubs_.count(r.node)) tick_pubs_[r.node] = nh_.advertise<LockstepTick>(sim::lockstepTickTopic(r.node), 10);
-  // What it missed of this node's data before it subscribed, it will never receive.
   std::map<std::string, int64_t>& missed = missed_[r.node];
   missed.clear();
   for (const auto& [topic, count] : published_) {

@@ -84,7 +84,7 @@ class SimulatorNode {
   /// Lockstep with no participant asking for time: sim time stands still; false at shutdown.
   bool standStill();
   /// The nodes of ~lockstep_wait_for that have not joined yet ("" when all have).
-  std::string waitingFor() const;
+  std::string waitingFor();
   void published(const ros::Publisher& pub);
   void published(const std::string& topic);
   bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
@@ -117,6 +117,8 @@ class SimulatorNode {
   std::set<std::string> published_now_;
   std::map<std::string, std::map<std::string, int64_t>> missed_;  // participant -> topic -> messages it joined too late for
   bool said_standing_ = false;
+  bool all_joined_ = false;  // everyone of ~lockstep_wait_for joined once
+  ros::WallTime standing_since_;  // sim time has stood still since (zero: it runs)
   ros::Time clock_sent_;  // the last /clock published
 };
 

@@ -21,8 +21,11 @@ LockstepScheduler::LockstepScheduler(std::string self, std::set<std::string> inp
   own_.inputs = std::move(inputs);
 }
 
-std::string LockstepScheduler::onReport(const LockstepReport& report, double wall) {
-  (void)wall;
+std::string LockstepScheduler::onReport(const LockstepReport& report) {
+  if (const auto d = dropped_.find(report.node); d != dropped_.end()) {
+    if (d->second.incarnation == report.incarnation && report.seq <= d->second.seq) return "";  // an old one, repeated
+    dropped_.erase(d);
+  }
   auto it = reports_.find(report.node);
   const bool fresh = it == reports_.end() || it->second.incarnation != report.incarnation;
   reports_[report.node] = report;
@@ -112,7 +115,10 @@ double LockstepScheduler::waitedFor(const std::string& node, double wall) const 
 }
 
 bool LockstepScheduler::drop(const std::string& node) {
-  if (!reports_.erase(node)) return false;
+  const auto it = reports_.find(node);
+  if (it == reports_.end()) return false;
+  dropped_[node] = it->second;
+  reports_.erase(it);
   turn_given_.erase(node);
   for (auto it = baseline_.begin(); it != baseline_.end();) {
     if (std::get<0>(it->first) == node || std::get<2>(it->first) == node) it = baseline_.erase(it);

@@ -22,16 +22,16 @@ LockstepReport participant(const std::string& name, double done, double next) {
 TEST(Lockstep, TimeStandsStillWithoutAParticipantAskingForIt) {
   LockstepScheduler s(kSim, {kCmd});
   EXPECT_FALSE(s.timeNeeded());
-  EXPECT_NE(s.onReport(participant("/idle", -1, 0), 0.0).find("/idle joined"), std::string::npos);
+  EXPECT_NE(s.onReport(participant("/idle", -1, 0)).find("/idle joined"), std::string::npos);
   EXPECT_FALSE(s.timeNeeded());
   EXPECT_EQ(s.nextTurn(1.0, {"/scan"}), "");
-  s.onReport(participant("/busy", -1, 0.5), 0.0);
+  s.onReport(participant("/busy", -1, 0.5));
   EXPECT_TRUE(s.timeNeeded());
 }
 
 TEST(Lockstep, ATurnComesAtTheInstantAskedForAndHoldsTimeUntilDone) {
   LockstepScheduler s(kSim, {kCmd});
-  s.onReport(participant("/p", 0.0, 0.05), 0.0);
+  s.onReport(participant("/p", 0.0, 0.05));
   std::string who;
   EXPECT_EQ(s.nextTurn(0.04, {}), "");
   EXPECT_EQ(s.nextTurn(0.05, {}), "/p");
@@ -39,7 +39,7 @@ TEST(Lockstep, ATurnComesAtTheInstantAskedForAndHoldsTimeUntilDone) {
   EXPECT_NE(s.blocker(0.05, 1.0, &who), "");
   EXPECT_EQ(who, "/p");
   EXPECT_DOUBLE_EQ(s.waitedFor("/p", 1.5), 0.5);
-  s.onReport(participant("/p", 0.05, 0.10), 1.6);
+  s.onReport(participant("/p", 0.05, 0.10));
   EXPECT_EQ(s.blocker(0.05, 1.6, &who), "");
   EXPECT_EQ(who, "");
   EXPECT_EQ(s.nextTurn(0.06, {}), "");
@@ -50,20 +50,20 @@ TEST(Lockstep, WakeTopicsGiveATurnWhenTheSimulatorPublishesOnThem) {
   LockstepScheduler s(kSim, {kCmd});
   LockstepReport r = participant("/server", 0.0, 10.0);
   r.wake_topics = {"/scan"};
-  s.onReport(r, 0.0);
+  s.onReport(r);
   EXPECT_EQ(s.nextTurn(0.17, {"/odom"}), "");
   EXPECT_EQ(s.nextTurn(0.17, {"/odom", "/scan"}), "/server");
 }
 
 TEST(Lockstep, TurnsAtOneInstantGoOneAfterTheOtherInNameOrder) {
   LockstepScheduler s(kSim, {kCmd});
-  s.onReport(participant("/server", 0.0, 0.1), 0.0);
-  s.onReport(participant("/move_base", 0.0, 0.1), 0.0);
+  s.onReport(participant("/server", 0.0, 0.1));
+  s.onReport(participant("/move_base", 0.0, 0.1));
   std::string who;
   EXPECT_EQ(s.nextTurn(0.1, {}), "/move_base");
   s.blocker(0.1, 0.0, &who);
   EXPECT_EQ(who, "/move_base");
-  s.onReport(participant("/move_base", 0.1, 0.15), 0.0);
+  s.onReport(participant("/move_base", 0.1, 0.15));
   s.blocker(0.1, 0.0, &who);
   EXPECT_EQ(who, "");
   EXPECT_EQ(s.nextTurn(0.1, {}), "/server");
@@ -73,10 +73,10 @@ TEST(Lockstep, TimeWaitsUntilWhatAParticipantSentHasArrived) {
   LockstepScheduler s(kSim, {kCmd});
   LockstepReport server = participant("/server", 0.0, 0.1), mbl = participant("/move_base", 0.0, 0.0);
   mbl.inputs = {"/move_base/goal"};
-  s.onReport(server, 0.0);
-  s.onReport(mbl, 0.0);
+  s.onReport(server);
+  s.onReport(mbl);
   server.sent = {{"/move_base/goal", 1}, {kCmd, 2}};
-  s.onReport(server, 1.0);
+  s.onReport(server);
   std::string who;
   EXPECT_NE(s.blocker(0.1, 1.0, &who).find("received 0 of the 2 messages /server sent on /cmd_vel"), std::string::npos);
   EXPECT_EQ(who, "/server") << "for the simulator's own input, the sender is the one waited for";
@@ -89,7 +89,7 @@ TEST(Lockstep, TimeWaitsUntilWhatAParticipantSentHasArrived) {
             std::string::npos);
   EXPECT_EQ(who, "/move_base") << "a receiver is the one that has to say it got it";
   mbl.received = {{{"/move_base/goal", "/server"}, 1}};
-  s.onReport(mbl, 1.3);
+  s.onReport(mbl);
   EXPECT_EQ(s.blocker(0.1, 1.3, &who), "");
 }
 
@@ -97,25 +97,25 @@ TEST(Lockstep, WhatWasSentBeforeAReceiverJoinedIsNotWaitedFor) {
   LockstepScheduler s(kSim, {kCmd});
   LockstepReport server = participant("/server", 0.0, 0.0);
   server.sent = {{"/move_base/goal", 3}};
-  s.onReport(server, 0.0);
+  s.onReport(server);
   LockstepReport mbl = participant("/move_base", -1, 0.0);
   mbl.inputs = {"/move_base/goal"};
-  s.onReport(mbl, 0.0);
+  s.onReport(mbl);
   std::string who;
   EXPECT_EQ(s.blocker(0.0, 0.0, &who), "");
   server.sent["/move_base/goal"] = 4;
-  s.onReport(server, 0.0);
+  s.onReport(server);
   s.blocker(0.0, 0.0, &who);
   EXPECT_EQ(who, "/move_base");
   // It restarts: a new incarnation counts from zero, and the old counts are forgotten.
   mbl.incarnation = "2";
-  EXPECT_NE(s.onReport(mbl, 0.0), "");
+  EXPECT_NE(s.onReport(mbl), "");
   EXPECT_EQ(s.blocker(0.0, 0.0, &who), "");
 }
 
 TEST(Lockstep, ADroppedParticipantHoldsNothingUp) {
   LockstepScheduler s(kSim, {kCmd});
-  s.onReport(participant("/p", 0.0, 0.1), 0.0);
+  s.onReport(participant("/p", 0.0, 0.1));
   EXPECT_EQ(s.nextTurn(0.1, {}), "/p");
   std::string who;
   s.blocker(0.1, 5.0, &who);
@@ -125,17 +125,24 @@ TEST(Lockstep, ADroppedParticipantHoldsNothingUp) {
   EXPECT_EQ(s.blocker(0.1, 5.0, &who), "");
   EXPECT_FALSE(s.timeNeeded());
   EXPECT_EQ(s.participants(), 0u);
+  // Its last report, repeated (a heartbeat), does not bring it back; a newer one does.
+  LockstepReport again = participant("/p", 0.0, 0.1);
+  EXPECT_EQ(s.onReport(again), "");
+  EXPECT_EQ(s.participants(), 0u);
+  again.seq = 1;
+  EXPECT_NE(s.onReport(again), "");
+  EXPECT_EQ(s.participants(), 1u);
 }
 
 TEST(Lockstep, AfterARestartTurnsOfTheOldRunAreForgotten) {
   // The simulator restarted: it is at 0.2 s, the participant's last turn was at 50 s.
   LockstepScheduler s(kSim, {kCmd});
-  s.onReport(participant("/p", 50.0, 0.1), 0.0);
+  s.onReport(participant("/p", 50.0, 0.1));
   EXPECT_EQ(s.nextTurn(0.2, {}), "/p");
   std::string who;
   s.blocker(0.2, 0.0, &who);
   EXPECT_EQ(who, "/p");
-  s.onReport(participant("/p", 0.2, 0.3), 0.0);
+  s.onReport(participant("/p", 0.2, 0.3));
   s.blocker(0.2, 0.0, &who);
   EXPECT_EQ(who, "");
 }

@@ -23,6 +23,7 @@ inline std::string lockstepTickTopic(const std::string& node) { return "lockstep
 /// What a participant said in its latest report (the LockstepReport message, as plain data).
 struct LockstepReport {
   std::string node, incarnation;
+  uint64_t seq = 0;    // counts the incarnation's reports (a repeat keeps its number)
   double done = -1.0;  // the instant of its last finished turn; < 0: none yet
   double next = 0.0;   // its next turn at the first instant >= next; <= 0: none
   std::vector<std::string> wake_topics;
@@ -36,8 +37,9 @@ class LockstepScheduler {
   /// `self`: the simulator's node name; `inputs`: the topics it reads from participants (cmd_vel).
   LockstepScheduler(std::string self, std::set<std::string> inputs);
 
-  /// A report arrived at wall time `wall`; returns a line to log when a participant joined.
-  std::string onReport(const LockstepReport& report, double wall);
+  /// A report arrived; returns a line to log when a participant joined. A dropped participant
+  /// joins again only with a report newer than those it had sent when it was dropped.
+  std::string onReport(const LockstepReport& report);
   /// The simulator itself received a message on one of its inputs.
   void onReceived(const std::string& topic, const std::string& publisher);
 
@@ -71,6 +73,7 @@ class LockstepScheduler {
   // Counts from before a node (re)joined, which no one can deliver any more:
   // (receiver, topic, sender) -> sent minus received at that moment.
   std::map<std::tuple<std::string, std::string, std::string>, int64_t> baseline_;
+  std::map<std::string, LockstepReport> dropped_;  // their last report when they were dropped
   std::string waiting_on_;  // the node the current wait is for, and since when (wall)
   double waiting_since_ = 0.0;
 };
