@@ -143,11 +143,16 @@ SimulatorNode::SimulatorNode(SimulatorConfig config, std::unique_ptr<sim::Simula
   // The real /clock, past the global remapping that keeps this node off its own ticks.
   clock_pub_ = ros::NodeHandle("", {{ros::names::resolve(kOwnClock, false), "/clock"}})
                    .advertise<rosgraph_msgs::Clock>(kOwnClock, 10);
-  scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 10);
-  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 10);
-  truth_pub_ = nh_.advertise<nav_msgs::Odometry>("base_pose_ground_truth", 10);
+  // In lockstep this node runs ahead of a participant between its turns, in bursts, and a turn
+  // waits for every message counted: roscpp drops a link's oldest message once its queue is
+  // full, so the queues hold many seconds of sim time (tf2_ros's broadcaster holds 100).
+  const uint32_t queue = cfg_.lockstep ? 1000 : 10;
+  scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", queue);
+  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", queue);
+  truth_pub_ = nh_.advertise<nav_msgs::Odometry>("base_pose_ground_truth", queue);
+  tf_pub_ = nh_.advertise<tf2_msgs::TFMessage>("/tf", cfg_.lockstep ? 1000 : 100);
   map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, /*latch=*/true);
-  collisions_pub_ = pnh_.advertise<std_msgs::UInt32>("collisions", 1, /*latch=*/true);
+  collisions_pub_ = pnh_.advertise<std_msgs::UInt32>("collisions", cfg_.lockstep ? 1000 : 1, /*latch=*/true);
   cmd_sub_ = nh_.subscribe("cmd_vel", 100, &SimulatorNode::onCmdVel, this, ros::TransportHints().tcpNoDelay());
   if (cfg_.lockstep) {
     lockstep_ = std::make_unique<sim::LockstepScheduler>(ros::this_node::getName(), std::set<std::string>{cmd_sub_.getTopic()});
@@ -183,8 +188,11 @@ int SimulatorNode::run() {
     if (lockstep_) {
       if (!settleInstant()) break;
       // Time 0 means "no time yet" to ROS (actionlib clients wait for more): stand still after
-      // the first step, which no participant can have asked anything of.
-      if ((!lockstep_->timeNeeded() || !waitingFor().empty()) && sim_->time() > 0.0) {
+      // the first step, which no participant can have asked anything of. Nobody asking for
+      // time, it still runs until the base is at rest and the odometry out says so: a stop
+      // command (a cancelled goal's) or anyone's cmd_vel takes effect.
+      const bool idle = !lockstep_->timeNeeded() && sim_->atRest() && rest_sent_;
+      if ((idle || !waitingFor().empty()) && sim_->time() > 0.0) {
         if (!standStill()) break;
         anchor = ros::WallTime::now();  // no racing to catch up after standing still
         sim0 = sim_->time();
@@ -439,7 +447,10 @@ void SimulatorNode::publishOdometry() {
   // A teleport between two steps comes at a time whose odometry and tf are out already: tf
   // listeners refuse a second transform with the same stamp (TF_REPEATED_DATA), so the new
   // pose goes out with the next odometry, odometry and tf together.
-  if (odom_sent_ && now() == last_odom_stamp_) return;
+  if (odom_sent_ && now() == last_odom_stamp_) {
+    rest_sent_ = false;  // in lockstep, time runs on until the next odometry has it out
+    return;
+  }
   odom_sent_ = true;
   last_odom_stamp_ = now();
   const Pose2D odom = sim_->odomPose();
@@ -447,10 +458,13 @@ void SimulatorNode::publishOdometry() {
   published(odom_pub_);
   truth_pub_.publish(odometry(cfg_.frames.map, sim_->pose(), sim_->twist()));
   published(truth_pub_);
+  rest_sent_ = sim_->atRest();
   // map -> odom from ground truth, as fake_localization does: map->base = map->odom * odom->base.
   const Pose2D map_to_odom = sim_->pose().compose(odom.inverse());
-  tf_.sendTransform({transform(cfg_.frames.map, cfg_.frames.odom, map_to_odom, 0.0, now()),
-                     transform(cfg_.frames.odom, cfg_.frames.base_footprint, odom, 0.0, now())});
+  tf2_msgs::TFMessage tf;
+  tf.transforms = {transform(cfg_.frames.map, cfg_.frames.odom, map_to_odom, 0.0, now()),
+                   transform(cfg_.frames.odom, cfg_.frames.base_footprint, odom, 0.0, now())};
+  tf_pub_.publish(tf);
   published("/tf");
 }
 

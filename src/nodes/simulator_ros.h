@@ -7,7 +7,7 @@
 #include <ros/ros.h>
 #include <std_srvs/Empty.h>
 #include <tf2_ros/static_transform_broadcaster.h>
-#include <tf2_ros/transform_broadcaster.h>
+#include <tf2_msgs/TFMessage.h>
 
 #include <cmath>
 #include <cstdint>
@@ -102,15 +102,15 @@ class SimulatorNode {
   SimulatorConfig cfg_;
   std::unique_ptr<sim::Simulation> sim_;
   ros::NodeHandle nh_, pnh_;
-  ros::Publisher clock_pub_, scan_pub_, odom_pub_, truth_pub_, map_pub_, collisions_pub_;
+  ros::Publisher clock_pub_, scan_pub_, odom_pub_, truth_pub_, map_pub_, collisions_pub_, tf_pub_;
   std::map<std::string, ros::Publisher> tick_pubs_;  // per participant
   ros::Subscriber cmd_sub_, report_sub_;
   ros::ServiceServer reset_srv_, set_pose_srv_;
-  tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
   int64_t odom_every_ = 1;
   ros::Time last_odom_stamp_;  // the stamp of the last odometry and tf sent,
   bool odom_sent_ = false;     //   if any
+  bool rest_sent_ = false;     // the latest odometry out shows the base at rest
   // Lockstep: the participants, and what this node published (per topic, and at this instant).
   std::unique_ptr<sim::LockstepScheduler> lockstep_;
   std::map<std::string, uint64_t> published_;

@@ -48,6 +48,15 @@ void Simulation::command(const Twist& cmd) {
   command_step_ = steps_;
 }
 
+bool Simulation::commandFresh() const {
+  return command_step_ >= 0 && double(steps_ - command_step_) * config_.step <= config_.cmd_timeout;
+}
+
+bool Simulation::atRest() const {
+  const bool still = twist_.v == 0.0 && twist_.w == 0.0;
+  return still && (!commandFresh() || (command_.v == 0.0 && command_.w == 0.0));
+}
+
 Twist Simulation::odomTwist() const {
   return {twist_.v * (1.0 + config_.odom_scale_error_linear), twist_.w * (1.0 + config_.odom_scale_error_angular)};
 }
@@ -55,8 +64,7 @@ Twist Simulation::odomTwist() const {
 StepEvents Simulation::step() {
   StepEvents ev;
   const double dt = config_.step;
-  const bool fresh = command_step_ >= 0 && double(steps_ - command_step_) * dt <= config_.cmd_timeout;
-  twist_ = applyLimits(fresh ? command_ : Twist{}, twist_, config_.limits, dt);
+  twist_ = applyLimits(commandFresh() ? command_ : Twist{}, twist_, config_.limits, dt);
 
   const Pose2D before = pose_;
   const Pose2D wanted = integrate(pose_, twist_, dt);

@@ -15,7 +15,7 @@ from nav_msgs.msg import Odometry
 from std_srvs.srv import Empty
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mission_common import FIXED, check_mission_json, json_line  # noqa: E402
+from mission_common import FIXED, Latest, check_mission_json, json_line  # noqa: E402
 
 
 def client(*args, env=None, timeout=300):
@@ -29,6 +29,7 @@ class ClientTest(unittest.TestCase):
         rospy.init_node("test_client")
         rospy.wait_for_service("/simulator/reset", timeout=30)
         cls.reset = rospy.ServiceProxy("/simulator/reset", Empty)
+        cls.truth = Latest("/base_pose_ground_truth", Odometry)
 
     def assert_one_line_error(self, proc, code, *words):
         self.assertEqual(proc.returncode, code, proc.stderr)
@@ -111,12 +112,17 @@ class ClientTest(unittest.TestCase):
         while FIXED[0] not in line and time.time() < deadline:
             line = proc.stdout.readline()
         self.assertIn(FIXED[0], line)
-        time.sleep(2.0)
+        # 20 s of sim time into the corridor (about 60 s long): 2 s of wall time at 10x, much
+        # less in lockstep, where the whole mission can take 2 s.
+        started, deadline = float(line.split("]")[0].strip("[ s")), time.time() + 30
+        while rospy.get_time() < started + 20.0 and time.time() < deadline:
+            time.sleep(0.01)
         proc.send_signal(signal.SIGINT)
         out, err = proc.communicate(timeout=30)
         self.assertEqual(proc.returncode, 130, err)
         self.assertIn("PREEMPTED", err)
-        twist = rospy.wait_for_message("/base_pose_ground_truth", Odometry, timeout=10).twist.twist
+        time.sleep(0.5)  # wall time: in lockstep sim time stands still once no goal runs
+        twist = self.truth.get().twist.twist
         self.assertEqual((twist.linear.x, twist.angular.z), (0.0, 0.0))
 
 

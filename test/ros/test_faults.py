@@ -2,6 +2,7 @@
 """A fault during a mission, caused here by PID (SIGKILL): move_base killed while it drives."""
 import os
 import signal
+import sys
 import time
 import unittest
 import xmlrpc.client
@@ -14,6 +15,9 @@ from actionlib_msgs.msg import GoalStatus
 from nav_msgs.msg import Odometry
 
 from assignment1.msg import InfoAction, InfoGoal
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from mission_common import Latest  # noqa: E402
 
 
 def pid_of(node):
@@ -29,6 +33,7 @@ class FaultsTest(unittest.TestCase):
         rospy.init_node("test_faults")
         cls.client = actionlib.SimpleActionClient("assignment1", InfoAction)
         assert cls.client.wait_for_server(rospy.Duration(60)), "no assignment1 action server"
+        cls.truth = Latest("/base_pose_ground_truth", Odometry)
 
     def test_move_base_killed_while_driving_aborts_naming_it_and_stops_the_robot(self):
         feedback = []
@@ -48,7 +53,7 @@ class FaultsTest(unittest.TestCase):
         self.assertIn("move_base action server at /move_base went away", text)
         # The server's stop reached the base: ground truth says it stands still.
         time.sleep(1.0)
-        truth = rospy.wait_for_message("/base_pose_ground_truth", Odometry, timeout=10)
+        truth = self.truth.get()  # the last one: in lockstep nothing goes out once no goal runs
         self.assertLess(abs(truth.twist.twist.linear.x), 0.01)
         self.assertLess(abs(truth.twist.twist.angular.z), 0.01)
 

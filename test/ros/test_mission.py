@@ -9,7 +9,6 @@ import threading
 import time
 import unittest
 
-import actionlib
 import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
@@ -22,18 +21,20 @@ from assignment1.msg import InfoAction, InfoGoal
 from assignment1.srv import SetPose
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mission_common import FIXED, world_tables  # noqa: E402
+from mission_common import FIXED, GoalClient, Latest, settle, world_tables  # noqa: E402
 
 class MissionTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("test_mission")
-        cls.client = actionlib.SimpleActionClient("assignment1", InfoAction)
+        cls.client = GoalClient("assignment1", InfoAction)
         assert cls.client.wait_for_server(rospy.Duration(60)), "no assignment1 action server"
         rospy.wait_for_service("/simulator/set_pose", timeout=30)
         cls.set_pose = rospy.ServiceProxy("/simulator/set_pose", SetPose)
         cls.reset = rospy.ServiceProxy("/simulator/reset", Empty)
         cls.tables = world_tables()
+        cls.truth = Latest("/base_pose_ground_truth", Odometry)
+        cls.scan = Latest("/scan", LaserScan)
 
     def collisions(self):
         return rospy.wait_for_message("/simulator/collisions", UInt32, timeout=10).data
@@ -55,7 +56,7 @@ class MissionTest(unittest.TestCase):
 
     def check_full_mission(self, law):
         self.reset()
-        rospy.sleep(0.5)
+        settle(0.5)
         before = self.collisions()
         state, text, result, feedback = self.run_mission(11.0, 0.0, math.radians(-45), law)
         self.assertEqual(state, GoalStatus.SUCCEEDED, text)
@@ -76,7 +77,7 @@ class MissionTest(unittest.TestCase):
         # Corners of the box the law must cope with: x, y within 0.3 m, yaw within 20 degrees.
         for x, y, deg in [(0.3, 0.3, -20.0), (-0.3, -0.3, 20.0)]:
             self.assertTrue(self.set_pose(x, y, math.radians(deg)).success)
-            rospy.sleep(0.5)
+            settle(0.5)
             before = self.collisions()
             state, text, result, feedback = self.run_mission(10.8, -0.2, -0.4, law=True)
             self.assertEqual(state, GoalStatus.SUCCEEDED, "start (%g, %g, %g deg): %s" % (x, y, deg, text))
@@ -86,7 +87,7 @@ class MissionTest(unittest.TestCase):
 
     def test_4_pose_b_inside_a_wall_is_aborted_with_move_bases_reason(self):
         self.reset()
-        rospy.sleep(0.5)
+        settle(0.5)
         state, text, result, feedback = self.run_mission(9.69, -1.5, 0.0, law=False)
         self.assertEqual(state, GoalStatus.ABORTED)
         self.assertIn("move_base", text)
@@ -99,28 +100,28 @@ class MissionTest(unittest.TestCase):
 
     def test_6_cancel_in_the_corridor_stops_the_robot(self):
         self.reset()
-        rospy.sleep(0.5)
+        settle(0.5)
         feedback = []
         self.client.send_goal(InfoGoal(pose_B_x=11.0, pose_B_y=0.0, pose_B_yaw=0.0, motion_control_law=1),
                               feedback_cb=lambda f: feedback.append(f.status))
         rospy.sleep(15.0)
-        moving = rospy.wait_for_message("/base_pose_ground_truth", Odometry, timeout=10)
+        moving = self.truth.get()
         self.assertGreater(moving.twist.twist.linear.x, 0.05, "driving with the control law")
         self.assertEqual(feedback, FIXED[:1])
         self.client.cancel_goal()
         self.assertTrue(self.client.wait_for_result(rospy.Duration(10)))
         self.assertEqual(self.client.get_state(), GoalStatus.PREEMPTED)
-        rospy.sleep(1.0)
-        stopped = rospy.wait_for_message("/base_pose_ground_truth", Odometry, timeout=10)
+        settle(1.0)
+        stopped = self.truth.get()
         self.assertEqual(stopped.twist.twist.linear.x, 0.0)
         self.assertEqual(stopped.twist.twist.angular.z, 0.0)
 
     def test_7_a_new_goal_preempts_the_running_one(self):
         self.reset()
-        rospy.sleep(0.5)
+        settle(0.5)
         self.client.send_goal(InfoGoal(pose_B_x=11.0, pose_B_y=0.0, pose_B_yaw=0.0, motion_control_law=1))
         rospy.sleep(5.0)
-        other = actionlib.SimpleActionClient("assignment1", InfoAction)
+        other = GoalClient("assignment1", InfoAction)
         self.assertTrue(other.wait_for_server(rospy.Duration(10)))
         feedback = []
         other.send_goal(InfoGoal(pose_B_x=3.0, pose_B_y=0.0, pose_B_yaw=0.0, motion_control_law=0),
@@ -133,7 +134,7 @@ class MissionTest(unittest.TestCase):
 
     def test_8_malformed_scans_all_along_never_mislead_the_mission(self):
         # Between the simulator's scans, malformed ones of every kind a driver or a bag can send.
-        real = rospy.wait_for_message("/scan", LaserScan, timeout=10)
+        real = self.scan.get()  # a scan from a goal before: in lockstep none goes out while no goal runs
         bad = []
         for change in ("triple", "negated", "nan", "zero", "frame"):
             m = copy.deepcopy(real)

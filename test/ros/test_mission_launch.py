@@ -11,8 +11,12 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from mission_common import check_mission_json, json_line  # noqa: E402
 
 
+# The pace, from the .test file's args (rtf:=0: lockstep, as fast as the machine allows).
+RTF = ([a for a in sys.argv[1:] if a.startswith("rtf:=")] or ["rtf:=10"])[-1]
+
+
 def mission(*args):
-    return subprocess.run(["roslaunch", "assignment1", "mission.launch", "rtf:=10", "json:=true",
+    return subprocess.run(["roslaunch", "assignment1", "mission.launch", RTF, "json:=true",
                            "result_frame:=map"] + list(args), capture_output=True, text=True, timeout=300)
 
 

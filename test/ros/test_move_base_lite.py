@@ -18,7 +18,7 @@ from std_srvs.srv import Empty
 from assignment1.srv import SetPose
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mission_common import quaternion_of_yaw, yaw_of  # noqa: E402
+from mission_common import Latest, cases, quaternion_of_yaw, settle, yaw_of  # noqa: E402
 
 XY_TOLERANCE = 0.10
 YAW_TOLERANCE = 0.05
@@ -42,9 +42,10 @@ class MoveBaseLiteTest(unittest.TestCase):
         rospy.wait_for_service("/simulator/set_pose", timeout=30)
         cls.set_pose = rospy.ServiceProxy("/simulator/set_pose", SetPose)
         cls.reset = rospy.ServiceProxy("/simulator/reset", Empty)
+        cls.latest_truth = Latest("/base_pose_ground_truth", Odometry)
 
     def truth(self):
-        return rospy.wait_for_message("/base_pose_ground_truth", Odometry, timeout=10)
+        return self.latest_truth.get()
 
     def collisions(self):
         return rospy.wait_for_message("/simulator/collisions", UInt32, timeout=10).data
@@ -66,7 +67,7 @@ class MoveBaseLiteTest(unittest.TestCase):
                     (10.5, 1.0, 0.5), (10.8, -0.2, -0.4)]
         for x, y, yaw in examples:
             self.reset()
-            rospy.sleep(0.5)
+            settle(0.5)
             before = self.collisions()
             state, text = self.run_goal(goal(x, y, yaw))
             self.assertEqual(state, GoalStatus.SUCCEEDED, "(%g, %g): %s" % (x, y, text))
@@ -78,7 +79,7 @@ class MoveBaseLiteTest(unittest.TestCase):
     def test_2_goal_behind_a_table_is_reached_around_it(self):
         # Table 4 (not on the map) stands on the straight line between these two poses.
         self.assertTrue(self.set_pose(10.736, -0.55, -math.pi / 2).success)
-        rospy.sleep(0.5)
+        settle(0.5)
         before = self.collisions()
         closest = [1e9]
         sub = rospy.Subscriber("/base_pose_ground_truth", Odometry, lambda m: closest.__setitem__(
@@ -92,7 +93,7 @@ class MoveBaseLiteTest(unittest.TestCase):
 
     def test_3_bad_goals_are_aborted_with_their_reason(self):
         self.reset()
-        rospy.sleep(0.3)
+        settle(0.3)
         state, text = self.run_goal(goal(9.69, -1.5, 0.0), timeout=20)  # inside wall 17
         self.assertEqual(state, GoalStatus.ABORTED)
         self.assertIn("occupied cell", text)
@@ -114,7 +115,7 @@ class MoveBaseLiteTest(unittest.TestCase):
 
     def test_4_cancel_stops_the_robot_within_half_a_second(self):
         self.reset()
-        rospy.sleep(0.3)
+        settle(0.3)
         track = []  # (sim time, speed) from the simulator's own stamps
         sub = rospy.Subscriber("/base_pose_ground_truth", Odometry, lambda m: track.append(
             (m.header.stamp.to_sec(), abs(m.twist.twist.linear.x) + abs(m.twist.twist.angular.z))))
@@ -125,7 +126,7 @@ class MoveBaseLiteTest(unittest.TestCase):
         self.client.cancel_goal()
         self.assertTrue(self.client.wait_for_result(rospy.Duration(5)))
         self.assertEqual(self.client.get_state(), GoalStatus.PREEMPTED)
-        rospy.sleep(1.5)
+        settle(1.5)
         sub.unregister()
         stopped = [t for t, speed in track if t >= cancelled_at and speed < 1e-3]
         self.assertTrue(stopped, "the robot never stopped")
@@ -135,7 +136,7 @@ class MoveBaseLiteTest(unittest.TestCase):
 
     def test_5_a_second_goal_preempts_the_first(self):
         self.reset()
-        rospy.sleep(0.3)
+        settle(0.3)
         other = actionlib.SimpleActionClient("move_base", MoveBaseAction)
         other.wait_for_server(rospy.Duration(10))
         self.client.send_goal(goal(11.0, 0.0, 0.0))
@@ -149,4 +150,4 @@ class MoveBaseLiteTest(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    rostest.rosrun("assignment1", "test_move_base_lite", MoveBaseLiteTest)
+    rostest.rosrun("assignment1", "test_move_base_lite", cases(MoveBaseLiteTest, sys.argv))

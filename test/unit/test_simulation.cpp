@@ -61,6 +61,24 @@ TEST(Simulation, WatchdogStopsTheRobotWithoutCommands) {
   EXPECT_EQ(sim.pose().x, x);
 }
 
+TEST(Simulation, AtRestOnlyOnceNothingWillMoveTheBase) {
+  // What lets lockstep stand sim time still: a base at rest stays so until a new command.
+  Simulation sim(wallAhead(), SimulationConfig{});
+  EXPECT_TRUE(sim.atRest());
+  sim.command({0.3, 0.0});
+  EXPECT_FALSE(sim.atRest()) << "a fresh command will move it";
+  run(sim, 0.3);
+  sim.command({0.0, 0.0});
+  EXPECT_FALSE(sim.atRest()) << "still braking";
+  run(sim, 1.0);
+  EXPECT_TRUE(sim.atRest());
+  sim.command({0.0, 0.2});
+  run(sim, 0.2);
+  EXPECT_FALSE(sim.atRest()) << "turning in place";
+  run(sim, 1.0);  // the watchdog stops it
+  EXPECT_TRUE(sim.atRest());
+}
+
 TEST(Simulation, OdometryFollowsMotionAndDrifts) {
   SimulationConfig cfg;
   Simulation exact(wallAhead(), cfg);

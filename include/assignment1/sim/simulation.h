@@ -54,6 +54,8 @@ class Simulation {
   double time() const { return double(steps_) * config_.step; }
   const Pose2D& pose() const { return pose_; }        // ground truth, map frame
   const Twist& twist() const { return twist_; }       // actual, base frame
+  /// The base stands and no fresh command will move it: the world changes no more by itself.
+  bool atRest() const;
   const Pose2D& odomPose() const { return odom_; }    // odom frame
   Twist odomTwist() const;
   uint32_t collisions() const { return collisions_; }
@@ -68,6 +70,7 @@ class Simulation {
 
  private:
   void moveTo(const Pose2D& next);
+  bool commandFresh() const;  // the last command is younger than cmd_timeout
 
   World world_;
   SimulationConfig config_;
