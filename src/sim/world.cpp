@@ -199,7 +199,7 @@ World parseWorld(const std::string& yaml_text, const std::string& source) {
   }
   World world;
   world.source = source;
-  const EntryReader top(root, source, "top level", {"name", "walls", "boxes", "cylinders", "robot"});
+  const EntryReader top(root, source, "top level", {"name", "walls", "boxes", "cylinders", "robot", "mission"});
   if (root["name"]) {
     if (!root["name"].IsScalar()) top.fail("name: expected a string");
     world.name = root["name"].as<std::string>();
@@ -248,6 +248,15 @@ World parseWorld(const std::string& yaml_text, const std::string& source) {
   const std::vector<double> start = r.numbers("start", 3);
   r.checkCoordinates("start", start[0], start[1]);
   world.start = {start[0], start[1], normalizeAngle(start[2])};
+
+  // Optional: the goal the world was made for. Within the extent limits, like the start.
+  const YAML::Node mission = root["mission"];
+  if (mission) {
+    const EntryReader m(mission, source, "mission", {"pose_b"});
+    const std::vector<double> pose_b = m.numbers("pose_b", 3);
+    m.checkCoordinates("pose_b", pose_b[0], pose_b[1]);
+    world.pose_b = Pose2D{pose_b[0], pose_b[1], normalizeAngle(pose_b[2])};
+  }
   return world;
 }
 

@@ -2,6 +2,7 @@
 // robot's start pose, read from a YAML world file (format: README, "World files").
 #pragma once
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -47,6 +48,9 @@ struct World {
   std::string source;  // the file it came from, for messages
   std::vector<Obstacle> obstacles;
   Pose2D start;
+  /// The mission's goal that travels with the world (`mission: {pose_b: [x, y, yaw]}`), when the
+  /// file names one: generated worlds carry the Pose_B they were checked for.
+  std::optional<Pose2D> pose_b;
 };
 
 /// Defaults for entries that do not set them.
