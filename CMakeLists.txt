@@ -128,3 +128,21 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/clock_faults.test)
   add_rostest(test/ros/sender_faults.test)
 endif()
+
+# ---- world generator: a ROS-free core library, a plain command and its unit test ----
+# (README "World generator"). Kept in one block; the library is not exported (nothing outside
+# this package needs it), and the command is a package executable, so `rosrun` finds it.
+add_library(assignment1_worldgen src/worldgen/world_generator.cpp)
+target_include_directories(assignment1_worldgen PUBLIC include)
+target_link_libraries(assignment1_worldgen PUBLIC assignment1_sim assignment1_nav)
+add_executable(generate_world src/tools/generate_world.cpp)
+target_link_libraries(generate_world assignment1_worldgen)
+install(TARGETS assignment1_worldgen generate_world
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_worldgen test/unit/test_world_generator.cpp test/unit/main.cpp)
+  target_link_libraries(test_worldgen assignment1_worldgen)
+  target_compile_definitions(test_worldgen PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+endif()
