@@ -151,6 +151,7 @@ struct Layout {
   Frame room;
   double depth = 0, side_left = 0, side_right = 0;  // the room's wall centre lines in its frame
   int room_left = -1, room_right = -1, room_far = -1;  // indices into walls (and solids)
+  std::vector<int> partition_walls;                    // indices into walls
   int shelves = 0, box_count = 0, desks = 0, partitions = 0;
   std::string failure;  // why the layout was given up, empty when complete
 };
@@ -371,6 +372,7 @@ void drawPartitions(Rng& rng, Placer& pl) {
       if (attached < 0 && !pl.inside(fp, passage)) continue;
       if (attached >= 0 && pl.gapTo(fp, SolidKind::kWall, attached) < passage) continue;
       if (!pl.clearOfEntry(fp) || pl.gapTo(fp, SolidKind::kPartition) < passage) continue;
+      l->partition_walls.push_back(int(l->walls.size()));
       addWall(l, a, b, what, SolidKind::kPartition);
       ++l->partitions;
       placed = true;
@@ -734,9 +736,12 @@ GeneratedWorld generateWorld(std::uint64_t seed, const GeneratorParams& p) {
       g.corridor_axis = l.axis;
       for (const int i : l.left_walls) g.corridor_left.push_back("walls[" + std::to_string(i) + "]");
       for (const int i : l.right_walls) g.corridor_right.push_back("walls[" + std::to_string(i) + "]");
+      for (const int i : l.partition_walls) g.partition_labels.push_back("walls[" + std::to_string(i) + "]");
       g.main_room = {l.room.origin.x, l.room.origin.y, l.room.heading};
       g.room_depth = l.depth;
       g.room_width = l.side_left + l.side_right;
+      g.room_left = l.side_left;
+      g.room_right = l.side_right;
       for (Table& x : tables) {
         x.wall_gap = x.table_gap = std::numeric_limits<double>::infinity();
         for (const sim::Obstacle& o : g.world.obstacles) {

@@ -106,8 +106,10 @@ struct GeneratedWorld {
   std::vector<double> bends;        // radians, + to the left; one per bend
   std::vector<Vec2> corridor_axis;  // the axis' corners, start room front wall to main room entry
   std::vector<std::string> corridor_left, corridor_right;  // labels of the corridor's wall segments
+  std::vector<std::string> partition_labels;               // the walls with free ends
   Pose2D main_room;                 // the main room's frame: entry wall centre, corridor's last heading
   double room_depth = 0.0, room_width = 0.0;  // centre lines
+  double room_left = 0.0, room_right = 0.0;   // the side walls' centre lines, v = +left and v = -right
   std::vector<Table> tables;        // in the order of the file's cylinders
   int tables_in_view = 0;
   int shelves = 0, boxes = 0, desks = 0, partitions = 0;
