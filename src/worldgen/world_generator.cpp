@@ -529,7 +529,8 @@ std::string point(Vec2 v) { return "[" + num(v.x) + ", " + num(v.y) + "]"; }
 
 std::string header(std::uint64_t seed, const Layout& l) {
   std::ostringstream o;
-  o << "# A generated world (generate_world --seed " << seed << "), map frame: the robot starts at the\n"
+  o << "# Generated from seed " << seed << " by assignment1's world generator (with the default parameters:\n"
+    << "# rosrun assignment1 generate_world --seed " << seed << "). Map frame: the robot starts at the\n"
     << "# origin facing +x in a start room; a corridor " << num(l.width) << " m wide (clear, face to face) and "
     << num(l.length) << " m\n# long";
   if (l.bends.empty()) o << ", straight,";

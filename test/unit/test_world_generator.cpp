@@ -344,7 +344,7 @@ TEST(WorldGenerator, SameSeedSameFileOtherSeedsOtherWorlds) {
   // raw outputs, which the standard fixes). A deliberate change to the generator changes it.
   std::uint64_t h = 1469598103934665603ULL;  // FNV-1a
   for (const unsigned char ch : worlds()[1].yaml) h = (h ^ ch) * 1099511628211ULL;
-  EXPECT_EQ(h, 18111580535804077685ULL) << "FNV-1a of seed 1's file";
+  EXPECT_EQ(h, 13427348468767277138ULL) << "FNV-1a of seed 1's file";
 }
 
 TEST(WorldGenerator, ExhaustedAttemptsAndBadParamsSayWhy) {

@@ -71,7 +71,8 @@ struct GeneratorParams {
   // The robot and the checks.
   double robot_radius = 0.27;             // move_base_lite's robot_radius
   double start_box_xy = 0.3;              // every start within this of the start in x and y
-  double start_box_yaw = 20.0 * kPi / 180.0;  //   and this in yaw must be collision-free
+  double start_box_yaw = 20.0 * kPi / 180.0;  //   and this in yaw must be collision-free (the
+                                              //   robot is a disc: its yaw cannot change that)
   double pose_b_clearance = 0.15;         // Pose_B: the robot's disc this far from everything
   int min_tables_in_view = 3;
   int min_beams_on_table = 8;             // a table is in clear view when this many beams hit it
