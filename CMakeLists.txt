@@ -69,7 +69,7 @@ add_executable(server src/nodes/server_node.cpp src/nodes/mission_server.cpp src
 target_link_libraries(server assignment1_mission assignment1_ros_conversions opencv_imgcodecs ${catkin_LIBRARIES})
 add_dependencies(server ${PROJECT_NAME}_generate_messages_cpp)
 
-catkin_install_python(PROGRAMS scripts/client scripts/sim_monitor
+catkin_install_python(PROGRAMS scripts/client scripts/sim_monitor scripts/evaluate
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS assignment1_sim assignment1_nav assignment1_mission assignment1_ros_conversions simulator move_base_lite server
@@ -138,7 +138,12 @@ target_include_directories(assignment1_worldgen PUBLIC include)
 target_link_libraries(assignment1_worldgen PUBLIC assignment1_sim assignment1_nav)
 add_executable(generate_world src/tools/generate_world.cpp)
 target_link_libraries(generate_world assignment1_worldgen)
-install(TARGETS assignment1_worldgen generate_world
+# The mission over generated worlds, in-process on the code the nodes run (README "Evaluation").
+find_package(Threads REQUIRED)
+add_executable(evaluate_worlds src/tools/evaluate_worlds.cpp)
+target_link_libraries(evaluate_worlds assignment1_worldgen assignment1_mission assignment1_nav assignment1_sim Threads::Threads)
+target_include_directories(evaluate_worlds PRIVATE test)
+install(TARGETS assignment1_worldgen generate_world evaluate_worlds
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

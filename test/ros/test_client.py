@@ -68,9 +68,10 @@ class ClientTest(unittest.TestCase):
 
     def test_first_feedback_reaches_the_client_every_time(self):
         # With the law on, the server sends its first line the moment it takes the goal: the
-        # race a client must not lose. 20 goals in a row, each cancelled once a line is in.
+        # race a client must not lose. 5 goals in a row, each cancelled once a line is in
+        # (first_feedback.test runs 20 short missions without the law).
         script = roslib.packages.find_node("assignment1", "client")[0]
-        for run in range(20):
+        for run in range(5):
             self.reset()
             proc = subprocess.Popen([script, "11", "0", "0", "0", "-45"], stdout=subprocess.PIPE,
                                     stderr=subprocess.PIPE)
