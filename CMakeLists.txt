@@ -146,4 +146,13 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_worldgen test/unit/test_world_generator.cpp test/unit/main.cpp)
   target_link_libraries(test_worldgen assignment1_worldgen)
   target_compile_definitions(test_worldgen PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+  # The table detector on generated worlds: a regression test and its figures (README "The detectors").
+  catkin_add_gtest(test_detector_worlds test/unit/test_detector_worlds.cpp test/unit/main.cpp)
+  target_include_directories(test_detector_worlds PRIVATE test)
+  target_link_libraries(test_detector_worlds assignment1_worldgen assignment1_mission)
+  # A developer tool run from the workspace, never installed: catkin_lint skips the rest.
+  #catkin_lint: skip
+  add_executable(detector_eval bench/detector_eval.cpp)
+  target_include_directories(detector_eval PRIVATE test)
+  target_link_libraries(detector_eval assignment1_worldgen assignment1_mission)
 endif()

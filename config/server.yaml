@@ -26,18 +26,27 @@ corridor_exit_scans: 3       # scans in a row with both walls far after that: th
 
 # --- table detection (report, 1.3) ---
 detector_mode: circle_fit    # circle_fit (default) | report (DBSCAN, variance, centroid)
-detection_scans: 5           # scans at standstill, averaged beam by beam
+detection_scans: 20          # scans at standstill, averaged beam by beam (2 s at 10 Hz; 5 scans
+                             #   leave 0.6 % of the tables in view of generated worlds > 2 cm off)
 # report mode
 eps: 0.5                     # m, DBSCAN neighbourhood (report)
 min_points: 1                # DBSCAN core size; 1 links any two points closer than eps
 variance_threshold: 0.012    # m^2 (report)
 # circle-fit mode
 jump_distance: 0.1           # m: neighbouring returns farther apart than this, and
-jump_ratio: 8.0              #   than this many beam spacings at their range, split a segment
+jump_ratio: 4.0              #   than this many beam spacings at their range, split a segment
+                             #   (at most 0.139 m within 6 m: a table 0.15 m from a wall is cut off it)
 min_segment_points: 6
-table_radius: 0.1831         # m
-radius_tolerance: 0.04       # m: a free fit further off is not a table
-max_residual: 0.008          # m, RMS
+min_table_radius: 0.10       # m: the tables' radii lie in [min_table_radius, max_table_radius]
+max_table_radius: 0.40       # m
+table_radius: 0.0            # m, a known radius instead of the range (0: none); the centre is
+                             #   then refitted at that radius
+radius_tolerance: 0.02       # m: a free fit this far outside the range (or off table_radius) counts
+max_residual: 0.003          # m, RMS of the circle fit (about 2.5 x the laser's range noise /
+                             #   sqrt(detection_scans): raise it with fewer scans or more noise)
+min_arc_angle: 0.3           # rad: the arc seen, from its first to its last return, at the centre
+corner_ratio: 0.9            # the circle's RMS must be below this x that of the best fit by one
+                             #   or two lines (a box's or a wall end's corner)
 max_detection_range: 6.0     # m
 # results and pictures
 result_frame: base_link      # base_link (the report's robot frame) or map (through tf)
@@ -46,6 +55,8 @@ global_frame: map            # Pose_B's frame
 plot_size: 500               # px (report)
 plot_range: 6.0              # m from the robot to the image's edge
 plot_robot_radius: 0.27      # m, the robot's disc in the picture
+plot_table_radius: 0.1831    # m, the picture's circle and the marker of a table with no fitted
+                             #   radius (report mode): the report's tables
 
 # --- limits ---
 scan_timeout: 2.0            # s without a scan: abort

@@ -2,6 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <cstdio>
 #include <string>
 
 namespace assignment1::mission {
@@ -27,8 +28,12 @@ cv::Mat plotClusters(const Detection& d, const PlotConfig& cfg) {
     const double r = c.radius > 0 ? c.radius : cfg.table_radius;
     cv::circle(img, pixel(c.center), std::max(2, int(std::lround(r * px_per_m))), colour, 2, cv::LINE_AA);
     cv::drawMarker(img, pixel(c.center), colour, cv::MARKER_CROSS, 8, 1);
-    cv::putText(img, std::to_string(++table_index), pixel(c.center) + cv::Point(10, -10), cv::FONT_HERSHEY_SIMPLEX,
-                0.5, colour, 1, cv::LINE_AA);
+    // Its index, and its fitted radius where the detector fits one.
+    char label[48];
+    ++table_index;
+    if (c.radius > 0) std::snprintf(label, sizeof label, "%d r=%.2f", table_index, c.radius);
+    else std::snprintf(label, sizeof label, "%d", table_index);
+    cv::putText(img, label, pixel(c.center) + cv::Point(10, -10), cv::FONT_HERSHEY_SIMPLEX, 0.5, colour, 1, cv::LINE_AA);
   }
   // The robot: the laser at the centre, an arrow along its x axis.
   cv::circle(img, centre, int(std::lround(cfg.robot_radius * px_per_m)), cv::Scalar(0, 0, 0), 1, cv::LINE_AA);

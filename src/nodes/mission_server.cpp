@@ -65,9 +65,13 @@ ServerConfig readServerConfig(ParamReader& p) {
   d.jump_distance = p.number("jump_distance", d.jump_distance, 1e-3, 10.0);
   d.jump_ratio = p.number("jump_ratio", d.jump_ratio, 1.0, 1000.0);
   d.min_segment_points = p.integer("min_segment_points", d.min_segment_points, 3, 10000);
-  d.table_radius = p.number("table_radius", d.table_radius, 1e-3, 10.0);
+  d.min_table_radius = p.number("min_table_radius", d.min_table_radius, 1e-3, 10.0);
+  d.max_table_radius = p.number("max_table_radius", d.max_table_radius, d.min_table_radius, 10.0);
+  d.table_radius = p.number("table_radius", d.table_radius, 0.0, 10.0);
   d.radius_tolerance = p.number("radius_tolerance", d.radius_tolerance, 0.0, 10.0);
   d.max_residual = p.number("max_residual", d.max_residual, 0.0, 1.0);
+  d.min_arc_angle = p.number("min_arc_angle", d.min_arc_angle, 0.0, kPi);
+  d.corner_ratio = p.number("corner_ratio", d.corner_ratio, 0.0, 100.0);
   d.max_range = p.number("max_detection_range", d.max_range, 0.1, 100.0);
   m.detection_scans = p.integer("detection_scans", m.detection_scans, 1, 100);
   m.result_frame = p.text("result_frame", m.result_frame);
@@ -86,7 +90,7 @@ ServerConfig readServerConfig(ParamReader& p) {
   c.plot.size = p.integer("plot_size", c.plot.size, 50, 5000);
   c.plot.range = p.number("plot_range", c.plot.range, 0.5, 100.0);
   c.plot.robot_radius = p.number("plot_robot_radius", c.plot.robot_radius, 0.0, 10.0);
-  c.plot.table_radius = d.table_radius;
+  c.plot.table_radius = p.number("plot_table_radius", c.plot.table_radius, 1e-3, 10.0);
   c.move_base_action = p.text("move_base_action", c.move_base_action);
   c.lockstep = p.flag("lockstep", c.lockstep);
   c.lockstep_period = p.number("lockstep_period", c.lockstep_period, 0.01, 1e3);
@@ -407,7 +411,7 @@ void MissionServer::publishPictures(const mission::Mission::Step& step) {
     m.pose.position.y = t.position.y;
     m.pose.position.z = 0.4;
     m.pose.orientation.w = 1.0;
-    m.scale.x = m.scale.y = 2.0 * (t.radius > 0 ? t.radius : cfg_.mission.detector.table_radius);
+    m.scale.x = m.scale.y = 2.0 * (t.radius > 0 ? t.radius : cfg_.plot.table_radius);
     m.scale.z = 0.8;
     m.color.r = 1.0f;
     m.color.g = 0.6f;

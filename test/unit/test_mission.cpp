@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
+#include <string>
 
 #include "assignment1/mission/cluster_plot.h"
 #include "assignment1/mission/corridor_law.h"
@@ -186,23 +188,83 @@ TEST(Detector, ReportModeMergesATableNearAWall) {
   EXPECT_TRUE(d.tables.empty()) << "the table joins the wall's cluster, whose variance is a wall's";
 }
 
-TEST(Detector, CircleFitFindsATableNearAWallWithinThreeCentimetres) {
-  const sim::World w = worldOf("cylinders:\n  - {center: [2.5, 0.0], radius: 0.1831}\n"
-                               "walls:\n  - {from: [3.0081, -3], to: [3.0081, 3]}\n");
-  const Pose2D robot{0, 0.1, 0.05};
-  const Detection d = detectTables(simScan(w, robot), DetectorConfig{});
-  ASSERT_EQ(d.tables.size(), 1u);
-  EXPECT_LT(norm(toMap(robot, d.tables[0]) - Vec2{2.5, 0.0}), 0.03);
+namespace {
+// The server's scans: detection_scans of them, averaged.
+const int kScans = MissionConfig{}.detection_scans;
+
+// The one table found from `robot`, its centre in the map frame and its radius.
+void expectOneTable(const sim::World& w, const Pose2D& robot, Vec2 centre, double radius, const std::string& what) {
+  const Detection d = detectTables(simScan(w, robot, kScans), DetectorConfig{});
+  ASSERT_EQ(d.tables.size(), 1u) << what;
+  for (const Cluster& c : d.clusters)
+    if (c.is_table) {
+      EXPECT_LT(norm(toMap(robot, c.center) - centre), 0.02) << what;
+      EXPECT_NEAR(c.radius, radius, 0.01) << what;
+    }
+}
+}  // namespace
+
+TEST(Detector, CircleFitFindsTablesOfEverySizeWithTheirRadius) {
+  for (const double r : {0.10, 0.25, 0.40})
+    for (const double range : {1.0, 2.5, 4.0}) {
+      const sim::World w = worldOf("cylinders:\n  - {center: [" + std::to_string(range) + ", 0.3], radius: " +
+                                   std::to_string(r) + "}\nwalls:\n  - {from: [6, -4], to: [6, 4]}\n");
+      const Pose2D robot{-0.202, 0, 0};  // the laser at the origin
+      expectOneTable(w, robot, {range, 0.3}, r, "radius " + std::to_string(r) + " at " + std::to_string(range) + " m");
+    }
 }
 
-TEST(Detector, CircleFitIgnoresLegsCornersWallEndsAndShelves) {
+TEST(Detector, CircleFitFindsATableFifteenCentimetresFromAWall) {
+  // The wall along y = -3 (its face at y = -2.925); the table's surface 0.15 m from that face.
+  for (const double r : {0.10, 0.1831, 0.40}) {
+    const double cy = -2.925 + 0.15 + r;
+    const sim::World w = worldOf("cylinders:\n  - {center: [3.0, " + std::to_string(cy) + "], radius: " + std::to_string(r) +
+                                 "}\nwalls:\n  - {from: [-1, -3], to: [8, -3]}\n");
+    // Facing the wall across the table, obliquely, and side-on (looking along the wall from
+    // near it, where the range jumps little from the table to the wall behind it).
+    for (const Pose2D& robot : {Pose2D{3.0, cy + 1.5, -kPi / 2}, Pose2D{1.0, cy + 1.2, -0.5}, Pose2D{0.0, -2.6, 0.0},
+                                Pose2D{-0.5, cy, 0.0}, Pose2D{6.5, -2.5, kPi}})
+      expectOneTable(w, robot, {3.0, cy}, r, "radius " + std::to_string(r) + " from (" + std::to_string(robot.x) + ", " +
+                                                 std::to_string(robot.y) + ")");
+  }
+}
+
+TEST(Detector, CircleFitSplitsTwoTablesThirtyCentimetresApart) {
+  for (const double r : {0.10, 0.25}) {
+    const double gap = 0.3 + 2 * r;  // centre to centre
+    const sim::World w = worldOf("cylinders:\n  - {center: [3.0, 0.0], radius: " + std::to_string(r) +
+                                 "}\n  - {center: [3.0, " + std::to_string(gap) + "], radius: " + std::to_string(r) +
+                                 "}\nwalls:\n  - {from: [6, -4], to: [6, 4]}\n");
+    // Face on, obliquely, and nearly in line: from (3 + dx, -3) the near table hides a part of
+    // the far one (up to its centre at dx = r (3 + gap) / gap).
+    const double dx = 1.4 * r * (3.0 + gap) / gap;
+    for (const Pose2D& robot : {Pose2D{0, 0.5 * gap, 0}, Pose2D{0.5, -1.5, 0.5}, Pose2D{3.0 + dx, -3.0, kPi / 2}}) {
+      const Detection d = detectTables(simScan(w, robot, kScans), DetectorConfig{});
+      ASSERT_EQ(d.tables.size(), 2u) << "radius " << r << " from " << robot.x << "," << robot.y;
+      for (const Vec2& t : d.tables) {
+        const Vec2 m = toMap(robot, t);
+        EXPECT_LT(std::min(norm(m - Vec2{3.0, 0.0}), norm(m - Vec2{3.0, gap})), 0.02) << m.x << "," << m.y;
+      }
+    }
+  }
+}
+
+TEST(Detector, CircleFitIgnoresLegsCornersWallEndsDoorPostsBoxesAndShelves) {
+  // A wall end and a corner, desk legs, a shelf against a wall, a box at 45 degrees pointing a
+  // corner at the robot, a doorway's two posts, a free-standing partition's end.
   const sim::World w = worldOf(
       "walls:\n  - {from: [3, -2], to: [3, 2]}\n  - {from: [3, 2], to: [0, 2]}\n  - {from: [1.5, -1], to: [1.5, -0.2]}\n"
+      "  - {from: [-2, -3], to: [-2, -0.45]}\n  - {from: [-2, 0.45], to: [-2, 3]}\n  - {from: [0.5, -3.5], to: [-1, -3.5]}\n"
       "boxes:\n  - {center: [2, 0.5], size: [0.05, 0.05]}\n  - {center: [2, 1.2], size: [0.05, 0.05]}\n"
-      "  - {center: [2.6, -1.2], size: [0.4, 0.9]}\n");
-  for (const Pose2D& robot : {Pose2D{0, 0, 0}, Pose2D{0.3, 0.5, 0.3}, Pose2D{0, -0.5, -0.3}}) {
-    const Detection d = detectTables(simScan(w, robot), DetectorConfig{});
-    EXPECT_TRUE(d.tables.empty()) << "a table reported at " << (d.tables.empty() ? 0 : d.tables[0].x);
+      "  - {center: [1.3, 1.2], size: [0.05, 0.05]}\n  - {center: [1.3, 0.5], size: [0.05, 0.05]}\n"
+      "  - {center: [2.6, -1.2], size: [0.4, 0.9]}\n  - {center: [-1.0, 1.5], size: [0.4, 0.4], yaw: 0.7854}\n"
+      "  - {center: [0.3, -2.0], size: [0.3, 0.5], yaw: 0.5}\n  - {center: [2.78, 1.0], size: [0.3, 0.8]}\n");
+  for (const Pose2D& robot : {Pose2D{0, 0, 0}, Pose2D{0.3, 0.5, 0.3}, Pose2D{0, -0.5, -0.3}, Pose2D{0, 0, kPi},
+                              Pose2D{0.2, 0.3, 2.3}, Pose2D{-0.5, -1.0, -2.0}, Pose2D{0.5, -1.5, -1.2}}) {
+    const Detection d = detectTables(simScan(w, robot, kScans), DetectorConfig{});
+    EXPECT_TRUE(d.tables.empty()) << "from " << robot.x << "," << robot.y << "," << robot.yaw << ": a table at "
+                                  << (d.tables.empty() ? Vec2{} : toMap(robot, d.tables[0])).x << ","
+                                  << (d.tables.empty() ? Vec2{} : toMap(robot, d.tables[0])).y;
   }
 }
 
@@ -213,6 +275,8 @@ TEST(Detector, CircleFitOnTheDefaultWorldFromEveryPoseB) {
     if (o.footprint.kind == sim::Footprint::Kind::kCircle) truth.push_back(o.footprint.center);
   sim::Simulation s(w, sim::SimulationConfig{});
   const sim::LaserConfig& l = s.config().laser;
+  double worst = 0.0, sum = 0.0;
+  int found_count = 0;
   for (const Pose2D& pose : {Pose2D{11, 0, -kPi / 4}, Pose2D{12, -2, 0}, Pose2D{11, 1, -kPi / 2}, Pose2D{10.5, 1, 0.5},
                              Pose2D{10.8, -0.2, -0.4}}) {
     // In view: at least a fitting's worth of noise-free beams land on the table.
@@ -226,20 +290,36 @@ TEST(Detector, CircleFitOnTheDefaultWorldFromEveryPoseB) {
           ++hits;
       in_view[k] = hits >= DetectorConfig{}.min_segment_points;
     }
-    const Detection d = detectTables(simScan(w, pose, 5), DetectorConfig{});
+    const Detection d = detectTables(simScan(w, pose, kScans), DetectorConfig{});
     std::vector<bool> found(truth.size(), false);
-    for (const Vec2& t : d.tables) {
-      const Vec2 m = toMap(pose, t);
+    for (const Cluster& c : d.clusters) {
+      if (!c.is_table) continue;
+      const Vec2 m = toMap(pose, c.center);
       size_t best = 0;
       for (size_t k = 1; k < truth.size(); ++k)
         if (norm(m - truth[k]) < norm(m - truth[best])) best = k;
-      EXPECT_LT(norm(m - truth[best]), 0.03) << "pose " << pose.x << "," << pose.y << ": a false or poor table at "
-                                             << m.x << "," << m.y;
+      const double e = norm(m - truth[best]);
+      EXPECT_LT(e, 0.01) << "pose " << pose.x << "," << pose.y << ": a false or poor table at " << m.x << "," << m.y;
+      EXPECT_NEAR(c.radius, 0.1831, 0.01);
+      worst = std::max(worst, e), sum += e, ++found_count;
       found[best] = true;
     }
     for (size_t k = 0; k < truth.size(); ++k)
       EXPECT_TRUE(found[k] || !in_view[k]) << "pose " << pose.x << "," << pose.y << " missed table " << k + 1;
   }
+  EXPECT_EQ(found_count, 16) << "the 16 in view over the 5 poses";
+  std::printf("default world, 5 Pose_B: %d tables, centre error mean %.2f mm, worst %.2f mm\n", found_count,
+              1000 * sum / std::max(1, found_count), 1000 * worst);
+}
+
+TEST(Detector, FitPolylineIsExactOnACornerAndNotOnAnArc) {
+  std::vector<Vec2> corner;
+  for (double t = 0; t <= 0.3; t += 0.02) corner.push_back({1.0 + t, 0.0});
+  for (double t = 0.02; t <= 0.3; t += 0.02) corner.push_back({1.3, t});
+  EXPECT_LT(fitPolyline(corner), 1e-6);
+  std::vector<Vec2> arc;
+  for (double a = 2.0; a <= 4.0; a += 0.05) arc.push_back({1.0 + 0.3 * std::cos(a), -2.0 + 0.3 * std::sin(a)});
+  EXPECT_GT(fitPolyline(arc), 0.005);
 }
 
 TEST(Detector, DbscanMatchesBruteForceSingleLinkage) {
@@ -294,7 +374,7 @@ TEST(Detector, AverageScansKeepsOnlyBeamsValidInEveryScan) {
 
 TEST(ClusterPlot, DrawsAnImageOfTheConfiguredSize) {
   const sim::World w = worldOf("cylinders:\n  - {center: [2.2, 0.5], radius: 0.1831}\n");
-  const cv::Mat img = plotClusters(detectTables(simScan(w, {0, 0, 0}), DetectorConfig{}));
+  const cv::Mat img = plotClusters(detectTables(simScan(w, {0, 0, 0}, MissionConfig{}.detection_scans), DetectorConfig{}));
   EXPECT_EQ(img.rows, 500);
   EXPECT_EQ(img.cols, 500);
   EXPECT_EQ(img.type(), CV_8UC3);

@@ -43,6 +43,7 @@ MissionConfig config() {
   c.result_frame = "map";
   c.scan_topic = "/scan";
   c.move_base_name = "/move_base";
+  c.detection_scans = 5;  // the cases below feed five
   return c;
 }
 

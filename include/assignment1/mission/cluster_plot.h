@@ -12,8 +12,8 @@ struct PlotConfig {
   int size = 500;         // pixels, square (report: 500 x 500)
   double range = 6.0;     // metres from the robot to the image's edge
   double robot_radius = 0.27;  // m, the base's disc
-  double table_radius = DetectorConfig{}.table_radius;  // m, drawn for a table the detector
-                                                        //   gives no radius (report mode)
+  double table_radius = 0.1831;  // m, drawn for a table the detector gives no radius (report
+                                 //   mode): the report's tables
 };
 
 /// BGR image; the laser at the centre, its x axis pointing up.

@@ -31,7 +31,7 @@ struct MissionConfig {
   CorridorLawConfig law;
   CorridorEndConfig corridor_end;
   DetectorConfig detector;
-  int detection_scans = 5;             // averaged at standstill
+  int detection_scans = 20;            // averaged at standstill (2 s of the 10 Hz laser)
   double scan_timeout = 2.0;           // s without a scan in the corridor or at detection: abort
   double move_base_timeout = 10.0;     // s for a move_base server to answer
   double corridor_time_limit = 200.0;  // s per stage

@@ -17,12 +17,22 @@ struct DetectorConfig {
   int min_points = 1;                // DBSCAN core size: 1 links any two points closer than eps
   double variance_threshold = 0.012; // m^2, clusters with variance up to this are tables
   // circle-fit mode
-  double jump_distance = 0.1;        // m: consecutive returns further apart than this, or
-  double jump_ratio = 8.0;           //   than this many times the beam spacing at their range, split
+  double jump_distance = 0.1;        // m: consecutive returns further apart than this, and
+  double jump_ratio = 4.0;           //   than this many times the beam spacing at their range, split
+                                     //   (at most 0.139 m up to 6 m: a table 0.15 m from a wall is cut off it)
   int min_segment_points = 6;        // fewer returns: too little to fit
-  double table_radius = 0.1831;      // m, the expected radius
-  double radius_tolerance = 0.04;    // m: a fit whose free radius is off by more is not a table
-  double max_residual = 0.008;       // m, RMS distance of the points from the fitted circle
+  double min_table_radius = 0.10;    // m: the tables' radii lie in [min_table_radius,
+  double max_table_radius = 0.40;    //   max_table_radius]
+  double table_radius = 0.0;         // m, a known radius instead (0: none), then the centre is
+                                     //   refitted at that radius
+  double radius_tolerance = 0.02;    // m: a free fit this far outside the range (or off the known
+                                     //   radius) still counts
+  double max_residual = 0.003;       // m, RMS distance of the points from the fitted circle (about
+                                     //   2.5 x the range noise / sqrt(scans averaged))
+  double min_arc_angle = 0.3;        // rad: the arc from its first to its last point, seen from the
+                                     //   centre (a table shows nearly half its circle unless hidden)
+  double corner_ratio = 0.9;         // the circle's RMS must be below this times the RMS of the best
+                                     //   one- or two-line fit (box and wall corners are two lines)
   double max_range = 6.0;            // m: farther segments are too sparse to fit well
 };
 
@@ -34,6 +44,8 @@ struct Cluster {
   Vec2 center;               // the table's centre (centroid in report mode, circle centre else)
   double radius = 0.0;       // fitted radius (circle-fit mode)
   double residual = 0.0;     // RMS fit residual (circle-fit mode)
+  double line_residual = 0.0;  // RMS of the best one- or two-line fit (circle-fit mode)
+  double arc_angle = 0.0;    // rad, first to last point seen from the fitted centre (circle-fit mode)
 };
 
 struct Detection {
@@ -50,8 +62,15 @@ Detection detectTables(const Scan& scan, const DetectorConfig& config);
 /// The per-beam mean of scans taken at standstill (a beam valid in every scan), to cut noise.
 Scan averageScans(const std::vector<Scan>& scans);
 
+/// RMS residual of the best fit of the points, in order, by one line or by two lines that
+/// share a breakpoint (each through at least 3 points): a corner's model.
+double fitPolyline(const std::vector<Vec2>& points);
+
 /// Geometric least-squares circle through points: algebraic (Kasa) start, Gauss-Newton
-/// refinement. With `fixed_radius` > 0 only the centre is fitted. Returns the RMS residual.
-double fitCircle(const std::vector<Vec2>& points, double fixed_radius, Vec2* center, double* radius);
+/// refinement. With `fixed_radius` > 0 only the centre is fitted. With `laser` (where the
+/// beams came from), points weigh by how squarely their beam met the circle (range noise moves a
+/// grazing beam's point along the circle, not off it). Returns the (unweighted) RMS residual.
+double fitCircle(const std::vector<Vec2>& points, double fixed_radius, Vec2* center, double* radius,
+                 const Vec2* laser = nullptr);
 
 }  // namespace assignment1::mission
