@@ -12,13 +12,13 @@
   <arg name="detector_mode" default="circle_fit" doc="circle_fit or report"/>
   <arg name="timeout" default="30.0" doc="seconds the client waits for the server"/>
   <!-- the simulation's -->
-  <arg name="world" default="robotics_library"/>
-  <arg name="rtf" default="1.0"/>
+  <arg name="world" default="robotics_library" doc="a name in worlds/ or a path to a world file"/>
+  <arg name="rtf" default="1.0" doc="real-time factor: 1 real time, N faster, 0 as fast as possible (in lockstep)"/>
   <arg name="lockstep" default="$(eval float(arg('rtf')) == 0)" doc="sim time waits for the server and move_base_lite at every instant: the same answer on every run, as fast as the machine allows (README &quot;Lockstep&quot;); on by default at rtf 0"/>
-  <arg name="rviz" default="false"/>
-  <arg name="start_x" default=""/>
-  <arg name="start_y" default=""/>
-  <arg name="start_yaw" default=""/>
+  <arg name="rviz" default="false" doc="start RViz with rviz/mission.rviz (Debian's rviz package)"/>
+  <arg name="start_x" default="world" doc="the robot's start x in map (m); world: the world file's"/>
+  <arg name="start_y" default="world" doc="the robot's start y in map (m); world: the world file's"/>
+  <arg name="start_yaw_deg" default="world" doc="the robot's start yaw in map (degrees); world: the world file's"/>
   <arg name="output" default="log" doc="where the other nodes' log lines go: log or screen"/>
 
   <include file="$(find assignment1)/launch/simulation.launch">
@@ -29,7 +29,7 @@
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="start_x" value="$(arg start_x)"/>
     <arg name="start_y" value="$(arg start_y)"/>
-    <arg name="start_yaw" value="$(arg start_yaw)"/>
+    <arg name="start_yaw_deg" value="$(arg start_yaw_deg)"/>
     <arg name="output" value="$(arg output)"/>
   </include>
   <include file="$(find assignment1)/launch/server.launch">
@@ -39,8 +39,8 @@
     <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="output" value="$(arg output)"/>
   </include>
-  <arg name="law_flag" value="$(eval '' if arg('control_law') else '--no-control-law')"/>
-  <arg name="json_flag" value="$(eval '--json' if arg('json') else '')"/>
+  <!-- (one eval for the whole attribute: roslaunch allows no other text beside an eval) -->
   <node pkg="assignment1" type="client" name="client" required="true" output="screen"
-        args="$(arg x) $(arg y) 0 0 $(arg yaw) --timeout $(arg timeout) $(arg law_flag) $(arg json_flag)"/>
+        args="$(eval '%s %s 0 0 %s --timeout %s' % (arg('x'), arg('y'), arg('yaw'), arg('timeout'))
+                     + ('' if arg('control_law') else ' --no-control-law') + (' --json' if arg('json') else ''))"/>
 </launch>

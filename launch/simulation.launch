@@ -5,10 +5,10 @@
   <arg name="rtf" default="1.0" doc="real-time factor: 1 real time, N faster, 0 as fast as possible"/>
   <arg name="lockstep" default="$(eval float(arg('rtf')) == 0)" doc="sim time waits for move_base_lite and the server (if started with lockstep:=true) at every instant: the same answer on every run, as fast as the machine allows (README &quot;Lockstep&quot;); on by default at rtf 0"/>
   <arg name="lockstep_wait_for" default="move_base" doc="in lockstep, sim time stands still until these nodes (space-separated) have joined"/>
-  <arg name="rviz" default="false"/>
-  <arg name="start_x" default=""/>
-  <arg name="start_y" default=""/>
-  <arg name="start_yaw" default="" doc="(rad)"/>
+  <arg name="rviz" default="false" doc="start RViz with rviz/mission.rviz (Debian's rviz package)"/>
+  <arg name="start_x" default="world" doc="the robot's start x in map (m); world: the world file's"/>
+  <arg name="start_y" default="world" doc="the robot's start y in map (m); world: the world file's"/>
+  <arg name="start_yaw_deg" default="world" doc="the robot's start yaw in map (degrees); world: the world file's"/>
   <arg name="output" default="screen" doc="where the nodes' log lines go: screen or log"/>
 
   <include file="$(find assignment1)/launch/simulator.launch">
@@ -18,7 +18,7 @@
     <arg name="lockstep_wait_for" value="$(arg lockstep_wait_for)"/>
     <arg name="start_x" value="$(arg start_x)"/>
     <arg name="start_y" value="$(arg start_y)"/>
-    <arg name="start_yaw" value="$(arg start_yaw)"/>
+    <arg name="start_yaw_deg" value="$(arg start_yaw_deg)"/>
     <arg name="output" value="$(arg output)"/>
   </include>
   <node pkg="assignment1" type="move_base_lite" name="move_base" output="$(arg output)">
