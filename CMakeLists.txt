@@ -138,18 +138,22 @@ target_include_directories(assignment1_worldgen PUBLIC include)
 target_link_libraries(assignment1_worldgen PUBLIC assignment1_sim assignment1_nav)
 add_executable(generate_world src/tools/generate_world.cpp)
 target_link_libraries(generate_world assignment1_worldgen)
-# The mission over generated worlds, in-process on the code the nodes run (README "Evaluation").
+# The mission over generated worlds, in-process on the code the nodes run (README "Evaluation"),
+# and how a mission's tables are scored against the world (shared with the regression tests).
 find_package(Threads REQUIRED)
+add_library(assignment1_eval src/eval/scoring.cpp)
+target_include_directories(assignment1_eval PUBLIC include)
 add_executable(evaluate_worlds src/tools/evaluate_worlds.cpp)
-target_link_libraries(evaluate_worlds assignment1_worldgen assignment1_mission assignment1_nav assignment1_sim Threads::Threads)
+target_link_libraries(evaluate_worlds assignment1_eval assignment1_worldgen assignment1_mission assignment1_nav assignment1_sim
+  Threads::Threads)
 target_include_directories(evaluate_worlds PRIVATE test)
-install(TARGETS assignment1_worldgen generate_world evaluate_worlds
+install(TARGETS assignment1_worldgen assignment1_eval generate_world evaluate_worlds
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(test_worldgen test/unit/test_world_generator.cpp test/unit/main.cpp)
-  target_link_libraries(test_worldgen assignment1_worldgen)
+  catkin_add_gtest(test_worldgen test/unit/test_world_generator.cpp test/unit/test_scoring.cpp test/unit/main.cpp)
+  target_link_libraries(test_worldgen assignment1_worldgen assignment1_eval)
   target_compile_definitions(test_worldgen PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
   # The table detector on generated worlds: a regression test and its figures (README "The detectors").
   catkin_add_gtest(test_detector_worlds test/unit/test_detector_worlds.cpp test/unit/main.cpp)

@@ -20,6 +20,7 @@
 #include <thread>
 #include <vector>
 
+#include "assignment1/eval/scoring.h"
 #include "assignment1/worldgen/world_generator.h"
 #include "support/closed_loop.h"
 
@@ -139,45 +140,23 @@ RunRows evaluate(const Options& o, std::uint64_t seed, int start_index) {
   const closed_loop::MissionRun r =
       closed_loop::runMission(sim, {g.pose_b.x, g.pose_b.y, g.pose_b.yaw, o.control_law}, cfg);
 
-  // Each reported table goes to the nearest cylinder within kMatchDistance, one to one, nearest pairs first.
-  struct Pair {
-    double d;
-    size_t reported, table;
-  };
-  std::vector<Pair> pairs;
-  for (size_t i = 0; i < r.tables.size(); ++i)
-    for (size_t j = 0; j < g.tables.size(); ++j)
-      if (const double d = norm(r.tables[i].position - g.tables[j].center); d <= kMatchDistance) pairs.push_back({d, i, j});
-  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.d < b.d; });
-  std::vector<int> match_of_table(g.tables.size(), -1);
-  std::vector<bool> reported_used(r.tables.size(), false);
-  for (const Pair& p : pairs) {
-    if (reported_used[p.reported] || match_of_table[p.table] >= 0) continue;
-    reported_used[p.reported] = true;
-    match_of_table[p.table] = int(p.reported);
-  }
-  int found = 0, missed = 0, found_out_of_view = 0;
-  double max_error = 0.0;
+  std::vector<Vec2> reported;
+  for (const mission::Table& t : r.tables) reported.push_back(t.position);
+  std::vector<eval::TrueTable> truth;
+  for (const worldgen::Table& t : g.tables) truth.push_back({t.center, t.in_view});
+  const eval::TableScore score = eval::scoreTables(reported, truth, kMatchDistance);
   for (size_t j = 0; j < g.tables.size(); ++j) {
     const worldgen::Table& t = g.tables[j];
-    const int m = match_of_table[j];
-    if (m >= 0) {
-      const double e = norm(r.tables[size_t(m)].position - t.center);
-      max_error = std::max(max_error, e);
-      (t.in_view ? found : found_out_of_view) += 1;
-    } else if (t.in_view) {
-      ++missed;
-    }
+    const int m = score.match[j];
     tables << seed << ',' << start_index << ',' << j << ',' << std::setprecision(4) << t.radius << ','
            << (t.in_view ? 1 : 0) << ',' << norm(t.center - g.pose_b.position()) << ',' << t.wall_gap << ','
            << t.table_gap << ',' << (m >= 0 ? 1 : 0) << ',';
-    if (m >= 0) tables << std::setprecision(5) << norm(r.tables[size_t(m)].position - t.center) << ',' << r.tables[size_t(m)].radius;
+    if (m >= 0) tables << std::setprecision(5) << norm(reported[size_t(m)] - t.center) << ',' << r.tables[size_t(m)].radius;
     else tables << ',';
     tables << '\n';
   }
-  const int false_tables = int(std::count(reported_used.begin(), reported_used.end(), false));
   for (size_t i = 0; i < r.tables.size(); ++i) {
-    if (reported_used[i]) continue;  // a false table: no cylinder; its row says where it was
+    if (!score.is_false[i]) continue;  // a false table: no cylinder; its row says how far out it was
     tables << seed << ',' << start_index << ",-1,,0," << std::setprecision(4)
            << norm(r.tables[i].position - g.pose_b.position()) << ",,,0,," << r.tables[i].radius << '\n';
   }
@@ -187,8 +166,8 @@ RunRows evaluate(const Options& o, std::uint64_t seed, int start_index) {
       << std::setprecision(1) << world.start.yaw * 180.0 / kPi << ',' << std::setprecision(3) << g.corridor_width
       << ',' << g.corridor_length << ",\"" << bends << "\"," << g.tables.size() << ',' << g.tables_in_view << ','
       << stateName(r.outcome) << ',' << r.collisions << ',' << (r.corridor_done ? 1 : 0) << ','
-      << std::setprecision(1) << r.corridor_seconds << ',' << r.seconds << ',' << found << ',' << missed << ','
-      << false_tables << ',' << found_out_of_view << ',' << std::setprecision(4) << max_error << ','
+      << std::setprecision(1) << r.corridor_seconds << ',' << r.seconds << ',' << score.found << ',' << score.missed << ','
+      << score.false_tables << ',' << score.found_uncounted << ',' << std::setprecision(4) << score.max_error << ','
       << csvText(r.text) << '\n';
   return {run.str(), tables.str()};
 }
