@@ -28,6 +28,7 @@ TableScore scoreTables(const std::vector<Vec2>& reported, const std::vector<True
       continue;
     }
     (truth[j].counts ? s.found : s.found_uncounted) += 1;
+    if (!truth[j].counts) continue;
     const double e = norm(reported[size_t(s.match[j])] - truth[j].center);
     s.errors.push_back(e);
     s.max_error = std::max(s.max_error, e);

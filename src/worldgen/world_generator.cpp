@@ -622,7 +622,20 @@ std::vector<Table> tablesInView(const sim::World& world, const sim::Scene& scene
         out[t].farthest_hit = std::max(out[t].farthest_hit, double(scan.ranges[i]));
       }
   }
-  for (Table& t : out) t.in_view = t.beams >= p.min_beams_on_table && t.farthest_hit <= p.view_range;
+  // Unhidden: the beams that would end on the table were it alone, those that see the robot's own
+  // body included (a table cut by the chassis shows a truncated arc, as one behind another does).
+  for (int i = 0; i < p.laser.beams; ++i) {
+    const double bearing = mount.yaw + scan.bearing(size_t(i));
+    const Vec2 u{std::cos(bearing), std::sin(bearing)};
+    for (size_t t = 0; t < cylinders.size(); ++t) {
+      const Vec2 d = cylinders[t]->footprint.center - mount.position();
+      const double along = d.x * u.x + d.y * u.y, r = cylinders[t]->footprint.radius;
+      if (along > 0.0 && norm(d) * norm(d) - along * along < r * r && along < p.laser.range_max) ++out[t].beams_alone;
+    }
+  }
+  for (Table& t : out)
+    t.in_view = t.beams >= p.min_beams_on_table && t.farthest_hit <= p.view_range &&
+                t.beams >= p.clear_view_fraction * t.beams_alone;
   return out;
 }
 

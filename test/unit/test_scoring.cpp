@@ -16,8 +16,8 @@ TEST(Scoring, NearestPairsFirstOneToOne) {
   EXPECT_EQ(s.missed, 1);
   EXPECT_EQ(s.found_uncounted, 1) << "a table out of clear view, reported all the same, is not false";
   EXPECT_EQ(s.false_tables, 1);
-  EXPECT_NEAR(s.max_error, 0.02, 1e-12);
-  ASSERT_EQ(s.errors.size(), 2u);
+  EXPECT_NEAR(s.max_error, 0.01, 1e-12) << "the out-of-view table's 0.02 is not held against it";
+  ASSERT_EQ(s.errors.size(), 1u);
 }
 
 TEST(Scoring, NothingReportedMissesWhatCounts) {

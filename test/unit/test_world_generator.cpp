@@ -81,6 +81,7 @@ double rayHit(const Footprint& f, Vec2 o, Vec2 d) {
 // noise-free laser at `base` with the simulator's geometry; the chassis beams see the robot.
 struct Seen {
   int beams = 0;
+  int alone = 0;  // beams that would end on it with nothing else in the way
   double farthest = 0;
 };
 std::vector<Seen> castScan(const World& w, const Pose2D& base, double* nearest_lateral = nullptr) {
@@ -90,9 +91,12 @@ std::vector<Seen> castScan(const World& w, const Pose2D& base, double* nearest_l
   for (const Obstacle& o : w.obstacles)
     if (isTable(o)) tables.push_back(&o);
   std::vector<Seen> seen(tables.size());
-  for (int i = c.chassis_beams; i < c.beams - c.chassis_beams; ++i) {
+  for (int i = 0; i < c.beams; ++i) {
     const double bearing = c.angle_min + i * c.angleIncrement();
     const Vec2 d{std::cos(laser.yaw + bearing), std::sin(laser.yaw + bearing)};
+    for (size_t k = 0; k < tables.size(); ++k)
+      if (rayHit(tables[k]->footprint, laser.position(), d) < c.range_max) ++seen[k].alone;
+    if (i < c.chassis_beams || i >= c.beams - c.chassis_beams) continue;  // these see the robot
     double best = c.range_max;
     const Obstacle* hit = nullptr;
     for (const Obstacle& o : w.obstacles) {
@@ -316,7 +320,8 @@ TEST(WorldGenerator, PoseBIsReachableAlongAPathClearOfEverything) {
 
 TEST(WorldGenerator, AtLeastThreeTablesInClearViewFromPoseB) {
   // The rule: a table is in clear view when at least 8 beams of the noise-free laser at Pose_B
-  // end on it and the farthest of them is within 4 m. Re-cast with the test's own ray caster.
+  // end on it, the farthest of them within 4 m, and nothing hides it, the robot's body included
+  // (at least 90 % of the beams that would end on it alone do). Re-cast with the test's own ray caster.
   int total = 0;
   for (const GeneratedWorld& g : worlds()) {
     SCOPED_TRACE("seed " + std::to_string(g.seed));
@@ -325,7 +330,8 @@ TEST(WorldGenerator, AtLeastThreeTablesInClearViewFromPoseB) {
     int in_view = 0;
     for (size_t k = 0; k < seen.size(); ++k) {
       EXPECT_NEAR(seen[k].beams, g.tables[k].beams, 1) << "table " << k + 1;
-      in_view += seen[k].beams >= 8 && seen[k].farthest <= 4.0;
+      EXPECT_NEAR(seen[k].alone, g.tables[k].beams_alone, 1) << "table " << k + 1;
+      in_view += seen[k].beams >= 8 && seen[k].farthest <= 4.0 && seen[k].beams >= 0.9 * seen[k].alone;
     }
     EXPECT_GE(in_view, 3);
     EXPECT_EQ(g.tables_in_view, int(std::count_if(g.tables.begin(), g.tables.end(), [](const Table& t) { return t.in_view; })));
@@ -344,7 +350,7 @@ TEST(WorldGenerator, SameSeedSameFileOtherSeedsOtherWorlds) {
   // raw outputs, which the standard fixes). A deliberate change to the generator changes it.
   std::uint64_t h = 1469598103934665603ULL;  // FNV-1a
   for (const unsigned char ch : worlds()[1].yaml) h = (h ^ ch) * 1099511628211ULL;
-  EXPECT_EQ(h, 13427348468767277138ULL) << "FNV-1a of seed 1's file";
+  EXPECT_EQ(h, 5047910508392516724ULL) << "FNV-1a of seed 1's file";
 }
 
 TEST(WorldGenerator, ExhaustedAttemptsAndBadParamsSayWhy) {

@@ -22,8 +22,8 @@ struct TableScore {
   int missed = 0;               // true tables that count, and were not
   int found_uncounted = 0;      // true tables that do not count, reported all the same
   int false_tables = 0;
-  std::vector<double> errors;   // centre error of every match, true table order
-  double max_error = 0.0;
+  std::vector<double> errors;   // centre error of every found table that counts, in true table order
+  double max_error = 0.0;       //   and the largest (a partly hidden table is not held to them)
 };
 
 /// One to one, nearest pairs first: a reported table is the true table within

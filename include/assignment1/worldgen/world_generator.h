@@ -75,8 +75,10 @@ struct GeneratorParams {
                                               //   robot is a disc: its yaw cannot change that)
   double pose_b_clearance = 0.15;         // Pose_B: the robot's disc this far from everything
   int min_tables_in_view = 3;
-  int min_beams_on_table = 8;             // a table is in clear view when this many beams hit it
-  double view_range = 4.0;                //   and every one of those hits is within this range
+  int min_beams_on_table = 8;             // a table is in clear view when this many beams hit it,
+  double view_range = 4.0;                //   every one of those hits is within this range,
+  double clear_view_fraction = 0.9;       //   and nothing nearer hides it: this share at least of the
+                                          //   beams that would end on it alone do
   double map_resolution = 0.05;           // the rasterised map the reachability check plans on
   double map_margin = 0.5;
   sim::LaserConfig laser;                 // config/simulator.yaml's laser; noise is never used
@@ -92,8 +94,10 @@ struct Table {
   double wall_gap = 0.0;   // surface to the nearest non-table obstacle's face
   double table_gap = 0.0;  // surface to the nearest other table's surface
   int beams = 0;           // beams from Pose_B's laser that end on it
+  int beams_alone = 0;     // beams that would end on it were nothing else in the way
   double farthest_hit = 0.0;
-  bool in_view = false;    // beams >= min_beams_on_table and farthest_hit <= view_range
+  bool in_view = false;    // beams >= min_beams_on_table, farthest_hit <= view_range, and
+                           //   beams >= clear_view_fraction * beams_alone
 };
 
 struct GeneratedWorld {
