@@ -6,20 +6,13 @@
 #include "assignment1/sim/occupancy_grid.h"
 #include "assignment1/sim/simulation.h"
 #include "assignment1/sim/world.h"
+#include "support/parse_error.h"
 
 using namespace assignment1;
 using namespace assignment1::sim;
 
 namespace {
-// The message of the WorldError that parsing `yaml` throws ("" when it parses).
-std::string parseError(const std::string& yaml) {
-  try {
-    parseWorld(yaml, "test.yaml");
-  } catch (const WorldError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test_support::parseError;
 const char* kRobot = "robot: {start: [0, 0, 0]}\n";
 }  // namespace
 

@@ -12,6 +12,7 @@
 
 #include "assignment1/sim/world.h"
 #include "assignment1/worldgen/world_generator.h"
+#include "support/parse_error.h"
 
 using namespace assignment1;
 using namespace assignment1::sim;
@@ -112,14 +113,7 @@ std::vector<Seen> castScan(const World& w, const Pose2D& base, double* nearest_l
   return seen;
 }
 
-std::string parseError(const std::string& yaml) {
-  try {
-    parseWorld(yaml, "test.yaml");
-  } catch (const WorldError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test_support::parseError;
 
 }  // namespace
 
