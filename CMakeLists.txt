@@ -154,6 +154,7 @@ install(TARGETS assignment1_worldgen assignment1_eval generate_world evaluate_wo
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_worldgen test/unit/test_world_generator.cpp test/unit/test_scoring.cpp test/unit/main.cpp)
   target_link_libraries(test_worldgen assignment1_worldgen assignment1_eval)
+  target_include_directories(test_worldgen PRIVATE test)
   target_compile_definitions(test_worldgen PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
   # The table detector on generated worlds: a regression test and its figures (README "The detectors").
   catkin_add_gtest(test_detector_worlds test/unit/test_detector_worlds.cpp test/unit/main.cpp)
