@@ -40,7 +40,8 @@ add_library(assignment1_sim
 target_include_directories(assignment1_sim PUBLIC include PRIVATE ${BULLET_INCLUDE_DIRS})
 target_link_libraries(assignment1_sim PUBLIC ${BULLET_LIBRARIES} yaml-cpp)
 
-add_library(assignment1_nav src/nav/costmap.cpp src/nav/planner.cpp src/nav/path_tracker.cpp src/nav/navigator.cpp)
+add_library(assignment1_nav src/nav/costmap.cpp src/nav/planner.cpp src/nav/path_tracker.cpp src/nav/navigator.cpp
+  src/nav/move_base_layout.cpp)
 target_include_directories(assignment1_nav PUBLIC include)
 
 add_library(assignment1_mission src/mission/corridor_law.cpp src/mission/table_detector.cpp src/mission/cluster_plot.cpp
@@ -110,6 +111,8 @@ if(CATKIN_ENABLE_TESTING)
   endif()
   target_link_libraries(test_sim_core assignment1_sim assignment1_nav assignment1_mission)
   target_compile_definitions(test_sim_core PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+  catkin_add_gtest(test_move_base_layout test/unit/test_move_base_layout.cpp test/unit/main.cpp)
+  target_link_libraries(test_move_base_layout assignment1_nav)
   catkin_add_gtest(test_conversions test/unit/test_conversions.cpp test/unit/main.cpp)
   target_link_libraries(test_conversions assignment1_ros_conversions)
 

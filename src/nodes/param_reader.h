@@ -12,6 +12,7 @@
 #include <cerrno>  // program_invocation_short_name (glibc)
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -22,6 +23,9 @@ namespace assignment1 {
 class ParamReader {
  public:
   explicit ParamReader(const ros::NodeHandle& nh) : nh_(nh) {}
+
+  /// The namespace it reads, for parameters read by other means (see known()).
+  const ros::NodeHandle& node() const { return nh_; }
 
   /// A number in [lo, hi]. A NaN default means "optional": unset stays NaN and unpublished.
   double number(const std::string& name, double fallback, double lo = -INFINITY, double hi = INFINITY) {
@@ -67,8 +71,13 @@ class ParamReader {
   /// NodeHandle::getParam: it and everything below it are not unknown.
   void known(const std::string& name) { remember(name); }
 
+  /// `name`'s value came from another parameter (`from`): its problems say so.
+  void setFrom(const std::string& name, const std::string& from) { from_[nh_.resolveName(name)] = from; }
+
   void problem(const std::string& name, const std::string& what) {
-    problems_.push_back(nh_.resolveName(name) + ": " + what);
+    const std::string resolved = nh_.resolveName(name);
+    const auto from = from_.find(resolved);
+    problems_.push_back(resolved + (from == from_.end() ? "" : " (set from " + from->second + ")") + ": " + what);
   }
   const std::vector<std::string>& problems() const { return problems_; }
 
@@ -128,6 +137,7 @@ class ParamReader {
 
   ros::NodeHandle nh_;
   std::vector<std::string> problems_;
+  std::map<std::string, std::string> from_;  // resolved name -> the parameter its value came from
   std::set<std::string> read_;                // resolved names asked for
   mutable std::set<std::string> warned_;      // unknown names already warned about
 };
