@@ -1,0 +1,27 @@
+DWAPlannerROS:
+  max_vel_x: 0.5
+  min_vel_x: -0.1
+  max_vel_y: 0.0
+  min_vel_y: 0.0
+  max_trans_vel: 0.5
+  min_trans_vel: 0.08
+  max_rot_vel: 0.9
+  min_rot_vel: 0.3
+  acc_lim_x: 1.2
+  acc_lim_y: 0.0
+  acc_lim_theta: 1.8
+  xy_goal_tolerance: 0.12
+  yaw_goal_tolerance: 0.08
+  latch_xy_goal_tolerance: false
+  sim_time: 1.5
+  vx_samples: 6
+  vy_samples: 1
+  vtheta_samples: 20
+  path_distance_bias: 32.0
+  goal_distance_bias: 24.0
+  occdist_scale: 0.01
+  forward_point_distance: 0.325
+  stop_time_buffer: 0.2
+  oscillation_reset_dist: 0.05
+  publish_traj_pc: false
+  publish_cost_grid_pc: false
