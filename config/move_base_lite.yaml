@@ -1,5 +1,9 @@
-# Parameters of `move_base_lite` (private, ~name), with their defaults; names and defaults are
-# move_base's (and its planners') where those exist. The code has the same defaults.
+# Parameters of `move_base_lite` (private, ~name), with their defaults; the code has the same.
+# This is the node's own, flat layout. Names are move_base's (and its planners', costmap_2d's)
+# where those exist; so are the defaults, except those marked "move_base: ...", which README
+# ("The navigation node", "Parameters") explains. A move_base parameter set (~global_costmap/...,
+# ~local_costmap/..., ~TrajectoryPlannerROS/... or ~DWAPlannerROS/...) loads too and wins over
+# these names: see README "Two parameter layouts".
 
 controller_frequency: 20.0    # Hz: control loop and feedback
 planner_patience: 5.0         # s without a valid plan before the goal is aborted
@@ -8,7 +12,7 @@ progress_distance: 0.05       # m moved, or
 progress_angle: 0.1           # rad turned, count as progress
 planner_frequency: 0.0        # Hz; 0 plans on a new goal and whenever the path is blocked
 global_frame: map
-robot_base_frame: base_footprint
+robot_base_frame: base_footprint  # move_base: base_link; the simulator's and Tiago's base frame
 
 # goal tolerances (base_local_planner's defaults)
 xy_goal_tolerance: 0.10       # m
@@ -17,12 +21,12 @@ stopped_vel_x: 0.01           # m/s and
 stopped_vel_theta: 0.02       # rad/s: below both (odom) the robot counts as stopped at the goal
 
 # velocity and acceleration limits
-max_vel_x: 0.55               # m/s (as in the Tiago navigation configuration)
-min_vel_x: 0.05               # m/s while following a path
+max_vel_x: 0.55               # m/s (as in the Tiago navigation configuration; move_base: 0.5)
+min_vel_x: 0.05               # m/s while following a path (move_base: 0.1)
 max_vel_theta: 1.0            # rad/s
-min_in_place_vel_theta: 0.2   # rad/s, the final turn's slowest speed
-acc_lim_x: 1.0                # m/s^2
-acc_lim_theta: 2.0            # rad/s^2
+min_in_place_vel_theta: 0.2   # rad/s, the final turn's slowest speed (move_base: 0.4)
+acc_lim_x: 1.0                # m/s^2 (move_base: 2.5, the base's own limit in simulator.yaml)
+acc_lim_theta: 2.0            # rad/s^2 (move_base: 3.2, likewise)
 
 # path following (pure pursuit)
 lookahead: 0.4                # m
@@ -32,9 +36,9 @@ arc_check_margin: 0.15        # m: the next command's arc must be clear for the 
 blocked_path_lookahead: 2.0   # m of the plan checked against new obstacles every cycle
 
 # costmap
-robot_radius: 0.27            # m: cells nearer an obstacle than this are lethal
+robot_radius: 0.27            # m: cells nearer an obstacle than this are lethal (move_base: 0.46; PMB2's disc)
 inflation_radius: 0.55        # m: the cost decays to zero here
-cost_scaling_factor: 5.0      # 1/m: how fast it decays
+cost_scaling_factor: 5.0      # 1/m: how fast it decays (move_base: 10)
 cost_factor: 3.0              # the planner pays (1 + cost_factor) per metre through the most inflated cells
 start_escape_radius: 0.5      # m: a robot too close to an obstacle may plan from a free cell this near
 obstacle_range: 2.5           # m: laser hits nearer than this are marked (what the map lacks)
