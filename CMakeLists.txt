@@ -40,7 +40,8 @@ add_library(assignment1_sim
 target_include_directories(assignment1_sim PUBLIC include PRIVATE ${BULLET_INCLUDE_DIRS})
 target_link_libraries(assignment1_sim PUBLIC ${BULLET_LIBRARIES} yaml-cpp)
 
-add_library(assignment1_nav src/nav/costmap.cpp src/nav/planner.cpp src/nav/path_tracker.cpp src/nav/navigator.cpp)
+add_library(assignment1_nav src/nav/costmap.cpp src/nav/planner.cpp src/nav/path_tracker.cpp src/nav/navigator.cpp
+  src/nav/self_filter.cpp)
 target_include_directories(assignment1_nav PUBLIC include)
 
 add_library(assignment1_mission src/mission/corridor_law.cpp src/mission/table_detector.cpp src/mission/cluster_plot.cpp
@@ -65,6 +66,10 @@ add_executable(move_base_lite src/nodes/move_base_lite_node.cpp src/nodes/move_b
 target_link_libraries(move_base_lite assignment1_nav assignment1_ros_conversions ${catkin_LIBRARIES})
 add_dependencies(move_base_lite ${PROJECT_NAME}_generate_messages_cpp)
 
+# The chassis filter for a navigation stack that reads the raw scan (simulation.launch nav:=real).
+add_executable(scan_self_filter src/nodes/scan_self_filter.cpp)
+target_link_libraries(scan_self_filter assignment1_nav assignment1_ros_conversions ${catkin_LIBRARIES})
+
 add_executable(server src/nodes/server_node.cpp src/nodes/mission_server.cpp src/nodes/lockstep_participant.cpp)
 target_link_libraries(server assignment1_mission assignment1_ros_conversions opencv_imgcodecs ${catkin_LIBRARIES})
 add_dependencies(server ${PROJECT_NAME}_generate_messages_cpp)
@@ -73,6 +78,7 @@ catkin_install_python(PROGRAMS scripts/client scripts/sim_monitor scripts/evalua
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS assignment1_sim assignment1_nav assignment1_mission assignment1_ros_conversions simulator move_base_lite server
+  scan_self_filter
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -110,6 +116,9 @@ if(CATKIN_ENABLE_TESTING)
   endif()
   target_link_libraries(test_sim_core assignment1_sim assignment1_nav assignment1_mission)
   target_compile_definitions(test_sim_core PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+  catkin_add_gtest(test_self_filter test/unit/test_self_filter.cpp test/unit/main.cpp)
+  target_link_libraries(test_self_filter assignment1_nav assignment1_sim)
+  target_compile_definitions(test_self_filter PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
   catkin_add_gtest(test_conversions test/unit/test_conversions.cpp test/unit/main.cpp)
   target_link_libraries(test_conversions assignment1_ros_conversions)
 
