@@ -137,6 +137,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/faults.test)
   add_rostest(test/ros/clock_faults.test)
   add_rostest(test/ros/sender_faults.test)
+  add_rostest(test/ros/scan_self_filter.test)
 endif()
 
 # ---- world generator: a ROS-free core library, a plain command and its unit test ----

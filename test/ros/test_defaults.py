@@ -9,7 +9,8 @@ import rospy
 import rostest
 import yaml
 
-NODES = {"simulator": "simulator", "move_base": "move_base_lite", "server": "server"}
+NODES = {"simulator": "simulator", "move_base": "move_base_lite", "server": "server",
+         "scan_self_filter": "scan_self_filter"}
 
 
 class DefaultsTest(unittest.TestCase):
