@@ -74,7 +74,7 @@ add_executable(server src/nodes/server_node.cpp src/nodes/mission_server.cpp src
 target_link_libraries(server assignment1_mission assignment1_ros_conversions opencv_imgcodecs ${catkin_LIBRARIES})
 add_dependencies(server ${PROJECT_NAME}_generate_messages_cpp)
 
-catkin_install_python(PROGRAMS scripts/client scripts/sim_monitor scripts/evaluate
+catkin_install_python(PROGRAMS scripts/client scripts/sim_monitor scripts/evaluate scripts/check_nav
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS assignment1_sim assignment1_nav assignment1_mission assignment1_ros_conversions simulator move_base_lite server
@@ -138,6 +138,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/clock_faults.test)
   add_rostest(test/ros/sender_faults.test)
   add_rostest(test/ros/scan_self_filter.test)
+  add_rostest(test/ros/nav_real.test)
 endif()
 
 # ---- world generator: a ROS-free core library, a plain command and its unit test ----

@@ -14,7 +14,8 @@
   <!-- the simulation's -->
   <arg name="world" default="robotics_library" doc="a name in worlds/ or a path to a world file"/>
   <arg name="rtf" default="1.0" doc="real-time factor: 1 real time, N faster, 0 as fast as possible (in lockstep)"/>
-  <arg name="lockstep" default="$(eval float(arg('rtf')) == 0)" doc="sim time waits for the server and move_base_lite at every instant: the same answer on every run, as fast as the machine allows (README &quot;Lockstep&quot;); on by default at rtf 0"/>
+  <arg name="nav" default="lite" doc="lite: move_base_lite; real: the navigation stack's move_base (not in Debian: README &quot;Against the real robot&quot;)"/>
+  <arg name="lockstep" default="$(eval float(arg('rtf')) == 0 and arg('nav') == 'lite')" doc="sim time waits for the server and move_base_lite at every instant: the same answer on every run, as fast as the machine allows (README &quot;Lockstep&quot;); on by default at rtf 0 with nav:=lite (the real move_base does not take part)"/>
   <arg name="rviz" default="false" doc="start RViz with rviz/mission.rviz (Debian's rviz package)"/>
   <arg name="start_x" default="world" doc="the robot's start x in map (m); world: the world file's"/>
   <arg name="start_y" default="world" doc="the robot's start y in map (m); world: the world file's"/>
@@ -24,8 +25,9 @@
   <include file="$(find assignment1)/launch/simulation.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="rtf" value="$(arg rtf)"/>
+    <arg name="nav" value="$(arg nav)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
-    <arg name="lockstep_wait_for" value="move_base server"/>
+    <arg name="lockstep_wait_for" value="$(eval 'move_base server' if arg('nav') == 'lite' else 'server')"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="start_x" value="$(arg start_x)"/>
     <arg name="start_y" value="$(arg start_y)"/>

@@ -1,9 +1,11 @@
 <!-- The simulated robot and its navigation: the simulator and move_base_lite (the node is
-     named move_base, so the action is /move_base as with the real navigation stack). -->
+     named move_base, so the action is /move_base as with the real navigation stack), or with
+     nav:=real the real move_base (config/real_move_base/) reading scan_self_filter's scan. -->
 <launch>
   <arg name="world" default="robotics_library" doc="a name in worlds/ or a path to a world file"/>
   <arg name="rtf" default="1.0" doc="real-time factor: 1 real time, N faster, 0 as fast as possible"/>
-  <arg name="lockstep" default="$(eval float(arg('rtf')) == 0)" doc="sim time waits for move_base_lite and the server (if started with lockstep:=true) at every instant: the same answer on every run, as fast as the machine allows (README &quot;Lockstep&quot;); on by default at rtf 0"/>
+  <arg name="nav" default="lite" doc="lite: move_base_lite; real: the navigation stack's move_base with config/real_move_base/ and scan_self_filter, where it is installed (it is not in Debian: README &quot;Against the real robot&quot;); roslaunch stops with one line saying so where it is not"/>
+  <arg name="lockstep" default="$(eval float(arg('rtf')) == 0 and arg('nav') == 'lite')" doc="sim time waits for move_base_lite and the server (if started with lockstep:=true) at every instant: the same answer on every run, as fast as the machine allows (README &quot;Lockstep&quot;); on by default at rtf 0 with nav:=lite (the real move_base does not take part)"/>
   <arg name="lockstep_wait_for" default="move_base" doc="in lockstep, sim time stands still until these nodes (space-separated) have joined"/>
   <arg name="rviz" default="false" doc="start RViz with rviz/mission.rviz (Debian's rviz package)"/>
   <arg name="start_x" default="world" doc="the robot's start x in map (m); world: the world file's"/>
@@ -21,10 +23,28 @@
     <arg name="start_yaw_deg" value="$(arg start_yaw_deg)"/>
     <arg name="output" value="$(arg output)"/>
   </include>
-  <node pkg="assignment1" type="move_base_lite" name="move_base" output="$(arg output)">
+  <node if="$(eval arg('nav') == 'lite')" pkg="assignment1" type="move_base_lite" name="move_base" output="$(arg output)">
     <rosparam file="$(find assignment1)/config/move_base_lite.yaml" command="load"/>
     <param name="lockstep" value="$(arg lockstep)" type="bool"/>
     <remap from="collisions" to="simulator/collisions"/>
   </node>
+  <group unless="$(eval arg('nav') == 'lite')">
+    <!-- Run while roslaunch parses, before anything starts: where move_base is not installed
+         (or nav is neither lite nor real) it prints one line and fails, and roslaunch exits 1. -->
+    <param name="real_move_base" command="$(find assignment1)/scripts/check_nav $(arg nav)"/>
+    <!-- costmap_2d would mark the laser's chassis returns and inflate them over the robot -->
+    <node pkg="assignment1" type="scan_self_filter" name="scan_self_filter" output="$(arg output)">
+      <rosparam file="$(find assignment1)/config/scan_self_filter.yaml" command="load"/>
+    </node>
+    <node pkg="move_base" type="move_base" name="move_base" output="$(arg output)">
+      <rosparam file="$(find assignment1)/config/real_move_base/costmap_common_params.yaml" command="load" ns="global_costmap"/>
+      <rosparam file="$(find assignment1)/config/real_move_base/costmap_common_params.yaml" command="load" ns="local_costmap"/>
+      <rosparam file="$(find assignment1)/config/real_move_base/global_costmap_params.yaml" command="load"/>
+      <rosparam file="$(find assignment1)/config/real_move_base/local_costmap_params.yaml" command="load"/>
+      <rosparam file="$(find assignment1)/config/real_move_base/move_base_params.yaml" command="load"/>
+      <rosparam file="$(find assignment1)/config/real_move_base/dwa_local_planner_params.yaml" command="load"/>
+      <remap from="scan" to="scan_filtered"/>
+    </node>
+  </group>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find assignment1)/rviz/mission.rviz"/>
 </launch>
