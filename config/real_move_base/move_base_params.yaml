@@ -9,13 +9,10 @@ controller_patience: 15.0     # s, move_base_lite's (move_base's default)
 planner_frequency: 0.0        # Hz, move_base_lite's: plan on a new goal and when the path is blocked
 shutdown_costmaps: false
 
-# move_base's default recoveries, with clear_costmap_recovery's layer_names set to the obstacle
-# layer's name (costmap_common_params.yaml): its default ["obstacles"] names no layer here, and
-# a reset would clear nothing.
-recovery_behaviors:
-  - {name: conservative_reset, type: clear_costmap_recovery/ClearCostmapRecovery}
-  - {name: rotate_recovery, type: rotate_recovery/RotateRecovery}
-  - {name: aggressive_reset, type: clear_costmap_recovery/ClearCostmapRecovery}
+# move_base's default recoveries (conservative_reset, rotate_recovery, aggressive_reset, with
+# its reset distances), with clear_costmap_recovery's layer_names set to the obstacle layer's
+# name (costmap_common_params.yaml): its default ["obstacles"] names no layer here, and a reset
+# would clear nothing. (No recovery_behaviors list: one would drop the default distances.)
 conservative_reset:
   layer_names: [obstacle_layer]
 aggressive_reset:
