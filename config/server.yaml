@@ -11,16 +11,26 @@ collision_x: 0.7             # m: a closest point with |x| < collision_x and
 collision_y: 0.2             # m:   |y| < collision_y is on the collision path (report)
 avoidance_gain: 1.0          # rad/s * m: such a point turns the robot by gain / distance
 # centering mode only
-centering_gain: 1.5          # rad/s per m of offset from the corridor's middle
+centering_gain: 0.8          # rad/s at a wall: times the offset from the corridor's middle as a
+                             #   share of its half-width, (left - right) / (left + right)
 heading_gain: 1.0            # rad/s per rad of the (clipped) goal angle
+path_length: 1.2             # m: the goal is the bearing nearest the farthest reading's along
+                             #   which the robot could drive straight this far without meeting
+                             #   a return (none such: the farthest reading's, as in the report)
+path_half_width: 0.3         # m: the half-width of that straight path (robot radius 0.27 + margin)
+laser_offset: 0.202          # m: the laser ahead of the robot's centre (base_link): the paths
+                             #   start at the centre, which the robot turns about
 max_goal_angle: 0.6          # rad: the goal angle is clipped to this
 max_angular_velocity: 1.0    # rad/s
 side_sector_min: 1.0         # rad: side walls are looked for at bearings between these,
 side_sector_max: 1.8         #   on either side
 # end of the corridor, from the laser alone
-corridor_near: 0.9           # m: both side walls nearer than this: in the corridor
-corridor_far: 1.0            # m: then both farther than this: the end
-corridor_enter_scans: 30     # scans in a row with both walls near: in the corridor (more than
+corridor_max_width: 2.0      # m: side walls nearer than this in sum (the corridor's measured
+                             #   width, whatever the robot's offset): in the corridor; the
+                             #   law centres only there
+corridor_far: 1.0            # m: then both farther than this: the end (at least
+                             #   corridor_max_width / 2: no pose inside a corridor passes this)
+corridor_enter_scans: 30     # scans in a row between two walls: in the corridor (more than
                              #   the posts of a doorway take to pass at 0.1 m/s)
 corridor_exit_scans: 3       # scans in a row with both walls far after that: the end
 

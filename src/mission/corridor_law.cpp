@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace assignment1::mission {
 
@@ -75,16 +76,61 @@ CorridorCommand CorridorLaw::report(const Scan& scan) {
   return out;
 }
 
+// The goal the robot can drive straight to: of the bearings (from the robot's centre, which
+// it turns about) along which its disc, driving straight, would meet no return within
+// path_length - the report's collision path, swept along that bearing -, the one nearest to
+// the farthest reading's. The report's farthest reading, seen at a steep angle through a
+// doorway or past the end of a corridor wall, is not reachable while the edge is in the way;
+// this one leads past the edge instead. When no bearing is clear: the farthest reading.
+double clearGoalAngle(const Scan& scan, const CorridorLawConfig& c, double farthest, bool* clear) {
+  const int n = int(scan.ranges.size());
+  const int lo = std::min(c.ignored_beams, n), hi = std::max(lo, n - c.ignored_beams);
+  std::vector<Vec2> points;  // the returns, in the robot's frame (the laser is laser_offset ahead)
+  std::vector<int> candidates;  // beams that reach at least path_length
+  for (int i = lo; i < hi; ++i) {
+    if (!scan.valid(size_t(i))) continue;
+    points.push_back(scan.point(size_t(i)) + Vec2{c.laser_offset, 0.0});
+    if (scan.ranges[size_t(i)] >= c.path_length) candidates.push_back(int(points.size()) - 1);
+  }
+  const Vec2 goal = polarToCartesian(1.0, farthest) + Vec2{c.laser_offset, 0.0};
+  const double goal_bearing = std::atan2(goal.y, goal.x);
+  std::vector<std::pair<double, double>> order;  // (how far off the goal, bearing)
+  for (const int k : candidates) {
+    const double b = std::atan2(points[size_t(k)].y, points[size_t(k)].x);
+    order.emplace_back(std::abs(b - goal_bearing), b);
+  }
+  std::sort(order.begin(), order.end());
+  for (const auto& [off, b] : order) {
+    const double cb = std::cos(b), sb = std::sin(b);
+    bool blocked = false;
+    for (const Vec2& p : points) {
+      const double along = p.x * cb + p.y * sb;
+      if (along > 0.0 && along <= c.path_length && std::abs(p.y * cb - p.x * sb) < c.path_half_width) {
+        blocked = true;
+        break;
+      }
+    }
+    if (!blocked) {
+      *clear = true;
+      return b;
+    }
+  }
+  *clear = false;
+  return farthest;
+}
+
 CorridorCommand CorridorLaw::centering(const Scan& scan) {
   CorridorCommand out;
   reportTerms(scan, config_, &out);
   sideDistances(scan, config_.ignored_beams, config_.side_sector_min, config_.side_sector_max, &out.left, &out.right);
-  // Head for the far end, but no more sharply than max_goal_angle: a far reading seen at a
-  // steep angle through a doorway would otherwise turn the robot into the door's edge.
+  // Head for the farthest return the robot can drive straight to, no more sharply than
+  // max_goal_angle.
+  out.goal_angle = clearGoalAngle(scan, config_, out.goal_angle, &out.goal_clear);
   const double heading = config_.heading_gain * std::clamp(out.goal_angle, -config_.max_goal_angle, config_.max_goal_angle);
-  // Between two walls, steer to the middle: half the difference of the side distances.
-  const bool between_walls = std::isfinite(out.left) && std::isfinite(out.right) && out.left + out.right < 2.5;
-  const double centering = between_walls ? config_.centering_gain * 0.5 * (out.left - out.right) : 0.0;
+  // Between two walls, steer to the middle: the offset from it as a share of the half-width
+  // (-1 at the right wall, +1 at the left), so the gain means the same in any corridor.
+  const bool between_walls = std::isfinite(out.left) && std::isfinite(out.right) && out.left + out.right < config_.centering_max_width;
+  const double centering = between_walls ? config_.centering_gain * (out.left - out.right) / (out.left + out.right) : 0.0;
   out.error = heading + centering + out.z_rot_clockwise + out.z_rot_counterclockwise;
   return out;
 }
@@ -93,7 +139,8 @@ bool CorridorEndDetector::update(const Scan& scan) {
   if (done_) return true;
   double left, right;
   sideDistances(scan, config_.ignored_beams, config_.side_sector_min, config_.side_sector_max, &left, &right);
-  const bool near = left < config_.near && right < config_.near;
+  // The measured width, not each side: a robot off the middle of a wide corridor is in it too.
+  const bool near = left + right < config_.max_width;
   const bool far = left > config_.far && right > config_.far;
   near_count_ = near ? near_count_ + 1 : 0;
   far_count_ = far ? far_count_ + 1 : 0;

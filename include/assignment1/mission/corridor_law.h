@@ -19,7 +19,11 @@ struct CorridorLawConfig {
   double collision_y = 0.2;       // m: |y| below this is on the collision path
   double avoidance_gain = 1.0;    // rad/s * m: a collision point turns by gain / distance
   // centering mode
-  double centering_gain = 1.5;    // rad/s per metre of offset from the corridor's middle
+  double centering_gain = 0.8;    // rad/s at a wall (offset from the middle / half-width = 1)
+  double centering_max_width = 2.0;  // m: side walls nearer than this in sum: a corridor's
+  double path_length = 1.2;       // m: the goal's bearing must be free straight ahead this far
+  double path_half_width = 0.3;   // m:   for the robot's disc (its radius and a margin)
+  double laser_offset = 0.202;    // m: the laser ahead of the robot's centre (base_link)
   double heading_gain = 1.0;      // rad/s per rad of the goal angle
   double side_sector_min = 1.0;   // rad: the side walls are looked for between these
   double side_sector_max = 1.8;   //   bearings (either side; the chassis beams begin past 1.8)
@@ -31,6 +35,7 @@ struct CorridorLawConfig {
 struct CorridorCommand {
   double linear = 0.0, angular = 0.0;
   double goal_angle = 0.0;
+  bool goal_clear = false;         // centering mode: the goal's path is clear
   double z_rot_clockwise = 0.0, z_rot_counterclockwise = 0.0;
   double error = 0.0;
   double left = 0.0, right = 0.0;  // lateral distances to the side walls (centering mode)
@@ -58,18 +63,20 @@ void sideDistances(const Scan& scan, int ignored_beams, double sector_min, doubl
                    double* right);
 
 struct CorridorEndConfig {
-  double near = 0.9;    // m: both side walls nearer than this: in the corridor
-  double far = 1.0;     // m: both farther than this (or gone) after being in it: the end
-  int enter_scans = 30;   // scans in a row with both walls near: in the corridor (3 s at
-                          //   0.1 m/s, longer than a doorway's posts take to pass)
+  double max_width = 2.0;  // m: the side walls nearer than this in sum: in a corridor
+  double far = 1.0;        // m: both farther than this (or gone) after being in it: the end; at
+                           //   least max_width / 2, so that no pose in a corridor looks like its end
+  int enter_scans = 30;   // scans in a row between two walls: in the corridor (3 s at 0.1 m/s,
+                          //   longer than a doorway's posts take to pass)
   int exit_scans = 3;     // scans in a row with both far after that: the end
   int ignored_beams = 20;
   double side_sector_min = 1.0;
   double side_sector_max = 1.8;
 };
 
-/// Detects the end of the corridor from the laser alone: both side walls were near for a few
-/// scans, and then both are far (or gone) for a few scans.
+/// Detects the end of the corridor from the laser alone: the side walls were those of a
+/// corridor (together nearer than max_width, whatever the robot's offset) for a few scans,
+/// and then both are far (or gone) for a few scans.
 class CorridorEndDetector {
  public:
   explicit CorridorEndDetector(const CorridorEndConfig& config) : config_(config) {}
