@@ -146,4 +146,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_worldgen test/unit/test_world_generator.cpp test/unit/main.cpp)
   target_link_libraries(test_worldgen assignment1_worldgen)
   target_compile_definitions(test_worldgen PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+  # The corridor law on generated worlds, closed on the simulator core.
+  catkin_add_gtest(test_corridor_family test/unit/test_corridor_family.cpp test/unit/main.cpp)
+  target_include_directories(test_corridor_family PRIVATE test)
+  target_link_libraries(test_corridor_family assignment1_worldgen assignment1_mission assignment1_nav assignment1_sim)
 endif()
