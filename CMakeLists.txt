@@ -116,14 +116,11 @@ if(CATKIN_ENABLE_TESTING)
   endif()
   target_link_libraries(test_sim_core assignment1_sim assignment1_nav assignment1_mission)
   target_compile_definitions(test_sim_core PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
-<<<<<<< HEAD
   catkin_add_gtest(test_move_base_layout test/unit/test_move_base_layout.cpp test/unit/main.cpp)
   target_link_libraries(test_move_base_layout assignment1_nav)
-=======
   catkin_add_gtest(test_self_filter test/unit/test_self_filter.cpp test/unit/main.cpp)
   target_link_libraries(test_self_filter assignment1_nav assignment1_sim)
   target_compile_definitions(test_self_filter PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
->>>>>>> realnav
   catkin_add_gtest(test_conversions test/unit/test_conversions.cpp test/unit/main.cpp)
   target_link_libraries(test_conversions assignment1_ros_conversions)
 
@@ -173,6 +170,10 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_worldgen assignment1_worldgen assignment1_eval)
   target_include_directories(test_worldgen PRIVATE test)
   target_compile_definitions(test_worldgen PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+  # The corridor law on generated worlds, closed on the simulator core.
+  catkin_add_gtest(test_corridor_family test/unit/test_corridor_family.cpp test/unit/main.cpp)
+  target_include_directories(test_corridor_family PRIVATE test)
+  target_link_libraries(test_corridor_family assignment1_worldgen assignment1_mission assignment1_nav assignment1_sim)
   # The table detector on generated worlds: a regression test and its figures (README "The detectors").
   catkin_add_gtest(test_detector_worlds test/unit/test_detector_worlds.cpp test/unit/main.cpp)
   target_include_directories(test_detector_worlds PRIVATE test)
