@@ -174,6 +174,10 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_corridor_family test/unit/test_corridor_family.cpp test/unit/main.cpp)
   target_include_directories(test_corridor_family PRIVATE test)
   target_link_libraries(test_corridor_family assignment1_worldgen assignment1_mission assignment1_nav assignment1_sim)
+  # The whole mission on 20 generated worlds it was not tuned on (README "Evaluation").
+  catkin_add_gtest(test_mission_worlds test/unit/test_mission_worlds.cpp test/unit/main.cpp)
+  target_include_directories(test_mission_worlds PRIVATE test)
+  target_link_libraries(test_mission_worlds assignment1_eval assignment1_worldgen assignment1_mission)
   # The table detector on generated worlds: a regression test and its figures (README "The detectors").
   catkin_add_gtest(test_detector_worlds test/unit/test_detector_worlds.cpp test/unit/main.cpp)
   target_include_directories(test_detector_worlds PRIVATE test)
