@@ -10,7 +10,7 @@ import time
 import actionlib
 import rospy
 
-from assignment1.msg import InfoAction, InfoGoal
+from assignment1.msg import InfoAction, InfoActionFeedback, InfoActionResult, InfoGoal
 
 
 def main():
@@ -20,10 +20,19 @@ def main():
     client.wait_for_server()  # (tools/bench puts a wall-time limit on the whole run)
     time.sleep(0.5)  # the server's publishers connect to us
     goal = InfoGoal(pose_B_x=11.0, pose_B_y=0.0, pose_B_yaw=math.radians(-45.0), motion_control_law=1)
-    wall0, sim0 = time.time(), rospy.get_time()
+    # Sim time from the server's own stamps (its first feedback, at the goal, and its result):
+    # this node's /clock may lag (in lockstep /clock goes out only at the participants' turns).
+    stamps = {}
+    rospy.Subscriber("assignment1/feedback", InfoActionFeedback, lambda m: stamps.setdefault("first", m.header.stamp))
+    rospy.Subscriber("assignment1/result", InfoActionResult, lambda m: stamps.__setitem__("result", m.header.stamp))
+    time.sleep(0.5)  # those subscriptions connect
+    wall0 = time.time()
     client.send_goal(goal)
     client.wait_for_result()
-    wall, sim = time.time() - wall0, rospy.get_time() - sim0
+    wall = time.time() - wall0
+    while "result" not in stamps and time.time() - wall0 < wall + 2.0:
+        time.sleep(0.01)
+    sim = (stamps["result"] - stamps["first"]).to_sec() if "result" in stamps and "first" in stamps else float("nan")
     state = actionlib.GoalStatus.to_string(client.get_state())
     print("%s: %s, %.1f s of sim time in %.2f s of wall time (%.0fx real time), %d tables" %
           (label, state, sim, wall, sim / wall, len(client.get_result().obstacles_positions_x)))
