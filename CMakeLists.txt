@@ -160,7 +160,6 @@ target_include_directories(assignment1_eval PUBLIC include)
 add_executable(evaluate_worlds src/tools/evaluate_worlds.cpp)
 target_link_libraries(evaluate_worlds assignment1_eval assignment1_worldgen assignment1_mission assignment1_nav assignment1_sim
   Threads::Threads)
-target_include_directories(evaluate_worlds PRIVATE test)
 install(TARGETS assignment1_worldgen assignment1_eval generate_world evaluate_worlds
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -3,7 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "assignment1/nav/planner.h"
-#include "support/closed_loop.h"
+#include "assignment1/eval/closed_loop.h"
 
 using namespace assignment1;
 

@@ -12,7 +12,7 @@
 
 #include "assignment1/mission/table_detector.h"
 #include "assignment1/worldgen/world_generator.h"
-#include "support/closed_loop.h"
+#include "assignment1/eval/closed_loop.h"
 
 namespace assignment1::detector_eval {
 

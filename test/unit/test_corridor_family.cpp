@@ -9,7 +9,7 @@
 
 #include "assignment1/mission/mission.h"
 #include "assignment1/worldgen/world_generator.h"
-#include "support/closed_loop.h"
+#include "assignment1/eval/closed_loop.h"
 
 using namespace assignment1;
 

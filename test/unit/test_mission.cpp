@@ -12,7 +12,7 @@
 #include "assignment1/mission/corridor_law.h"
 #include "assignment1/mission/mission.h"
 #include "assignment1/mission/table_detector.h"
-#include "support/closed_loop.h"
+#include "assignment1/eval/closed_loop.h"
 
 using namespace assignment1;
 using namespace assignment1::mission;

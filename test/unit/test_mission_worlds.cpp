@@ -8,7 +8,7 @@
 
 #include "assignment1/eval/scoring.h"
 #include "assignment1/worldgen/world_generator.h"
-#include "support/closed_loop.h"
+#include "assignment1/eval/closed_loop.h"
 
 using namespace assignment1;
 

@@ -10,7 +10,7 @@
 #include "assignment1/nav/planner.h"
 #include "assignment1/sim/occupancy_grid.h"
 #include "assignment1/sim/unicycle.h"
-#include "support/closed_loop.h"
+#include "assignment1/eval/closed_loop.h"
 
 using namespace assignment1;
 using namespace assignment1::nav;
