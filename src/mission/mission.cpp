@@ -46,6 +46,7 @@ Mission::Step Mission::start(const MissionGoal& goal, double now) {
   corridor_end_ = CorridorEndDetector(config_.corridor_end);
   detection_scans_.clear();
   progress_sent_ = false;
+  last_progress_line_.clear();
   Step s;
   if (goal.motion_control_law) {
     enter(Stage::kCorridor, now);
@@ -159,9 +160,11 @@ Mission::Step Mission::onMoveBaseFeedback(Vec2 robot, double now) {
   if (std::optional<Step> stop = checkTime(now)) return *stop;
   Step s;
   if (!progress_sent_ || now - last_progress_ >= config_.progress_period) {
-    s.feedback.push_back("Distance to Pose_B: " + fixed(norm(robot - Vec2{goal_.x, goal_.y}), 2) + " m");
+    std::string line = "Distance to Pose_B: " + fixed(norm(robot - Vec2{goal_.x, goal_.y}), 2) + " m";
     last_progress_ = now;
     progress_sent_ = true;
+    if (line != last_progress_line_) s.feedback.push_back(line);  // a line the user has read is not news
+    last_progress_line_ = std::move(line);
   }
   return s;
 }

@@ -116,6 +116,20 @@ TEST(Mission, RunsTheStagesInTheReportsOrder) {
   EXPECT_FALSE(m.active());
 }
 
+TEST(Mission, ADistanceLineIsNotRepeated) {
+  // The final turn on the spot at Pose_B: the distance stays the same, so does the line.
+  Mission m(config(), locateAtOrigin);
+  m.start({2.0, 0.0, 0.5, false}, 0.0);
+  ASSERT_TRUE(m.tick(0.1, true).move_base_goal.has_value());
+  std::vector<std::string> lines;
+  double t = 0.1;
+  for (int i = 0; i < 80; ++i) {  // 4 s at 20 Hz standing 0.09 m short, then 1 s a little nearer
+    const Mission::Step s = m.onMoveBaseFeedback({i < 60 ? 1.91 : 1.95, 0.0}, t += 0.05);
+    lines.insert(lines.end(), s.feedback.begin(), s.feedback.end());
+  }
+  EXPECT_EQ(lines, (std::vector<std::string>{"Distance to Pose_B: 0.09 m", "Distance to Pose_B: 0.05 m"}));
+}
+
 TEST(Mission, WithoutTheLawItStartsWithMoveBase) {
   Mission m(config(), locateAtOrigin);
   std::vector<Mission::Step> steps;

@@ -135,6 +135,7 @@ class Mission {
   double last_progress_ = 0.0;  // when the last "Distance to Pose_B" line went out
   double move_base_lost_since_ = -1.0;  // when move_base's server went away; -1: it is there
   bool progress_sent_ = false;
+  std::string last_progress_line_;  // the robot turning on the spot at Pose_B would repeat it
   int scans_taken_ = 0, scans_rejected_ = 0;  // in the current stage
   std::string last_rejection_;
   std::vector<Scan> detection_scans_;
