@@ -6,13 +6,10 @@ cannot is listed in one warning, nothing is called unknown, and a goal runs with
 The warning comes once, at startup, before a /rosout subscriber may be connected (see
 test_unknown_params.py): it is counted on the node's console, and /rosout must hold it at most once.
 """
-import ctypes
 import math
 import re
-import signal
-import subprocess
+import os
 import sys
-import threading
 import time
 import unittest
 
@@ -23,6 +20,9 @@ from actionlib_msgs.msg import GoalStatus
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Log
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from watched_node import WatchedNode  # noqa: E402
 
 # flat name -> the value move_base_config/ gives it (and where)
 USED = {
@@ -54,10 +54,6 @@ NOT_IGNORED = ["~local_costmap/robot_radius", "~local_costmap/inflation_layer/co
                "~global_costmap/robot_radius", "~DWAPlannerROS/max_vel_x", "~controller_frequency"]
 
 
-def die_with_parent():
-    ctypes.CDLL(None).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
-
-
 def listed(line):
     return re.sub(r"\x1b\[[0-9;]*m", "", line).split("does not implement:", 1)[1].strip().split(", ")
 
@@ -65,38 +61,13 @@ def listed(line):
 class MoveBaseConfigTest(unittest.TestCase):
     def setUp(self):
         rospy.init_node("test_move_base_config")
-        self.lock = threading.Lock()
-        self.console, self.rosout = [], []
-        rospy.Subscriber("/rosout", Log, self.on_log, queue_size=1000)
-        self.node = subprocess.Popen(
-            ["rosrun", "assignment1", "move_base_lite", "__name:=move_base", "collisions:=simulator/collisions"],
-            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, preexec_fn=die_with_parent)
-        self.reader = threading.Thread(target=self.read_console, daemon=True)
-        self.reader.start()
+        self.node = WatchedNode("move_base_lite", "move_base", "collisions:=simulator/collisions")
 
     def tearDown(self):
-        self.node.send_signal(signal.SIGINT)
-        try:
-            self.node.wait(timeout=15)
-        except subprocess.TimeoutExpired:
-            self.node.kill()
-            self.node.wait()
-        self.reader.join(5)
-
-    def on_log(self, msg):
-        if msg.name == "/move_base":
-            with self.lock:
-                self.rosout.append(msg)
-
-    def read_console(self):
-        for line in self.node.stdout:  # INFO on stdout, WARN on stderr: both
-            sys.stderr.write(line)
-            with self.lock:
-                self.console.append(line)
+        self.node.stop()
 
     def lines(self):
-        with self.lock:
-            return list(self.console), list(self.rosout)
+        return self.node.lines()
 
     def test_the_move_base_set_is_used_and_the_rest_listed_once(self):
         client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
@@ -146,7 +117,7 @@ class MoveBaseConfigTest(unittest.TestCase):
         for m in on_rosout:
             self.assertEqual(m.level, Log.WARN)
             self.assertIn(m.msg, warnings[0])
-        self.assertIsNone(self.node.poll(), "move_base_lite exited")
+        self.assertIsNone(self.node.proc.poll(), "move_base_lite exited")
 
 
 if __name__ == "__main__":

@@ -9,12 +9,9 @@ count is checked on the server's console (stderr: the same ROS_WARN lines, alway
 and /rosout for what holds whatever it got: never a line naming the known parameter, never a
 second warning, the warning's level and text as on the console when it came.
 """
-import ctypes
 import re
-import signal
-import subprocess
+import os
 import sys
-import threading
 import time
 import unittest
 
@@ -22,12 +19,11 @@ import rospy
 import rostest
 from rosgraph_msgs.msg import Log
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from watched_node import WatchedNode  # noqa: E402
+
 UNKNOWN = "/server/kpp"  # set by unknown_params.test, like a typo in config/server.yaml
 KNOWN = "/server/kp"     # set too, and one of the server's parameters
-
-
-def die_with_parent():
-    ctypes.CDLL(None).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG: no server left behind
 
 
 def names(name, text):
@@ -37,47 +33,21 @@ def names(name, text):
 class UnknownParamsTest(unittest.TestCase):
     def setUp(self):
         rospy.init_node("test_unknown_params")
-        self.lock = threading.Lock()
-        self.rosout, self.console = [], []
-        # /rosout itself: rostest starts no rosout node, so nothing aggregates on /rosout_agg.
-        rospy.Subscriber("/rosout", Log, self.on_log, queue_size=1000)
-        self.server = subprocess.Popen(["rosrun", "assignment1", "server", "__name:=server"],
-                                       stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
-                                       preexec_fn=die_with_parent)
-        self.reader = threading.Thread(target=self.read_console, daemon=True)
-        self.reader.start()
+        self.server = WatchedNode("server", "server")
 
     def tearDown(self):
-        self.server.send_signal(signal.SIGINT)
-        try:
-            self.server.wait(timeout=15)
-        except subprocess.TimeoutExpired:
-            self.server.kill()
-            self.server.wait()
-        self.reader.join(5)
-
-    def on_log(self, msg):
-        if msg.name == "/server":
-            with self.lock:
-                self.rosout.append(msg)
-
-    def read_console(self):
-        for line in self.server.stderr:
-            sys.stderr.write(line)  # into the test's log
-            with self.lock:
-                self.console.append(line)
+        self.server.stop()
 
     def lines(self):
-        with self.lock:
-            return list(self.console), list(self.rosout)
+        return self.server.lines()
 
     def test_one_warning_names_the_unknown_parameter_and_none_the_known_one(self):
         deadline = time.time() + 30
         while not any("unknown parameter" in line for line in self.lines()[0]) and time.time() < deadline:
-            self.assertIsNone(self.server.poll(), "the server exited:\n" + "".join(self.lines()[0]))
+            self.assertIsNone(self.server.proc.poll(), "the server exited:\n" + "".join(self.lines()[0]))
             time.sleep(0.1)
         time.sleep(1.0)  # a second warning, if any, would be in by now
-        self.assertIsNone(self.server.poll(), "the server exited:\n" + "".join(self.lines()[0]))
+        self.assertIsNone(self.server.proc.poll(), "the server exited:\n" + "".join(self.lines()[0]))
         console, rosout = self.lines()
 
         warnings = [line for line in console if "unknown parameter" in line]
