@@ -12,7 +12,6 @@
 #include <cstring>
 #include <fstream>
 #include <iomanip>
-#include <map>
 #include <mutex>
 #include <random>
 #include <sstream>
