@@ -33,6 +33,9 @@ lookahead: 0.4                # m
 slowdown_distance: 0.6        # m: the speed falls linearly within this distance of the goal
 rotate_in_place_angle: 0.8    # rad: turn on the spot when the path is further off the heading
 arc_check_margin: 0.15        # m: the next command's arc must be clear for the stopping distance plus this
+narrow_carrots: 3             # blocked arc: try carrots 2, 4, 8 times nearer (checked as far as
+                              #   the carrot), then a turn on the spot towards the nearest, before
+                              #   stopping to replan: passages barely wider than the robot (0: none)
 blocked_path_lookahead: 2.0   # m of the plan checked against new obstacles every cycle
 
 # costmap

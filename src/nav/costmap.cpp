@@ -107,12 +107,15 @@ void Costmap::updateFromScan(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& e
   const double res = map_.resolution, inf = std::numeric_limits<double>::infinity();
   const double fx = (sensor.x - map_.origin.x) / res - s.x, fy = (sensor.y - map_.origin.y) / res - s.y;
 
-  for (size_t i = 0; i < ends.size(); ++i) {
-    const Vec2 d = ends[i] - sensor;
-    const double len = norm(d);
-    if (!(len > 0.0)) continue;
-    // Clear the cells the beam crosses (grid traversal, Amanatides & Woo), short of its end.
-    if (sensor_inside) {
+  // Every beam clears first, and only then does every beam mark its return (as costmap_2d's
+  // obstacle layer): a beam grazing a table on its way to the wall behind would otherwise
+  // clear the cell its neighbour had just marked on the table's edge.
+  if (sensor_inside) {
+    for (size_t i = 0; i < ends.size(); ++i) {
+      const Vec2 d = ends[i] - sensor;
+      const double len = norm(d);
+      if (!(len > 0.0)) continue;
+      // Clear the cells the beam crosses (grid traversal, Amanatides & Woo), short of its end.
       const double clear_len = std::min(len, config_.raytrace_range) - 0.5 * res;
       const Vec2 dir = (1.0 / len) * d;
       int cx = s.x, cy = s.y;
@@ -129,7 +132,9 @@ void Costmap::updateFromScan(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& e
         if (!contains({cx, cy})) break;
       }
     }
-    if (!is_hit[i] || len > config_.obstacle_range || norm(ends[i] - robot) <= footprint) continue;
+  }
+  for (size_t i = 0; i < ends.size(); ++i) {
+    if (!is_hit[i] || norm(ends[i] - sensor) > config_.obstacle_range || norm(ends[i] - robot) <= footprint) continue;
     Cell c;
     if (!toCell(ends[i], &c)) continue;
     // A return on one of the map's own walls is already in the static layer.

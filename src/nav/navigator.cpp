@@ -1,5 +1,6 @@
 #include "assignment1/nav/navigator.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 
@@ -71,8 +72,9 @@ Navigator::Step Navigator::step(const Costmap& cm, const Pose2D& pose, const Twi
     }
   }
 
-  out.cmd = tracker_.update(pose, measured, dt);
+  out.cmd = tracker_.propose(pose, measured, dt);
   if (tracker_.phase() == PathTracker::Phase::kReached) {
+    tracker_.commit({});
     out.cmd = {};
     out.outcome = Outcome::kSucceeded;
     out.text = "Goal reached.";
@@ -80,9 +82,28 @@ Navigator::Step Navigator::step(const Costmap& cm, const Pose2D& pose, const Twi
   }
   // The arc must be clear for as far as the robot needs to stop, plus a margin; a longer look
   // along a constant-curvature arc would leave the path it follows.
-  const double stop_distance = out.cmd.v * out.cmd.v / (2.0 * config_.tracker.acc_lim_x) + config_.arc_check_margin;
-  const double horizon = out.cmd.v > 1e-3 ? stop_distance / out.cmd.v : 0.0;
-  if (!trajectoryIsFree(cm, pose, out.cmd, horizon, 0.05)) {
+  auto arcIsFree = [&](const Twist& cmd, double margin) {
+    const double stop_distance = cmd.v * cmd.v / (2.0 * config_.tracker.acc_lim_x) + margin;
+    const double horizon = cmd.v > 1e-3 ? stop_distance / cmd.v : 0.0;
+    return trajectoryIsFree(cm, pose, cmd, horizon, 0.05);
+  };
+  // In a passage barely wider than the robot, the arc to the far carrot cuts the corner of a
+  // path that is itself clear: nearer carrots follow the path more closely (down to turning
+  // on the spot towards it). Such an arc is checked as far as its carrot, if that is nearer
+  // than the margin: it is steered anew every period, and the carrot lies on the clear path.
+  bool free = arcIsFree(out.cmd, config_.arc_check_margin);
+  for (int k = 1; !free && k <= config_.narrow_carrots; ++k) {
+    const double lookahead = config_.tracker.lookahead / double(1 << k);
+    out.cmd = tracker_.propose(pose, measured, dt, lookahead);
+    free = arcIsFree(out.cmd, std::min(config_.arc_check_margin, lookahead));
+  }
+  if (!free && config_.narrow_carrots > 0) {  // facing off the path: turn towards the nearest carrot
+    out.cmd = tracker_.proposeTurn(pose, dt, config_.tracker.lookahead / double(1 << config_.narrow_carrots));
+    free = std::abs(out.cmd.w) > 0.0;
+  }
+  if (free) {
+    tracker_.commit(out.cmd);
+  } else {
     out.cmd = {};  // something the plan did not know is in the way: stop, plan around it
     tracker_.stop();
     need_plan_ = true;

@@ -22,18 +22,18 @@ double PathTracker::remainingDistance(const Pose2D& pose) const {
   return d;
 }
 
-Twist PathTracker::limit(Twist wanted, double dt) {
+Twist PathTracker::limit(Twist wanted, double dt) const {
   auto approach = [](double target, double current, double step) {
     return current + std::clamp(target - current, -step, step);
   };
   wanted.v = std::clamp(wanted.v, 0.0, config_.max_vel_x);
   wanted.w = std::clamp(wanted.w, -config_.max_vel_theta, config_.max_vel_theta);
-  last_ = {approach(wanted.v, last_.v, config_.acc_lim_x * dt), approach(wanted.w, last_.w, config_.acc_lim_theta * dt)};
-  return last_;
+  return {approach(wanted.v, last_.v, config_.acc_lim_x * dt), approach(wanted.w, last_.w, config_.acc_lim_theta * dt)};
 }
 
-Twist PathTracker::update(const Pose2D& pose, const Twist& measured, double dt) {
+Twist PathTracker::propose(const Pose2D& pose, const Twist& measured, double dt, double lookahead) {
   const TrackerConfig& c = config_;
+  if (!(lookahead > 0.0)) lookahead = c.lookahead;
   if (path_.empty()) return limit({}, dt);
   const Vec2 goal = path_.back();
   const double to_goal = norm(goal - pose.position());
@@ -58,23 +58,8 @@ Twist PathTracker::update(const Pose2D& pose, const Twist& measured, double dt) 
     return limit({0.0, std::copysign(speed, err)}, dt);
   }
 
-  // Advance along the path to the point closest to the robot (never backwards).
-  double best = norm(path_[progress_] - pose.position());
-  for (size_t i = progress_ + 1; i < path_.size(); ++i) {
-    const double d = norm(path_[i] - pose.position());
-    if (d < best) best = d, progress_ = i;
-    if (d > best + 2.0 * c.lookahead) break;
-  }
-  // The carrot: the first point at least `lookahead` away, or the goal.
-  Vec2 carrot = goal;
-  for (size_t i = progress_; i < path_.size(); ++i)
-    if (norm(path_[i] - pose.position()) >= c.lookahead) {
-      carrot = path_[i];
-      break;
-    }
-  const Vec2 local = pose.inverse().transform(carrot);
-  const double alpha = std::atan2(local.y, local.x);
-  const double dist = std::max(norm(local), 1e-6);
+  double dist = 0.0;
+  const double alpha = carrotBearing(pose, lookahead, &dist);
   if (std::abs(alpha) > c.rotate_in_place_angle) return limit({0.0, std::copysign(c.max_vel_theta, alpha)}, dt);
 
   const double remaining = remainingDistance(pose);
@@ -88,6 +73,35 @@ Twist PathTracker::update(const Pose2D& pose, const Twist& measured, double dt) 
     w = std::copysign(c.max_vel_theta, w);
   }
   return limit({v, w}, dt);
+}
+
+double PathTracker::carrotBearing(const Pose2D& pose, double lookahead, double* dist) {
+  // Advance along the path to the point closest to the robot (never backwards).
+  double best = norm(path_[progress_] - pose.position());
+  for (size_t i = progress_ + 1; i < path_.size(); ++i) {
+    const double d = norm(path_[i] - pose.position());
+    if (d < best) best = d, progress_ = i;
+    if (d > best + 2.0 * config_.lookahead) break;
+  }
+  // The carrot: the first point at least `lookahead` away, or the goal.
+  Vec2 carrot = path_.back();
+  for (size_t i = progress_; i < path_.size(); ++i)
+    if (norm(path_[i] - pose.position()) >= lookahead) {
+      carrot = path_[i];
+      break;
+    }
+  const Vec2 local = pose.inverse().transform(carrot);
+  *dist = std::max(norm(local), 1e-6);
+  return std::atan2(local.y, local.x);
+}
+
+Twist PathTracker::proposeTurn(const Pose2D& pose, double dt, double lookahead) {
+  if (path_.empty() || phase_ != Phase::kFollowing) return limit({}, dt);
+  double dist = 0.0;
+  const double alpha = carrotBearing(pose, lookahead, &dist);
+  if (std::abs(alpha) < config_.yaw_goal_tolerance) return limit({}, dt);
+  const double speed = std::clamp(2.0 * std::abs(alpha), config_.min_in_place_vel_theta, config_.max_vel_theta);
+  return limit({0.0, std::copysign(speed, alpha)}, dt);
 }
 
 bool trajectoryIsFree(const Costmap& m, const Pose2D& pose, const Twist& cmd, double horizon, double step) {

@@ -192,6 +192,7 @@ MoveBaseLiteConfig readMoveBaseLiteConfig(ParamReader& p) {
   n.planner_frequency = p.number("planner_frequency", n.planner_frequency, 0.0, 100.0);
   n.blocked_path_lookahead = p.number("blocked_path_lookahead", n.blocked_path_lookahead, 0.0, 100.0);
   n.arc_check_margin = p.number("arc_check_margin", n.arc_check_margin, 0.0, 10.0);
+  n.narrow_carrots = p.integer("narrow_carrots", n.narrow_carrots, 0, 6);
   n.progress_distance = p.number("progress_distance", n.progress_distance, 0.0, 10.0);
   n.progress_angle = p.number("progress_angle", n.progress_angle, 0.0, kPi);
   n.planner.cost_factor = p.number("cost_factor", n.planner.cost_factor, 0.0, 1000.0);

@@ -89,6 +89,15 @@ TEST(Costmap, ObstacleLayerMarksAndClears) {
   EXPECT_EQ(cm.markedCells(), 0);
 }
 
+TEST(Costmap, AGrazingBeamDoesNotClearItsNeighboursReturn) {
+  Costmap cm(emptyMap(6, 4), CostmapConfig{});
+  // The first beam ends on a table's edge; the second grazes that edge on its way to a wall
+  // beyond obstacle_range. Both come in one scan: the edge stays marked.
+  cm.updateFromScan({1.0, 2.0}, {0.8, 2.0}, {{2.51, 2.0}, {5.5, 2.03}}, {true, true});
+  EXPECT_GT(cm.markedCells(), 0);
+  EXPECT_FALSE(cm.freeAt({2.3, 2.0}));
+}
+
 TEST(Costmap, ScanToBeamsKeepsHitsAndFreeBeamsOnly) {
   Scan s;
   s.angle_min = -kPi / 2;
@@ -238,6 +247,46 @@ TEST(Navigator, DrivesThroughTheCorridorToPoseBWithoutCollisions) {
   EXPECT_EQ(r.collisions, 0u);
   EXPECT_LE(std::hypot(s.pose().x - goal.x, s.pose().y - goal.y), TrackerConfig{}.xy_goal_tolerance);
   EXPECT_LE(std::abs(normalizeAngle(s.pose().yaw - goal.yaw)), TrackerConfig{}.yaw_goal_tolerance);
+}
+
+// A bent passage 0.7 m wide (0.16 m more than the robot) between two rooms: the arc to the
+// usual carrot cuts its corners, the path itself is clear, and the robot gets through.
+TEST(Navigator, GetsThroughABentPassageBarelyWiderThanTheRobot) {
+  sim::World w;
+  auto wall = [&](Vec2 a, Vec2 b) {  // 0.1 m thick, from a to b
+    const Vec2 d = b - a;
+    w.obstacles.push_back({"walls[" + std::to_string(w.obstacles.size()) + "]",
+                           sim::Footprint::rectangle(0.5 * (a + b), 0.5 * norm(d) + 0.05, 0.05, std::atan2(d.y, d.x)), 2.5, true});
+  };
+  wall({0, 0}, {6.4, 0});  // the rooms, 6.4 x 4 m
+  wall({0, 4}, {6.4, 4});
+  wall({0, 0}, {0, 4});
+  wall({6.4, 0}, {6.4, 4});
+  // The passage's centre line, and a wall 0.4 m to either side (0.35 m to its face).
+  const std::vector<Vec2> axis{{2.0, 1.0}, {3.0, 1.0}, {3.6, 2.2}, {4.4, 2.2}};
+  auto normal = [&](size_t i) {  // of the piece from axis[i] to axis[i + 1]
+    const Vec2 d = (1.0 / norm(axis[i + 1] - axis[i])) * (axis[i + 1] - axis[i]);
+    return Vec2{-d.y, d.x};
+  };
+  for (const double side : {-0.4, 0.4}) {
+    std::vector<Vec2> line;  // offset with mitred corners, so no wall juts into the next piece
+    for (size_t i = 0; i < axis.size(); ++i) {
+      const Vec2 a = normal(std::min(i, axis.size() - 2)), b = normal(i == 0 ? 0 : i - 1), m = 0.5 * (a + b);
+      line.push_back(axis[i] + (side / (m.x * a.x + m.y * a.y)) * m);
+    }
+    for (size_t i = 1; i < line.size(); ++i) wall(line[i - 1], line[i]);
+  }
+  wall({2.0, 0}, {2.0, 0.6});  // the rooms' walls, open only into the passage
+  wall({2.0, 1.4}, {2.0, 4});
+  wall({4.4, 0}, {4.4, 1.8});
+  wall({4.4, 2.6}, {4.4, 4});
+  w.start = {1.0, 2.5, -0.5};
+  sim::Simulation s(w, sim::SimulationConfig{});
+  const Pose2D goal{5.5, 1.0, 0.0};
+  const closed_loop::DriveResult r = closed_loop::driveTo(s, goal, {}, {}, 120.0);
+  ASSERT_EQ(r.outcome, Navigator::Outcome::kSucceeded) << r.text;
+  EXPECT_EQ(r.collisions, 0u);
+  EXPECT_LE(std::hypot(s.pose().x - goal.x, s.pose().y - goal.y), TrackerConfig{}.xy_goal_tolerance);
 }
 
 TEST(Navigator, AbortsWithTheReason) {

@@ -18,6 +18,9 @@ struct NavigatorConfig {
   double planner_frequency = 0.0;       // Hz; 0: plan on a new goal and when blocked
   double blocked_path_lookahead = 2.0;  // m of the plan checked against new obstacles
   double arc_check_margin = 0.15;       // m beyond the stopping distance that must be clear
+  int narrow_carrots = 3;               // when that arc is blocked: carrots 2, 4 ... 2^n times
+                                        //   nearer, then a turn on the spot, before stopping
+                                        //   to replan
   double progress_distance = 0.05;      // m moved, or
   double progress_angle = 0.1;          // rad turned, counts as progress
   PlannerConfig planner;

@@ -36,7 +36,15 @@ class PathTracker {
   const std::vector<Vec2>& path() const { return path_; }
 
   /// One control period of length dt: the command, given the pose and the measured twist.
-  Twist update(const Pose2D& pose, const Twist& measured, double dt);
+  Twist update(const Pose2D& pose, const Twist& measured, double dt) { return commit(propose(pose, measured, dt)); }
+  /// The command update() would give with the carrot `lookahead` metres away (<= 0: the
+  /// configured one), within the acceleration limits, without making it the last command:
+  /// the navigator tries nearer carrots when the arc to the far one is blocked.
+  Twist propose(const Pose2D& pose, const Twist& measured, double dt, double lookahead = 0.0);
+  /// A turn on the spot towards the carrot `lookahead` metres away (none once facing it).
+  Twist proposeTurn(const Pose2D& pose, double dt, double lookahead);
+  /// Makes `cmd` the command sent (the acceleration limits start from it); returns it.
+  Twist commit(const Twist& cmd) { return last_ = cmd; }
   Phase phase() const { return phase_; }
   size_t progress() const { return progress_; }
   /// Remaining length along the path from the robot's closest point.
@@ -44,7 +52,10 @@ class PathTracker {
   void stop() { last_ = {}; }
 
  private:
-  Twist limit(Twist wanted, double dt);
+  Twist limit(Twist wanted, double dt) const;
+  /// Moves progress() to the path point nearest the robot; the carrot's bearing from the
+  /// robot (rad) and its distance.
+  double carrotBearing(const Pose2D& pose, double lookahead, double* dist);
 
   TrackerConfig config_;
   std::vector<Vec2> path_;
