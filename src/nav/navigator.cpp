@@ -95,7 +95,9 @@ Navigator::Step Navigator::step(const Costmap& cm, const Pose2D& pose, const Twi
   for (int k = 1; !free && k <= config_.narrow_carrots; ++k) {
     const double lookahead = config_.tracker.lookahead / double(1 << k);
     out.cmd = tracker_.propose(pose, measured, dt, lookahead);
-    free = arcIsFree(out.cmd, std::min(config_.arc_check_margin, lookahead));
+    // Only arcs: turning on the spot towards a farther carrot than the nearest would turn the
+    // robot back and forth between two of them.
+    free = out.cmd.v > 0.0 && arcIsFree(out.cmd, std::min(config_.arc_check_margin, lookahead));
   }
   if (!free && config_.narrow_carrots > 0) {  // facing off the path: turn towards the nearest carrot
     out.cmd = tracker_.proposeTurn(pose, dt, config_.tracker.lookahead / double(1 << config_.narrow_carrots));

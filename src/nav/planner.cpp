@@ -90,6 +90,9 @@ PlanResult plan(const Costmap& m, Vec2 start, Vec2 goal, const PlannerConfig& co
       if (closed[size_t(ni)]) continue;
       const uint8_t c = m.cost(nb);
       if (c >= Costmap::kLethal) continue;
+      // No diagonal step past a lethal corner: the straight line between the two cells' centres
+      // grazes it, and so would the robot following the path.
+      if (k >= 4 && (m.lethal({cx + kDx[k], cy}) || m.lethal({cx, cy + kDy[k]}))) continue;
       const float step = kLen[k] * (1.0f + factor * c);
       const float candidate = cost_so_far[size_t(cur)] + step;
       if (candidate < cost_so_far[size_t(ni)]) {

@@ -141,6 +141,36 @@ TEST(Planner, GoesAroundAWallAndThroughTheGap) {
   EXPECT_GT(max_y, 4.5 + 0.27);
 }
 
+TEST(Planner, NoDiagonalStepPastALethalCorner) {
+  // A channel along the diagonal, solid around it: the robot's centre may go where the
+  // channel's faces are more than its radius away, and a diagonal step between two cells
+  // whose other neighbours are lethal would graze both.
+  auto channel = [](double half_width) {
+    Grid m = emptyMap(6, 6);
+    for (int y = 0; y < m.height; ++y)
+      for (int x = 0; x < m.width; ++x) {
+        const double cx = (x + 0.5) * m.resolution, cy = (y + 0.5) * m.resolution;
+        const bool room = (cx < 1.5 && cy < 1.5) || (cx > 4.5 && cy > 4.5);
+        if (!room && std::abs(cx - cy) / std::sqrt(2.0) > half_width) m.cells[size_t(y) * size_t(m.width) + size_t(x)] = 100;
+      }
+    return Costmap(m, CostmapConfig{});
+  };
+  // Only the cells on the diagonal itself are clear: no path without cutting corners.
+  const Costmap narrow = channel(0.31);
+  EXPECT_EQ(plan(narrow, {0.7, 0.7}, {5.3, 5.3}).status, PlanResult::Status::kNoPath);
+  const Costmap wide = channel(0.40);
+  const PlanResult r = plan(wide, {0.7, 0.7}, {5.3, 5.3});
+  ASSERT_EQ(r.status, PlanResult::Status::kOk) << r.reason;
+  for (size_t i = 1; i + 1 < r.path.size(); ++i) {
+    Cell a, b;
+    ASSERT_TRUE(wide.toCell(r.path[i - 1], &a) && wide.toCell(r.path[i], &b));
+    if (a.x != b.x && a.y != b.y) {
+      EXPECT_FALSE(wide.lethal({b.x, a.y})) << "step " << i;
+      EXPECT_FALSE(wide.lethal({a.x, b.y})) << "step " << i;
+    }
+  }
+}
+
 TEST(Planner, NoPathWhenSplit) {
   Grid m = emptyMap(6, 4);
   block(&m, 3.0, 0.0, 3.2, 4.0);
