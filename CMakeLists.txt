@@ -74,7 +74,7 @@ add_executable(server src/nodes/server_node.cpp src/nodes/mission_server.cpp src
 target_link_libraries(server assignment1_mission assignment1_ros_conversions opencv_imgcodecs ${catkin_LIBRARIES})
 add_dependencies(server ${PROJECT_NAME}_generate_messages_cpp)
 
-catkin_install_python(PROGRAMS scripts/client scripts/sim_monitor scripts/evaluate scripts/check_nav
+catkin_install_python(PROGRAMS scripts/client scripts/sim_monitor scripts/evaluate scripts/check_nav scripts/run_mission
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS assignment1_sim assignment1_nav assignment1_mission assignment1_ros_conversions simulator move_base_lite server

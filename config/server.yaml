@@ -75,6 +75,7 @@ corridor_time_limit: 200.0   # s for the corridor stage
 navigation_time_limit: 300.0 # s for move_base to reach Pose_B
 detection_time_limit: 10.0   # s for the detection
 progress_period: 1.0         # s between "Distance to Pose_B" lines (at least 1)
+corridor_progress_period: 5.0  # s between "In the corridor: N m driven in T s" lines; 0: none
 move_base_lost_patience: 1.0 # s without a move_base action server while it drives: stop, abort
 time_jump_tolerance: 0.5     # s: sim time going back by more than this (a simulator
                              #   restart) aborts the goal
@@ -83,6 +84,10 @@ clock_stall_timeout: 5.0     # wall s of sim time standing still during a goal (
 feedback_grace: 0.2          # wall s from the last feedback line to the result: clients drop
                              #   feedback that arrives after the result
 move_base_action: move_base
+plan_topic: move_base/plan   # move_base's global plan (nav_msgs/Path), for "Distance to Pose_B"
+                             #   along it: move_base_lite's ~plan; the real move_base's is
+                             #   move_base/NavfnROS/plan (navfn) or move_base/GlobalPlanner/plan;
+                             #   "": none (the straight line)
 lockstep: false              # take part in the simulator's lockstep (README "Lockstep")
 lockstep_period: 0.25        # sim s between its turns while a goal runs, besides one per scan in
                              #   the corridor and at detection, and one at move_base's result

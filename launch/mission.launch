@@ -1,6 +1,8 @@
 <!-- The whole mission in one command: the simulation, the server and the client, which sends
      Pose_B and prints the feedback and the tables. Ends by itself when the client ends.
-       roslaunch assignment1 mission.launch x:=11 y:=0 yaw:=-45 -->
+       roslaunch assignment1 mission.launch x:=11 y:=0 yaw:=-45
+     Quietly (no parameter summary, no roslaunch lines, no banner at the end; the exit code is
+     the client's): rosrun assignment1 run_mission x:=11 y:=0 yaw:=-45 -->
 <launch>
   <arg name="x" default="11.0" doc="Pose_B x in map (m)"/>
   <arg name="y" default="0.0" doc="Pose_B y in map (m)"/>
@@ -20,7 +22,8 @@
   <arg name="start_x" default="world" doc="the robot's start x in map (m); world: the world file's"/>
   <arg name="start_y" default="world" doc="the robot's start y in map (m); world: the world file's"/>
   <arg name="start_yaw_deg" default="world" doc="the robot's start yaw in map (degrees); world: the world file's"/>
-  <arg name="output" default="log" doc="where the other nodes' log lines go: log or screen"/>
+  <arg name="output" default="log" doc="where the other nodes' log lines go: log or screen (their warnings and errors reach the terminal either way)"/>
+  <arg name="client_required" default="true" doc="roslaunch ends when the client ends (with its red 'REQUIRED process has died' banner); rosrun assignment1 run_mission sets false and ends the run itself, quietly"/>
 
   <include file="$(find assignment1)/launch/simulation.launch">
     <arg name="world" value="$(arg world)"/>
@@ -42,7 +45,7 @@
     <arg name="output" value="$(arg output)"/>
   </include>
   <!-- (one eval for the whole attribute: roslaunch allows no other text beside an eval) -->
-  <node pkg="assignment1" type="client" name="client" required="true" output="screen"
+  <node pkg="assignment1" type="client" name="client" required="$(arg client_required)" output="screen"
         args="$(eval '%s %s 0 0 %s --timeout %s' % (arg('x'), arg('y'), arg('yaw'), arg('timeout'))
                      + ('' if arg('control_law') else ' --no-control-law') + (' --json' if arg('json') else ''))"/>
 </launch>

@@ -7,6 +7,29 @@
 
 namespace assignment1::mission {
 
+double remainingLength(const std::vector<Vec2>& path, Vec2 from) {
+  if (path.empty()) return std::nan("");
+  if (path.size() == 1) return norm(path[0] - from);
+  // The nearest point over every segment; ties go to the earlier one (the way still ahead).
+  double best = INFINITY, rest = 0.0;
+  size_t best_segment = 0;
+  Vec2 nearest = path[0];
+  for (size_t i = 0; i + 1 < path.size(); ++i) {
+    const Vec2 a = path[i], d = path[i + 1] - a;
+    const double len2 = dot(d, d);
+    const double t = len2 > 0.0 ? std::clamp(dot(from - a, d) / len2, 0.0, 1.0) : 0.0;
+    const Vec2 p = a + t * d;
+    if (const double dist = norm(from - p); dist < best) {
+      best = dist;
+      best_segment = i;
+      nearest = p;
+    }
+  }
+  rest = norm(path[best_segment + 1] - nearest);
+  for (size_t i = best_segment + 1; i + 1 < path.size(); ++i) rest += norm(path[i + 1] - path[i]);
+  return best + rest;
+}
+
 Mission::Mission(const MissionConfig& config, LaserLocator locate_laser)
     : config_(config), locate_laser_(std::move(locate_laser)), law_(config.law), corridor_end_(config.corridor_end) {}
 
@@ -47,6 +70,10 @@ Mission::Step Mission::start(const MissionGoal& goal, double now) {
   detection_scans_.clear();
   progress_sent_ = false;
   last_progress_line_.clear();
+  plan_.clear();
+  corridor_driven_ = corridor_speed_ = 0.0;
+  corridor_speed_since_ = now;
+  corridor_lines_ = 0;
   Step s;
   if (goal.motion_control_law) {
     enter(Stage::kCorridor, now);
@@ -114,6 +141,16 @@ Mission::Step Mission::onScan(const Scan& scan, const std::string& frame, double
   ++scans_taken_;
   Step s;
   if (stage_ == Stage::kCorridor) {
+    // No odometry here: the distance is the commanded speed integrated over time, which the
+    // robot follows up to its acceleration limits (a stop at contact would not show).
+    corridor_driven_ += corridor_speed_ * std::max(0.0, now - corridor_speed_since_);
+    corridor_speed_since_ = now;
+    const double period = config_.corridor_progress_period;
+    if (period > 0.0 && now - stage_started_ >= period * (corridor_lines_ + 1)) {
+      ++corridor_lines_;
+      s.feedback.push_back(kCorridorProgressPrefix + fixed(corridor_driven_) + " m driven in " +
+                           fixed(now - stage_started_, 0) + " s (commanded speed x time)");
+    }
     // The end is checked before the law: the scan that shows the end commands no more.
     if (corridor_end_.update(scan)) {
       s.cmd = Twist{};
@@ -123,6 +160,7 @@ Mission::Step Mission::onScan(const Scan& scan, const std::string& frame, double
     }
     const CorridorCommand c = law_.update(scan);
     s.cmd = Twist{c.linear, c.angular};
+    corridor_speed_ = c.linear;
   } else if (stage_ == Stage::kDetection) {
     // Only scans taken at standstill: a scan still in flight when move_base reported the
     // arrival may have been taken while the robot moved.
@@ -160,13 +198,21 @@ Mission::Step Mission::onMoveBaseFeedback(Vec2 robot, double now) {
   if (std::optional<Step> stop = checkTime(now)) return *stop;
   Step s;
   if (!progress_sent_ || now - last_progress_ >= config_.progress_period) {
-    std::string line = "Distance to Pose_B: " + fixed(norm(robot - Vec2{goal_.x, goal_.y}), 2) + " m";
+    // Along the plan when move_base gave one (the way the robot goes round the partition);
+    // the straight line otherwise, which grows while the robot drives round an obstacle.
+    std::string line = kDistancePrefix;
+    if (!plan_.empty()) line += fixed(remainingLength(plan_, robot), 2) + " m along move_base's plan";
+    else line += fixed(norm(robot - Vec2{goal_.x, goal_.y}), 2) + " m (straight line, no plan)";
     last_progress_ = now;
     progress_sent_ = true;
     if (line != last_progress_line_) s.feedback.push_back(line);  // a line the user has read is not news
     last_progress_line_ = std::move(line);
   }
   return s;
+}
+
+void Mission::onPlan(std::vector<Vec2> plan) {
+  if (stage_ == Stage::kNavigation) plan_ = std::move(plan);
 }
 
 Mission::Step Mission::onMoveBaseDone(bool succeeded, const std::string& state, const std::string& text,

@@ -7,6 +7,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <cmath>
 #include <cstdlib>
 
 #include "assignment1/ros/conversions.h"
@@ -85,6 +86,7 @@ ServerConfig readServerConfig(ParamReader& p) {
   m.navigation_time_limit = p.number("navigation_time_limit", m.navigation_time_limit, 0.0, 1e6);
   m.detection_time_limit = p.number("detection_time_limit", m.detection_time_limit, 0.0, 1e6);
   m.progress_period = p.number("progress_period", m.progress_period, 1.0, 1e6);
+  m.corridor_progress_period = p.number("corridor_progress_period", m.corridor_progress_period, 0.0, 1e6);
   m.time_jump_tolerance = p.number("time_jump_tolerance", m.time_jump_tolerance, 0.0, 1e6);
   m.move_base_lost_patience = p.number("move_base_lost_patience", m.move_base_lost_patience, 0.0, 1e6);
   c.global_frame = p.text("global_frame", c.global_frame);
@@ -96,6 +98,7 @@ ServerConfig readServerConfig(ParamReader& p) {
   c.plot.robot_radius = p.number("plot_robot_radius", c.plot.robot_radius, 0.0, 10.0);
   c.plot.table_radius = p.number("plot_table_radius", c.plot.table_radius, 1e-3, 10.0);
   c.move_base_action = p.text("move_base_action", c.move_base_action);
+  c.plan_topic = p.text("plan_topic", c.move_base_action + "/plan");
   c.lockstep = p.flag("lockstep", c.lockstep);
   c.lockstep_period = p.number("lockstep_period", c.lockstep_period, 0.01, 1e3);
   return c;
@@ -126,6 +129,11 @@ MissionServer::MissionServer(const ServerConfig& config)
   lockstep_.countReceived<tf2_msgs::TFMessage>(nh_, "/tf");
   lockstep_.countReceived<tf2_msgs::TFMessage>(nh_, "/tf_static");
   lockstep_.countReceived<move_base_msgs::MoveBaseActionFeedback>(move_base_nh_, mb + "/feedback");
+  if (!cfg_.plan_topic.empty()) {
+    // On move_base's queue: the plan is move_base's news too (and counted like it).
+    plan_sub_ = move_base_nh_.subscribe(cfg_.plan_topic, 10, &MissionServer::onPlan, this, ros::TransportHints().tcpNoDelay());
+    lockstep_.countReceived<nav_msgs::Path>(move_base_nh_, cfg_.plan_topic);
+  }
   lockstep_.countReceived<move_base_msgs::MoveBaseActionResult>(move_base_nh_, mb + "/result", [this] {
     std::lock_guard<std::mutex> lock(mutex_);
     if (accepting_) lockstep_.turnSoon();  // the next stage starts at once, not at the next period
@@ -195,6 +203,27 @@ void MissionServer::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
     e.text = why;
   }
   e.scan = msg;
+  push(std::move(e));
+}
+
+void MissionServer::onPlan(const nav_msgs::Path::ConstPtr& msg) {
+  Event e(Event::Kind::kPlan, 0);
+  if (!msg->poses.empty() && msg->header.frame_id != cfg_.global_frame) {
+    // The robot's position in move_base's feedback is in the global frame: another frame's
+    // plan cannot be measured against it (the distance lines fall back to the straight line).
+    ROS_WARN_THROTTLE(10.0, "ignoring the plan on %s: it is in '%s', not in '%s'", plan_sub_.getTopic().c_str(),
+                      msg->header.frame_id.c_str(), cfg_.global_frame.c_str());
+  } else {
+    for (const geometry_msgs::PoseStamped& p : msg->poses) {
+      const Vec2 v{p.pose.position.x, p.pose.position.y};
+      if (!std::isfinite(v.x) || !std::isfinite(v.y)) {
+        ROS_WARN_THROTTLE(10.0, "ignoring a plan on %s with a non-finite position", plan_sub_.getTopic().c_str());
+        e.plan.clear();
+        break;
+      }
+      e.plan.push_back(v);
+    }
+  }
   push(std::move(e));
 }
 
@@ -349,6 +378,13 @@ void MissionServer::execute(ActionServer* server, const InfoGoalConstPtr& goal) 
       events_cv_.wait_for(lock, std::chrono::milliseconds(20), [this] { return !events_.empty(); });
       events.swap(events_);
     }
+    // The latest plan first: a plan and move_base's feedback come on separate connections, so
+    // their order within one turn's events is chance; a plan applies from the turn it came in.
+    for (auto it = events.rbegin(); it != events.rend(); ++it)
+      if (it->kind == Event::Kind::kPlan) {
+        mission.onPlan(it->plan);
+        break;
+      }
     for (const Event& e : events) {
       if (over) break;
       const bool from_move_base = e.kind == Event::Kind::kMoveBaseFeedback || e.kind == Event::Kind::kMoveBaseDone;
@@ -360,6 +396,7 @@ void MissionServer::execute(ActionServer* server, const InfoGoalConstPtr& goal) 
         case Event::Kind::kRejectedScan: over = apply(mission.onRejectedScan(e.text, now())); break;
         case Event::Kind::kMoveBaseFeedback: over = apply(mission.onMoveBaseFeedback(e.robot, now())); break;
         case Event::Kind::kMoveBaseDone: over = apply(mission.onMoveBaseDone(e.succeeded, e.state, e.text, now())); break;
+        case Event::Kind::kPlan: break;  // applied above
       }
     }
     if (over) break;

@@ -8,6 +8,7 @@
 #include <actionlib/server/simple_action_server.h>
 #include <ros/callback_queue.h>
 #include <move_base_msgs/MoveBaseAction.h>
+#include <nav_msgs/Path.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 #include <tf2_ros/buffer.h>
@@ -35,6 +36,7 @@ struct ServerConfig {
   std::string plot_path;             // default: $ROS_HOME/assignment1_clusters.png
   mission::PlotConfig plot;
   std::string move_base_action = "move_base";
+  std::string plan_topic = "move_base/plan";  // move_base's global plan (nav_msgs/Path); "": none
   bool lockstep = false;          // take part in the simulator's lockstep (README "Lockstep")
   double lockstep_period = 0.25;  // sim s between turns while a goal runs, besides one per scan
 };
@@ -58,12 +60,13 @@ class MissionServer {
 
   // What the callbacks hand to the goal's thread, in the order they came.
   struct Event {
-    enum class Kind { kScan, kRejectedScan, kMoveBaseFeedback, kMoveBaseDone };
+    enum class Kind { kScan, kRejectedScan, kMoveBaseFeedback, kMoveBaseDone, kPlan };
     Event(Kind k, unsigned id) : kind(k), move_base_goal(id) {}
     Kind kind;
     unsigned move_base_goal;  // the move_base goal a move_base event belongs to
     sensor_msgs::LaserScan::ConstPtr scan;
     Vec2 robot;
+    std::vector<Vec2> plan;
     bool succeeded = false;
     std::string state, text;  // move_base's state and text; why a scan was rejected
   };
@@ -75,6 +78,7 @@ class MissionServer {
   void watchClock();
   void execute(ActionServer* server, const InfoGoalConstPtr& goal);
   void onScan(const sensor_msgs::LaserScan::ConstPtr& msg);
+  void onPlan(const nav_msgs::Path::ConstPtr& msg);
   void push(Event event);
   /// Carries out one step of the mission; true when the goal is over.
   bool apply(const mission::Mission::Step& step);
@@ -111,7 +115,7 @@ class MissionServer {
   ros::Time clock_seen_;     // sim time at the last look of watchClock
   bool jumped_back_ = false;  // it went back since; the action server is to be restarted
   ros::Publisher cmd_pub_, image_pub_, markers_pub_;
-  ros::Subscriber scan_sub_;
+  ros::Subscriber scan_sub_, plan_sub_;
 };
 
 }  // namespace assignment1

@@ -266,6 +266,7 @@ MoveBaseLite::MoveBaseLite(MoveBaseLiteConfig config)
     if (goal_running_) lockstep_.turnSoon();
   });
   lockstep_.publishes(cmd_pub_.getTopic());
+  lockstep_.publishes(plan_pub_.getTopic());  // the mission server reads it for its distance lines
   lockstep_.countOwn<move_base_msgs::MoveBaseActionFeedback>(nh_, "move_base/feedback");
   lockstep_.countOwn<move_base_msgs::MoveBaseActionResult>(nh_, "move_base/result");
   lockstep_.start();
@@ -383,6 +384,7 @@ void MoveBaseLite::publishPlan(const std::vector<Vec2>& path) {
     msg.poses.push_back(s);
   }
   plan_pub_.publish(msg);
+  lockstep_.sent(plan_pub_.getTopic());
 }
 
 void MoveBaseLite::abort(const std::string& why) {

@@ -23,6 +23,11 @@ FIXED = ["The robot started moving using the motion control law",
          "The robot has finished the detection of the obstacles"]
 
 
+def is_progress(line):
+    """A progress line ("In the corridor: ...", "Distance to Pose_B: ..."), not one of the six."""
+    return line.startswith("In the corridor: ") or line.startswith("Distance to Pose_B: ")
+
+
 def quaternion_of_yaw(yaw):
     """A geometry_msgs/Quaternion turning yaw radians about z."""
     return Quaternion(*PyKDL.Rotation.RPY(0.0, 0.0, yaw).GetQuaternion())
@@ -50,7 +55,7 @@ def check_mission_json(test, out, law, frame="map", count=4):
     """A successful mission: state, frame, feedback in the report's order, tables in place."""
     test.assertEqual(out["state"], "SUCCEEDED", out["text"])
     test.assertEqual(out["frame"], frame)
-    fixed = [f for f in out["feedback"] if not f.startswith("Distance to Pose_B")]
+    fixed = [f for f in out["feedback"] if not is_progress(f)]
     test.assertEqual(fixed, FIXED if law else FIXED[2:])
     test.assertEqual(len(out["obstacles"]), count)
     for o in out["obstacles"]:

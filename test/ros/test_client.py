@@ -15,7 +15,7 @@ from nav_msgs.msg import Odometry
 from std_srvs.srv import Empty
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mission_common import FIXED, Latest, check_mission_json, json_line  # noqa: E402
+from mission_common import FIXED, Latest, check_mission_json, is_progress, json_line  # noqa: E402
 
 
 def client(*args, env=None, timeout=300):
@@ -92,7 +92,7 @@ class ClientTest(unittest.TestCase):
         self.assertEqual(proc.returncode, 0, proc.stderr)
         lines = proc.stdout.splitlines()
         stamped = [l.split("] ", 1)[1] for l in lines if l.startswith("[") and " s] " in l]
-        self.assertEqual([l for l in stamped if not l.startswith("Distance")], FIXED)
+        self.assertEqual([l for l in stamped if not is_progress(l)], FIXED)
         self.assertIn("4 tables (frame map):", proc.stdout)
         self.assertTrue(any(l.split() == ["index", "x", "[m]", "y", "[m]"] for l in lines), proc.stdout)
         self.assertIn("final state: SUCCEEDED", proc.stdout)

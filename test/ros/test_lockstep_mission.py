@@ -13,7 +13,7 @@ import unittest
 import rostest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mission_common import FIXED, check_mission_json, json_line  # noqa: E402
+from mission_common import FIXED, check_mission_json, is_progress, json_line  # noqa: E402
 
 
 def mission(*args):
@@ -43,7 +43,7 @@ class LockstepMissionTest(unittest.TestCase):
         self.assertEqual(proc.returncode, 0, paced)
         paced, locked = json_line(paced), json_line(self.answer)
         self.assertEqual(paced["state"], locked["state"])
-        self.assertEqual([f for f in paced["feedback"] if not f.startswith("Distance")], FIXED)
+        self.assertEqual([f for f in paced["feedback"] if not is_progress(f)], FIXED)
         self.assertEqual(len(paced["obstacles"]), len(locked["obstacles"]))
         for p in paced["obstacles"]:
             self.assertLess(min(math.hypot(p["x"] - q["x"], p["y"] - q["y"]) for q in locked["obstacles"]), 0.0015, p)

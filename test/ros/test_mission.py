@@ -21,7 +21,7 @@ from assignment1.msg import InfoAction, InfoGoal
 from assignment1.srv import SetPose
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mission_common import FIXED, GoalClient, Latest, settle, world_tables  # noqa: E402
+from mission_common import FIXED, GoalClient, Latest, is_progress, settle, world_tables  # noqa: E402
 
 class MissionTest(unittest.TestCase):
     @classmethod
@@ -60,7 +60,7 @@ class MissionTest(unittest.TestCase):
         before = self.collisions()
         state, text, result, feedback = self.run_mission(11.0, 0.0, math.radians(-45), law)
         self.assertEqual(state, GoalStatus.SUCCEEDED, text)
-        fixed = [f for f in feedback if not f.startswith("Distance to Pose_B")]
+        fixed = [f for f in feedback if not is_progress(f)]
         self.assertEqual(fixed, FIXED if law else FIXED[2:])
         self.assertTrue(any(f.startswith("Distance to Pose_B") for f in feedback), "progress lines")
         self.assert_tables_match(result, expected_count=4)  # all four are in view from (11, 0)
@@ -107,7 +107,9 @@ class MissionTest(unittest.TestCase):
         rospy.sleep(15.0)
         moving = self.truth.get()
         self.assertGreater(moving.twist.twist.linear.x, 0.05, "driving with the control law")
-        self.assertEqual(feedback, FIXED[:1])
+        self.assertEqual([f for f in feedback if not is_progress(f)], FIXED[:1])
+        # one every 5 s of sim time in the corridor (the first at 5 s)
+        self.assertGreaterEqual(len([f for f in feedback if f.startswith("In the corridor: ")]), 2, feedback)
         self.client.cancel_goal()
         self.assertTrue(self.client.wait_for_result(rospy.Duration(10)))
         self.assertEqual(self.client.get_state(), GoalStatus.PREEMPTED)
@@ -130,7 +132,7 @@ class MissionTest(unittest.TestCase):
         self.assertEqual(self.client.get_state(), GoalStatus.PREEMPTED)
         self.assertTrue(other.wait_for_result(rospy.Duration(200)))
         self.assertEqual(other.get_state(), GoalStatus.SUCCEEDED, other.get_goal_status_text())
-        self.assertEqual([f for f in feedback if not f.startswith("Distance")], FIXED[2:])
+        self.assertEqual([f for f in feedback if not is_progress(f)], FIXED[2:])
 
     def test_8_malformed_scans_all_along_never_mislead_the_mission(self):
         # Between the simulator's scans, malformed ones of every kind a driver or a bag can send.

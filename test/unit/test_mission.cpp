@@ -395,11 +395,21 @@ TEST(Mission, WholeMissionOnTheDefaultWorldWithAndWithoutTheLaw) {
     EXPECT_EQ(r.collisions, 0u);
     EXPECT_EQ(r.corridor_done, law);
     std::vector<std::string> fixed_lines;
-    int distance_lines = 0;
+    int distance_lines = 0, corridor_lines = 0;
     for (const std::string& line : r.feedback) {
-      if (line.rfind("Distance to Pose_B: ", 0) == 0) ++distance_lines;
-      else fixed_lines.push_back(line);
+      if (line.rfind("Distance to Pose_B: ", 0) == 0) {
+        ++distance_lines;
+        EXPECT_NE(line.find(" m along move_base's plan"), std::string::npos) << "the navigator's plan is there: " << line;
+      } else if (line.rfind("In the corridor: ", 0) == 0) {
+        ++corridor_lines;
+      } else {
+        fixed_lines.push_back(line);
+      }
+      EXPECT_EQ(isProgressLine(line), line.rfind("Distance", 0) == 0 || line.rfind("In the corridor", 0) == 0);
     }
+    // The corridor takes 60-66 s: one line every 5 s of it.
+    if (law) EXPECT_GE(corridor_lines, 11);
+    else EXPECT_EQ(corridor_lines, 0);
     std::vector<std::string> expected = {kStartedMoveBase, kArrived, kStartingDetection, kFinishedDetection};
     if (law) expected.insert(expected.begin(), {kStartedLaw, kCorridorEnd});
     EXPECT_EQ(fixed_lines, expected);

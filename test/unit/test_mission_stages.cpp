@@ -98,7 +98,7 @@ TEST(Mission, RunsTheStagesInTheReportsOrder) {
     const Mission::Step s = m.onMoveBaseFeedback({2.0 - 3.0 / (i + 1), 0.0}, t += 0.05);
     distance_lines += int(s.feedback.size());
     if (i == 0) {
-      EXPECT_EQ(s.feedback.at(0), "Distance to Pose_B: 3.00 m");
+      EXPECT_EQ(s.feedback.at(0), "Distance to Pose_B: 3.00 m (straight line, no plan)");
     }
   }
   EXPECT_EQ(distance_lines, 3);  // at 0, 1 and 2 s of the 3 s
@@ -111,8 +111,13 @@ TEST(Mission, RunsTheStagesInTheReportsOrder) {
   EXPECT_EQ(last.text, "Found 0 tables (map frame)");
   EXPECT_DOUBLE_EQ(last.laser.x, 1.0);
   EXPECT_EQ(last.scan_frame, "laser");
-  EXPECT_EQ(feedbackOf(steps), (std::vector<std::string>{kStartedLaw, kCorridorEnd, kStartedMoveBase,
-                                                          kArrived, kStartingDetection, kFinishedDetection}));
+  std::vector<std::string> fixed_lines, progress;
+  for (const std::string& line : feedbackOf(steps)) (isProgressLine(line) ? progress : fixed_lines).push_back(line);
+  EXPECT_EQ(fixed_lines, (std::vector<std::string>{kStartedLaw, kCorridorEnd, kStartedMoveBase, kArrived,
+                                                   kStartingDetection, kFinishedDetection}));
+  // 6.6 s in the corridor, the first scan's command 0.1 m/s from 0.2 s on: one line at 5 s.
+  EXPECT_EQ(progress.at(0), "In the corridor: 0.5 m driven in 5 s (commanded speed x time)");
+  EXPECT_EQ(progress.size(), 1u) << "one (the distance lines are counted above)";
   EXPECT_FALSE(m.active());
 }
 
@@ -127,15 +132,84 @@ TEST(Mission, ADistanceLineIsNotRepeated) {
     const Mission::Step s = m.onMoveBaseFeedback({i < 60 ? 1.91 : 1.95, 0.0}, t += 0.05);
     lines.insert(lines.end(), s.feedback.begin(), s.feedback.end());
   }
-  EXPECT_EQ(lines, (std::vector<std::string>{"Distance to Pose_B: 0.09 m", "Distance to Pose_B: 0.05 m"}));
+  EXPECT_EQ(lines, (std::vector<std::string>{"Distance to Pose_B: 0.09 m (straight line, no plan)",
+                                             "Distance to Pose_B: 0.05 m (straight line, no plan)"}));
 }
 
 TEST(Mission, WithoutTheLawItStartsWithMoveBase) {
   Mission m(config(), locateAtOrigin);
   std::vector<Mission::Step> steps;
   toDetection(&m, &steps);
-  EXPECT_EQ(feedbackOf(steps), (std::vector<std::string>{kStartedMoveBase, "Distance to Pose_B: 2.00 m", kArrived,
-                                                          kStartingDetection}));
+  EXPECT_EQ(feedbackOf(steps), (std::vector<std::string>{kStartedMoveBase, "Distance to Pose_B: 2.00 m (straight line, no plan)",
+                                                          kArrived, kStartingDetection}));
+}
+
+TEST(Mission, RemainingLengthFollowsThePlanFromItsNearestPoint) {
+  // An L: 3 m east, then 2 m north.
+  const std::vector<Vec2> plan = {{0.0, 0.0}, {3.0, 0.0}, {3.0, 2.0}};
+  EXPECT_DOUBLE_EQ(remainingLength(plan, {0.0, 0.0}), 5.0);
+  EXPECT_DOUBLE_EQ(remainingLength(plan, {1.0, 0.0}), 4.0) << "on the plan";
+  EXPECT_DOUBLE_EQ(remainingLength(plan, {1.0, 0.3}), 0.3 + 4.0) << "beside it: the straight bit, then along";
+  EXPECT_DOUBLE_EQ(remainingLength(plan, {-1.0, 0.0}), 1.0 + 5.0) << "before its start";
+  EXPECT_DOUBLE_EQ(remainingLength(plan, {3.2, 1.0}), 0.2 + 1.0) << "nearest the second leg";
+  EXPECT_DOUBLE_EQ(remainingLength(plan, {3.0, 2.5}), 0.5) << "past its end";
+  EXPECT_DOUBLE_EQ(remainingLength({{1.0, 1.0}}, {1.0, 4.0}), 3.0) << "a plan of one pose";
+  EXPECT_DOUBLE_EQ(remainingLength({{1.0, 1.0}, {1.0, 1.0}, {2.0, 1.0}}, {1.0, 1.0}), 1.0) << "a repeated pose";
+  EXPECT_TRUE(std::isnan(remainingLength({}, {0.0, 0.0})));
+  // Round a partition: the straight line to the goal grows, the way along the plan shrinks.
+  const std::vector<Vec2> around = {{0.0, 0.0}, {0.0, -2.0}, {2.0, -2.0}, {2.0, 0.0}};
+  EXPECT_GT(norm(Vec2{0.0, -2.0} - Vec2{2.0, 0.0}), norm(Vec2{0.0, 0.0} - Vec2{2.0, 0.0}));
+  EXPECT_LT(remainingLength(around, {0.0, -2.0}), remainingLength(around, {0.0, 0.0}));
+}
+
+TEST(Mission, TheDistanceLineGoesAlongMoveBasesPlanOnceThereIsOne) {
+  Mission m(config(), locateAtOrigin);
+  m.start({2.0, 0.0, 0.5, false}, 0.0);
+  m.onPlan({{0.0, 0.0}, {2.0, 0.0}});  // before move_base has a goal of ours: not this goal's plan
+  ASSERT_TRUE(m.tick(0.1, true).move_base_goal.has_value());
+  std::vector<std::string> lines;
+  auto feed = [&](Vec2 robot, double t) {
+    const Mission::Step s = m.onMoveBaseFeedback(robot, t);
+    lines.insert(lines.end(), s.feedback.begin(), s.feedback.end());
+  };
+  feed({0.0, 0.0}, 0.2);
+  m.onPlan({{0.0, 0.0}, {0.0, -1.0}, {2.0, -1.0}, {2.0, 0.0}});  // round something
+  feed({0.0, -0.5}, 1.2);
+  m.onPlan({});  // a plan that went: the straight line again
+  feed({0.0, -0.5}, 2.2);
+  EXPECT_EQ(lines, (std::vector<std::string>{"Distance to Pose_B: 2.00 m (straight line, no plan)",
+                                             "Distance to Pose_B: 3.50 m along move_base's plan",
+                                             "Distance to Pose_B: 2.06 m (straight line, no plan)"}));
+}
+
+TEST(Mission, TheCorridorSaysHowFarItDroveEveryPeriod) {
+  MissionConfig c = config();
+  c.corridor_progress_period = 2.0;
+  Mission m(c, locateAtOrigin);
+  m.start({2.0, 0.0, 0.5, true}, 10.0);
+  std::vector<std::string> lines;
+  std::vector<double> at;
+  for (int i = 1; i <= 61; ++i) {
+    const double t = 10.0 + 0.1 * i;
+    const Mission::Step s = m.onScan(corridorScan(0.45, t), "laser", t);
+    for (const std::string& l : s.feedback) {
+      lines.push_back(l);
+      at.push_back(t);
+    }
+  }
+  ASSERT_EQ(m.stage(), Stage::kCorridor);
+  // 0.1 m/s from the first scan's command (at 10.1 s) on; a line at the first scan 2, 4, 6 s in.
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0], "In the corridor: 0.2 m driven in 2 s (commanded speed x time)");
+  EXPECT_EQ(lines[2], "In the corridor: 0.6 m driven in 6 s (commanded speed x time)");
+  EXPECT_NEAR(at[1], 14.0, 0.11);
+  for (const std::string& l : lines) EXPECT_TRUE(isProgressLine(l));
+  EXPECT_FALSE(isProgressLine(kStartedLaw));
+
+  c.corridor_progress_period = 0.0;  // none
+  Mission quiet(c, locateAtOrigin);
+  quiet.start({2.0, 0.0, 0.5, true}, 0.0);
+  for (double t = 0.1; t < 12.0; t += 0.1) EXPECT_TRUE(quiet.onScan(corridorScan(0.45, t), "laser", t).feedback.empty());
 }
 
 TEST(Mission, DetectionAveragesComparableScansOnly) {

@@ -155,6 +155,7 @@ inline MissionRun runMission(sim::Simulation& sim, const mission::MissionGoal& g
     if (navigating && i % steps_per_cycle == 0) {
       const nav::Navigator::Step n = navigator.step(costmap, sim.pose(), sim.odomTwist(), sim.time(), dt);
       sim.command(n.cmd);
+      if (n.new_plan) mission.onPlan(navigator.path());  // move_base_lite publishes it then
       apply(mission.onMoveBaseFeedback(sim.pose().position(), sim.time()));
       if (n.outcome != nav::Navigator::Outcome::kActive) {
         navigating = false;

@@ -38,6 +38,7 @@ struct MissionConfig {
   double navigation_time_limit = 300.0;
   double detection_time_limit = 10.0;
   double progress_period = 1.0;        // s between two "Distance to Pose_B" lines, at least
+  double corridor_progress_period = 5.0;  // s between two "In the corridor" lines; 0: none
   double time_jump_tolerance = 0.5;    // s: time going back by more than this aborts the goal
   double move_base_lost_patience = 1.0;  // s without a move_base server while it drives: abort
   // Names for the texts only (the node knows them: resolved topic and action names).
@@ -55,6 +56,18 @@ struct Table {
   Vec2 position;        // in result_frame
   double radius = 0.0;  // fitted radius (0 where the detector does not fit one)
 };
+
+/// Feedback lines that report progress rather than a stage: they come and go with timing and
+/// the route, so a client that checks the report's six lines skips them.
+inline constexpr const char* kCorridorProgressPrefix = "In the corridor: ";
+inline constexpr const char* kDistancePrefix = "Distance to Pose_B: ";
+inline bool isProgressLine(const std::string& line) {
+  return line.rfind(kCorridorProgressPrefix, 0) == 0 || line.rfind(kDistancePrefix, 0) == 0;
+}
+
+/// The length of the way from `from` to the end of `path` along it: the straight bit to the
+/// nearest point of the polyline, then the polyline from there on. NaN for an empty path.
+double remainingLength(const std::vector<Vec2>& path, Vec2 from);
 
 /// Where the laser was, in result_frame, when it took the scan stamped `stamp` in `frame`;
 /// false, with the reason in `why`, when that is not known.
@@ -95,6 +108,9 @@ class Mission {
   Step onRejectedScan(const std::string& why, double now);
   /// move_base's feedback: where the robot is, in the global frame.
   Step onMoveBaseFeedback(Vec2 robot, double now);
+  /// move_base's global plan (in the global frame; empty: none), for the distance lines:
+  /// used from the next move_base feedback on, while move_base drives.
+  void onPlan(std::vector<Vec2> plan);
   /// move_base's goal ended: SUCCEEDED or not, its state's name and its text.
   Step onMoveBaseDone(bool succeeded, const std::string& state, const std::string& text, double now);
   /// Time passes (call it at a few Hz at least): limits, timeouts, move_base's arrival, and
@@ -135,6 +151,11 @@ class Mission {
   double last_progress_ = 0.0;  // when the last "Distance to Pose_B" line went out
   double move_base_lost_since_ = -1.0;  // when move_base's server went away; -1: it is there
   bool progress_sent_ = false;
+  std::vector<Vec2> plan_;  // move_base's latest plan for this goal (empty: none yet)
+  double corridor_driven_ = 0.0;      // m: the commanded speed integrated over the corridor
+  double corridor_speed_ = 0.0;       // the speed commanded at corridor_speed_since_
+  double corridor_speed_since_ = 0.0;
+  int corridor_lines_ = 0;            // "In the corridor" lines sent
   std::string last_progress_line_;  // the robot turning on the spot at Pose_B would repeat it
   int scans_taken_ = 0, scans_rejected_ = 0;  // in the current stage
   std::string last_rejection_;
