@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """The client through the real script: argument errors, exit codes, JSON, Ctrl-C."""
 import os
+import re
 import select
 import signal
 import subprocess
@@ -95,7 +96,18 @@ class ClientTest(unittest.TestCase):
         self.assertEqual([l for l in stamped if not is_progress(l)], FIXED)
         self.assertIn("4 tables (frame map):", proc.stdout)
         self.assertTrue(any(l.split() == ["index", "x", "[m]", "y", "[m]"] for l in lines), proc.stdout)
-        self.assertIn("final state: SUCCEEDED", proc.stdout)
+        # the closing line: state, sim and wall time, collisions (the simulator's counter), picture
+        summary = re.fullmatch(r"Mission SUCCEEDED \(Found 4 tables \(map frame\)\): ([0-9.]+) s of sim time, "
+                               r"([0-9.]+) s of wall time, collisions: 0, picture: (\S+\.png)", lines[-1])
+        self.assertIsNotNone(summary, lines[-1])
+        self.assertGreater(float(summary.group(1)), 60.0)
+        self.assertTrue(os.path.exists(summary.group(3)), summary.group(3))
+        # the corridor's progress: one line every 5 s of sim time, the distance the commands drove
+        corridor = [l for l in stamped if l.startswith("In the corridor: ")]
+        self.assertGreaterEqual(len(corridor), 11, stamped)
+        self.assertEqual(corridor[0], "In the corridor: 0.5 m driven in 5 s (commanded speed x time)")
+        self.assertTrue(all(l.endswith(" m along move_base's plan") for l in stamped if l.startswith("Distance")),
+                        stamped)
 
     def test_failed_mission_exits_1_with_the_reason(self):
         self.reset()

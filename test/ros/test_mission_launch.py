@@ -1,6 +1,9 @@
 #!/usr/bin/python3
-"""`roslaunch assignment1 mission.launch` as the README gives it, with and without the law."""
+"""`roslaunch assignment1 mission.launch` as the README gives it, with and without the law; and
+`rosrun assignment1 run_mission` (what tools/demo runs): the same mission, quietly."""
+import math
 import os
+import re
 import subprocess
 import sys
 import unittest
@@ -8,7 +11,7 @@ import unittest
 import rostest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mission_common import check_mission_json, json_line  # noqa: E402
+from mission_common import FIXED, check_mission_json, is_progress, json_line, world_tables  # noqa: E402
 
 
 # The pace, from the .test file's args (rtf:=0: lockstep, as fast as the machine allows).
@@ -18,6 +21,24 @@ RTF = ([a for a in sys.argv[1:] if a.startswith("rtf:=")] or ["rtf:=10"])[-1]
 def mission(*args):
     return subprocess.run(["roslaunch", "assignment1", "mission.launch", RTF, "json:=true",
                            "result_frame:=map"] + list(args), capture_output=True, text=True, timeout=300)
+
+
+def quiet(*args):
+    return subprocess.run(["rosrun", "assignment1", "run_mission", RTF] + list(args), capture_output=True,
+                          text=True, timeout=300)
+
+
+def tables(lines, frame):
+    """The rows of the client's table headed 'N tables (frame FRAME...)'."""
+    head = [i for i, l in enumerate(lines) if re.match(r"\d+ tables \(frame %s[,)]" % frame, l)]
+    assert len(head) == 1, lines
+    rows = []
+    for l in lines[head[0] + 2:]:
+        cols = l.split()
+        if len(cols) != 3:
+            break
+        rows.append((float(cols[1]), float(cols[2])))
+    return rows
 
 
 class MissionLaunchTest(unittest.TestCase):
@@ -30,6 +51,46 @@ class MissionLaunchTest(unittest.TestCase):
         proc = mission("x:=12", "y:=-2", "yaw:=0", "control_law:=false")
         self.assertEqual(proc.returncode, 0, proc.stderr[-2000:])
         check_mission_json(self, json_line(proc.stdout), law=False, count=2)  # two in view from there
+
+    def test_run_mission_prints_the_mission_and_nothing_else(self):
+        proc = quiet()  # mission.launch's defaults: Pose_B (11, 0, -45 deg), tables in base_link
+        self.assertEqual(proc.returncode, 0, proc.stdout[-2000:] + proc.stderr[-2000:])
+        out = proc.stdout + proc.stderr
+        for noise in ("SUMMARY", "PARAMETERS", "REQUIRED", "has died", "roslaunch", "process[", "\x1b"):
+            self.assertNotIn(noise, out)
+        self.assertEqual(proc.stderr, "")
+        lines = proc.stdout.splitlines()
+        self.assertTrue(lines[0].startswith("Pose_B (11.000, 0.000, -45.0 deg"), lines[0])
+        stamped = [l.split("] ", 1)[1] for l in lines if re.match(r"\[ *[0-9.]+ s\] ", l)]
+        self.assertEqual([l for l in stamped if not is_progress(l)], FIXED)
+        # In lockstep the corridor's lines are the same on every run: 0.5 m every 5 s (0.1 m/s)
+        corridor = [l for l in stamped if l.startswith("In the corridor: ")]
+        self.assertEqual(corridor, ["In the corridor: %.1f m driven in %d s (commanded speed x time)" % (0.5 * k, 5 * k)
+                                    for k in range(1, len(corridor) + 1)])
+        self.assertGreaterEqual(len(corridor), 11)
+        distance = [l for l in stamped if l.startswith("Distance to Pose_B: ")]
+        self.assertGreater(len(distance), 10)
+        self.assertTrue(all(l.endswith(" m along move_base's plan") for l in distance), distance)
+        self.assertTrue(all(a != b for a, b in zip(distance, distance[1:])), "no line repeated")
+        # the tables in base_link, as asked, and in map, where they can be checked
+        self.assertEqual(len(tables(lines, "base_link")), 4)
+        for x, y in tables(lines, "map"):
+            self.assertLess(min(math.hypot(x - tx, y - ty) for tx, ty in world_tables()), 0.05, (x, y))
+        self.assertRegex(lines[-1], r"^Mission SUCCEEDED \(Found 4 tables \(base_link frame\)\): [0-9.]+ s of sim time, "
+                                    r"[0-9.]+ s of wall time, collisions: 0, picture: \S+\.png$")
+
+    def test_run_mission_fails_with_the_reason_and_exit_1(self):
+        proc = quiet("x:=9.69", "y:=-1.5", "yaw:=0", "control_law:=false")  # Pose_B inside a wall
+        self.assertEqual(proc.returncode, 1, proc.stdout[-2000:] + proc.stderr[-2000:])
+        self.assertIn("client: ABORTED: move_base did not reach Pose_B (ABORTED): The goal (9.69, -1.50) is in an "
+                      "occupied cell", proc.stderr)
+        self.assertNotIn("REQUIRED", proc.stderr)
+        self.assertRegex(proc.stdout.splitlines()[-1], r"^Mission ABORTED \(.*occupied cell\): .* picture: none$")
+
+    def test_run_mission_refuses_a_bad_argument(self):
+        proc = quiet("x=11")
+        self.assertEqual(proc.returncode, 2)
+        self.assertIn("expected NAME:=VALUE", proc.stderr)
 
 
 if __name__ == "__main__":
