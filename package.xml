@@ -38,6 +38,9 @@
   <exec_depend>roslib</exec_depend>
   <!-- the client: rosgraph.is_master_online() -->
   <exec_depend>rosgraph</exec_depend>
+  <!-- run_mission: mission.launch through roslaunch's Python API -->
+  <exec_depend>roslaunch</exec_depend>
+  <exec_depend>python3-rospkg</exec_depend>
   <!-- the client, sim_monitor and the tests: yaw <-> quaternion through KDL -->
   <exec_depend>python3-pykdl</exec_depend>
   <!-- rosdep keys from rosdistro's rosdep/base.yaml -->
@@ -52,6 +55,5 @@
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
   <!-- test/ros/*.py (rosdep/python.yaml keys) -->
-  <test_depend>python3-rospkg</test_depend>
   <test_depend>python3-yaml</test_depend>
 </package>
