@@ -131,7 +131,9 @@ MissionServer::MissionServer(const ServerConfig& config)
   lockstep_.countReceived<move_base_msgs::MoveBaseActionFeedback>(move_base_nh_, mb + "/feedback");
   if (!cfg_.plan_topic.empty()) {
     // On move_base's queue: the plan is move_base's news too (and counted like it).
-    plan_sub_ = move_base_nh_.subscribe(cfg_.plan_topic, 10, &MissionServer::onPlan, this, ros::TransportHints().tcpNoDelay());
+    // Lockstep counts each plan received: a queue that drops none.
+    plan_sub_ = move_base_nh_.subscribe(cfg_.plan_topic, cfg_.lockstep ? 1000 : 10, &MissionServer::onPlan, this,
+                                        ros::TransportHints().tcpNoDelay());
     lockstep_.countReceived<nav_msgs::Path>(move_base_nh_, cfg_.plan_topic);
   }
   lockstep_.countReceived<move_base_msgs::MoveBaseActionResult>(move_base_nh_, mb + "/result", [this] {
