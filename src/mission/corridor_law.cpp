@@ -60,19 +60,42 @@ CorridorCommand CorridorLaw::update(const Scan& scan) {
     return out;
   }
   // angular_z = kp * error - kd * (error - prev_error), the report's equation (3).
-  out.angular = config_.kp * out.error - config_.kd * (out.error - prev_error_);
-  if (config_.mode == CorridorLawConfig::Mode::kCentering)
-    out.angular = std::clamp(out.angular, -config_.max_angular_velocity, config_.max_angular_velocity);
+  if (restart_derivative_) prev_error_ = out.error;
+  restart_derivative_ = false;
+  out.prev_error = prev_error_;
+  out.proportional = config_.kp * out.error;
+  out.derivative = -config_.kd * (out.error - prev_error_);
+  out.angular = out.proportional + out.derivative;
+  if (config_.mode == CorridorLawConfig::Mode::kCentering) {
+    const double limited = std::clamp(out.angular, -config_.max_angular_velocity, config_.max_angular_velocity);
+    out.saturated = limited != out.angular;
+    out.angular = limited;
+  }
   out.linear = config_.linear_velocity;
   prev_error_ = out.error;
   return out;
+}
+
+void CorridorLaw::setConfig(const CorridorLawConfig& c) {
+  const CorridorLawConfig& o = config_;
+  // Only kp, kd, linear_velocity and max_angular_velocity act after the error is formed.
+  const bool same_error = c.mode == o.mode && c.ignored_beams == o.ignored_beams && c.collision_x == o.collision_x &&
+                          c.collision_y == o.collision_y && c.avoidance_gain == o.avoidance_gain &&
+                          c.centering_gain == o.centering_gain && c.centering_max_width == o.centering_max_width &&
+                          c.path_length == o.path_length && c.path_half_width == o.path_half_width &&
+                          c.laser_offset == o.laser_offset && c.heading_gain == o.heading_gain &&
+                          c.side_sector_min == o.side_sector_min && c.side_sector_max == o.side_sector_max &&
+                          c.max_goal_angle == o.max_goal_angle;
+  if (!same_error) restart_derivative_ = true;
+  config_ = c;
 }
 
 CorridorCommand CorridorLaw::report(const Scan& scan) {
   CorridorCommand out;
   reportTerms(scan, config_, &out);
   // error = goal_angle + z_rot_clockwise + z_rot_counterclockwise, the report's equation (2).
-  out.error = out.goal_angle + out.z_rot_clockwise + out.z_rot_counterclockwise;
+  out.heading = out.goal_angle;
+  out.error = out.heading + out.z_rot_clockwise + out.z_rot_counterclockwise;
   return out;
 }
 
@@ -126,12 +149,12 @@ CorridorCommand CorridorLaw::centering(const Scan& scan) {
   // Head for the farthest return the robot can drive straight to, no more sharply than
   // max_goal_angle.
   out.goal_angle = clearGoalAngle(scan, config_, out.goal_angle, &out.goal_clear);
-  const double heading = config_.heading_gain * std::clamp(out.goal_angle, -config_.max_goal_angle, config_.max_goal_angle);
+  out.heading = config_.heading_gain * std::clamp(out.goal_angle, -config_.max_goal_angle, config_.max_goal_angle);
   // Between two walls, steer to the middle: the offset from it as a share of the half-width
   // (-1 at the right wall, +1 at the left), so the gain means the same in any corridor.
   const bool between_walls = std::isfinite(out.left) && std::isfinite(out.right) && out.left + out.right < config_.centering_max_width;
-  const double centering = between_walls ? config_.centering_gain * (out.left - out.right) / (out.left + out.right) : 0.0;
-  out.error = heading + centering + out.z_rot_clockwise + out.z_rot_counterclockwise;
+  out.centering = between_walls ? config_.centering_gain * (out.left - out.right) / (out.left + out.right) : 0.0;
+  out.error = out.heading + out.centering + out.z_rot_clockwise + out.z_rot_counterclockwise;
   return out;
 }
 

@@ -123,6 +123,7 @@ Mission::Step Mission::onScan(const Scan& scan, const std::string& frame, double
     }
     const CorridorCommand c = law_.update(scan);
     s.cmd = Twist{c.linear, c.angular};
+    s.law = Step::LawTerms{c, scan.stamp, frame};
   } else if (stage_ == Stage::kDetection) {
     // Only scans taken at standstill: a scan still in flight when move_base reported the
     // arrival may have been taken while the robot moved.
@@ -214,6 +215,11 @@ Mission::Step Mission::onClockStalled(double wall_seconds) {
   if (!active()) return {};
   return abort("Sim time stood still for " + fixed(wall_seconds) +
                " s of wall time (is the simulator running?); the robot was told to stop");
+}
+
+void Mission::setLawConfig(const CorridorLawConfig& law) {
+  config_.law = law;
+  law_.setConfig(law);
 }
 
 Mission::Step Mission::cancel() {

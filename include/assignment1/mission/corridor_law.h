@@ -31,15 +31,25 @@ struct CorridorLawConfig {
   double max_angular_velocity = 1.0;  // rad/s, in centering mode
 };
 
-/// What the law computed on one scan, with its parts, so tests and logs can check them.
+/// What the law computed on one scan, with its terms, so tests, logs and the server's
+/// `~corridor_law_terms` topic can show why the robot turned. They add up as
+///   error = heading + centering + z_rot_clockwise + z_rot_counterclockwise,
+///   proportional = kp error, derivative = -kd (error - prev_error),
+///   angular = proportional + derivative (centering mode: limited to max_angular_velocity).
 struct CorridorCommand {
   double linear = 0.0, angular = 0.0;
-  double goal_angle = 0.0;
+  double goal_angle = 0.0;         // rad, the goal's bearing (report: the farthest reading's)
   bool goal_clear = false;         // centering mode: the goal's path is clear
+  double heading = 0.0;            // the goal's part of the error: report goal_angle; centering
+                                   //   heading_gain x goal_angle clipped to max_goal_angle
+  double centering = 0.0;          // centering mode, between walls: centering_gain x the offset
   double z_rot_clockwise = 0.0, z_rot_counterclockwise = 0.0;
   double error = 0.0;
+  double prev_error = 0.0;         // what the derivative is taken against
+  double proportional = 0.0, derivative = 0.0;
+  bool saturated = false;          // centering mode: angular was limited to max_angular_velocity
   double left = 0.0, right = 0.0;  // lateral distances to the side walls (centering mode)
-  bool valid = false;              // false: the scan had no usable return
+  bool valid = false;              // false: the scan had no usable return (the robot stops)
 };
 
 class CorridorLaw {
@@ -47,7 +57,14 @@ class CorridorLaw {
   explicit CorridorLaw(const CorridorLawConfig& config) : config_(config) {}
   /// One scan in, one command out; keeps the previous error for the derivative term.
   CorridorCommand update(const Scan& scan);
-  void reset() { prev_error_ = 0.0; }
+  void reset() { prev_error_ = 0.0; restart_derivative_ = false; }
+  /// New gains and terms, from the next scan on (live tuning). The previous error is kept, so
+  /// a new kp, kd, speed or limit changes the command by exactly what the law says. A change
+  /// that redefines the error itself (a mode, gain or threshold of its terms) would make the
+  /// derivative kick by kd times the jump in the error's definition, so the next scan takes its
+  /// derivative against its own error (0) and the one after against that: a bumpless restart.
+  void setConfig(const CorridorLawConfig& config);
+  const CorridorLawConfig& config() const { return config_; }
 
  private:
   CorridorCommand report(const Scan& scan);
@@ -55,6 +72,7 @@ class CorridorLaw {
 
   CorridorLawConfig config_;
   double prev_error_ = 0.0;  // as in the report: zero before the first scan
+  bool restart_derivative_ = false;  // the error was redefined: no derivative at the next scan
 };
 
 /// Lateral distance to the nearest return on each side, within the side sectors:

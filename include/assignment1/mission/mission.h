@@ -79,6 +79,14 @@ class Mission {
     Pose2D laser;                 // on success: the laser's pose in result_frame
     std::string scan_frame;       // on success: the laser frame of the averaged scans,
     double scan_stamp = 0.0;      //   and the stamp of the first one
+    /// The corridor law acted on a scan: its terms, which gave `cmd`, and the scan's stamp and
+    /// frame (for the server's `~corridor_law_terms`).
+    struct LawTerms {
+      CorridorCommand terms;
+      double stamp = 0.0;
+      std::string frame;
+    };
+    std::optional<LawTerms> law;
   };
 
   Mission(const MissionConfig& config, LaserLocator locate_laser);
@@ -105,6 +113,14 @@ class Mission {
   Step onClockStalled(double wall_seconds);
   /// The client cancelled, or a new goal preempts this one.
   Step cancel();
+
+  /// Live tuning: the corridor law's configuration from the next scan on, in this goal and the
+  /// next ones (the previous error is kept: see CorridorLaw::setConfig for the derivative).
+  void setLawConfig(const CorridorLawConfig& law);
+  /// Live tuning: the detector's configuration, for the next detection (the scans averaged so
+  /// far are kept: the detector runs once, on their mean, when the last one is in).
+  void setDetectorConfig(const DetectorConfig& detector) { config_.detector = detector; }
+  const MissionConfig& config() const { return config_; }
 
   Stage stage() const { return stage_; }
   bool active() const { return stage_ != Stage::kIdle && stage_ != Stage::kDone; }
