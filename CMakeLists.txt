@@ -11,7 +11,7 @@ add_compile_options(-Wall -Wextra)
 find_package(catkin REQUIRED COMPONENTS
   roscpp roslib rospy actionlib actionlib_msgs std_msgs std_srvs geometry_msgs sensor_msgs
   nav_msgs rosgraph_msgs move_base_msgs visualization_msgs tf2 tf2_msgs tf2_ros tf2_geometry_msgs
-  cv_bridge message_generation)
+  cv_bridge message_generation dynamic_reconfigure)
 find_package(PkgConfig REQUIRED)
 # Debian's BulletConfig.cmake carries relative paths; its pkg-config file is right.
 pkg_check_modules(BULLET REQUIRED bullet)
@@ -20,9 +20,11 @@ find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
 add_action_files(DIRECTORY action FILES Info.action)
-add_message_files(DIRECTORY msg FILES LockstepTick.msg LockstepReport.msg)
+add_message_files(DIRECTORY msg FILES LockstepTick.msg LockstepReport.msg CorridorLawTerms.msg)
 add_service_files(DIRECTORY srv FILES SetPose.srv)
 generate_messages(DEPENDENCIES actionlib_msgs std_msgs geometry_msgs)
+# The server's live parameters (README "Live tuning"): assignment1/ServerTuningConfig.h and .py.
+generate_dynamic_reconfigure_options(cfg/ServerTuning.cfg)
 
 # DEPENDS OpenCV: include/assignment1/mission/cluster_plot.h (installed) includes OpenCV.
 catkin_package(
@@ -30,7 +32,7 @@ catkin_package(
   LIBRARIES assignment1_sim assignment1_nav assignment1_mission assignment1_ros_conversions
   CATKIN_DEPENDS message_runtime actionlib actionlib_msgs std_msgs std_srvs geometry_msgs
     sensor_msgs nav_msgs rosgraph_msgs move_base_msgs visualization_msgs roscpp rospy
-    tf2 tf2_msgs tf2_ros tf2_geometry_msgs cv_bridge
+    tf2 tf2_msgs tf2_ros tf2_geometry_msgs cv_bridge dynamic_reconfigure
   DEPENDS OpenCV)
 
 # ---- ROS-free core: no ros:: below this line until the nodes ----
@@ -56,6 +58,7 @@ include_directories(include ${catkin_INCLUDE_DIRS})
 # The one place where core value types become messages and back.
 add_library(assignment1_ros_conversions src/ros/conversions.cpp)
 target_link_libraries(assignment1_ros_conversions ${catkin_LIBRARIES} opencv_core)
+add_dependencies(assignment1_ros_conversions ${PROJECT_NAME}_generate_messages_cpp)
 
 add_executable(simulator src/nodes/simulator_node.cpp src/nodes/simulator_ros.cpp)
 target_link_libraries(simulator assignment1_sim assignment1_ros_conversions ${catkin_LIBRARIES})
@@ -70,9 +73,10 @@ add_dependencies(move_base_lite ${PROJECT_NAME}_generate_messages_cpp)
 add_executable(scan_self_filter src/nodes/scan_self_filter.cpp)
 target_link_libraries(scan_self_filter assignment1_nav assignment1_ros_conversions ${catkin_LIBRARIES})
 
-add_executable(server src/nodes/server_node.cpp src/nodes/mission_server.cpp src/nodes/lockstep_participant.cpp)
+add_executable(server src/nodes/server_node.cpp src/nodes/mission_server.cpp src/nodes/lockstep_participant.cpp
+  src/nodes/server_tuning.cpp)
 target_link_libraries(server assignment1_mission assignment1_ros_conversions opencv_imgcodecs ${catkin_LIBRARIES})
-add_dependencies(server ${PROJECT_NAME}_generate_messages_cpp)
+add_dependencies(server ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
 
 catkin_install_python(PROGRAMS scripts/client scripts/sim_monitor scripts/evaluate scripts/check_nav
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -124,6 +128,11 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_self_filter PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
   catkin_add_gtest(test_conversions test/unit/test_conversions.cpp test/unit/main.cpp)
   target_link_libraries(test_conversions assignment1_ros_conversions)
+  # Live tuning: the .cfg's defaults are the C++ ones (no master needed).
+  catkin_add_gtest(test_tuning test/unit/test_tuning.cpp src/nodes/server_tuning.cpp test/unit/main.cpp)
+  target_include_directories(test_tuning PRIVATE src/nodes)
+  target_link_libraries(test_tuning assignment1_mission ${catkin_LIBRARIES})
+  add_dependencies(test_tuning ${PROJECT_NAME}_gencfg)
 
   add_rostest(test/ros/simulator.test)
   add_rostest(test/ros/move_base_lite.test)
@@ -143,6 +152,14 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/sender_faults.test)
   add_rostest(test/ros/scan_self_filter.test)
   add_rostest(test/ros/nav_real.test)
+  add_rostest(test/ros/reconfigure.test)
+  # The .cfg's ranges are readServerConfig's: each bound accepted, just past it refused.
+  add_rostest_gtest(test_tuning_ranges test/ros/tuning_ranges.test test/ros/test_tuning_ranges.cpp
+    src/nodes/mission_server.cpp src/nodes/lockstep_participant.cpp src/nodes/server_tuning.cpp)
+  target_include_directories(test_tuning_ranges PRIVATE src/nodes)
+  target_link_libraries(test_tuning_ranges assignment1_mission assignment1_ros_conversions opencv_imgcodecs
+    ${catkin_LIBRARIES})
+  add_dependencies(test_tuning_ranges ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
 endif()
 
 # ---- world generator: a ROS-free core library, a plain command and its unit test ----

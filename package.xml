@@ -33,6 +33,8 @@
   <depend>tf2_ros</depend>
   <depend>tf2_geometry_msgs</depend>
   <depend>cv_bridge</depend>
+  <!-- the server's live tuning (cfg/ServerTuning.cfg); its tests' client is the Python one -->
+  <depend>dynamic_reconfigure</depend>
   <!-- ros/package.h, in the nodes (simulator, src/nodes/param_reader.h) only: no installed header -->
   <build_depend>roslib</build_depend>
   <exec_depend>roslib</exec_depend>

@@ -10,6 +10,7 @@
 #include <cstdlib>
 
 #include "assignment1/ros/conversions.h"
+#include "server_tuning.h"
 
 namespace assignment1 {
 
@@ -119,6 +120,7 @@ MissionServer::MissionServer(const ServerConfig& config)
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   image_pub_ = pnh_.advertise<sensor_msgs::Image>("clusters_image", 1, true);
   markers_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("tables", 1, true);
+  terms_pub_ = pnh_.advertise<CorridorLawTerms>("corridor_law_terms", 100);
   scan_sub_ = nh_.subscribe("scan", 5, &MissionServer::onScan, this, ros::TransportHints().tcpNoDelay());
   // Lockstep: each counter after the subscription it counts for, on the same queue.
   const std::string mb = cfg_.move_base_action;
@@ -139,6 +141,16 @@ MissionServer::MissionServer(const ServerConfig& config)
   // Clients print the frame of the positions they get: it lives beside the action.
   nh_.setParam("assignment1/result_frame", cfg_.mission.result_frame);
   nh_.setParam("assignment1/cluster_image", cfg_.plot_path);
+  // Live tuning: dynamic_reconfigure starts from the parameter server, where readServerConfig
+  // has just checked every value (and written the defaults of the unset ones), so its first
+  // configuration is the one read: the .cfg's ranges are readServerConfig's.
+  live_ = cfg_.mission;
+  tuning_ = toTuning(live_);
+  ros::NodeHandle tuning_nh("~");
+  tuning_nh.setCallbackQueue(&tuning_queue_);
+  tuning_server_ = std::make_unique<dynamic_reconfigure::Server<ServerTuningConfig>>(tuning_mutex_, tuning_nh);
+  tuning_server_->setCallback([this](ServerTuningConfig& c, uint32_t level) { onTuning(c, level); });
+  tuning_spinner_.start();
   server_->start();
   lockstep_.start();
   // Sim time going back (a simulator restart) must not leave the action server refusing every
@@ -196,6 +208,25 @@ void MissionServer::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   }
   e.scan = msg;
   push(std::move(e));
+}
+
+void MissionServer::onTuning(ServerTuningConfig& config, uint32_t level) {
+  const std::string fixed = fixTuning(&config, tuning_);  // what goes back to the caller
+  if (!fixed.empty()) ROS_WARN("live tuning: %s", fixed.c_str());
+  const std::string changes = tuningChanges(tuning_, config);
+  tuning_ = config;
+  if (level == ~0u) {  // the first call, from setCallback: the parameters as read at start
+    if (!changes.empty()) ROS_WARN("live tuning starts from other values than the parameters read: %s", changes.c_str());
+  } else if (!changes.empty()) {
+    ROS_INFO("live tuning: %s", changes.c_str());
+  }
+  Event e(Event::Kind::kTuning, 0);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    live_ = withTuning(live_, config);
+    e.tuning = std::make_shared<const mission::MissionConfig>(live_);
+  }
+  push(std::move(e));  // a running goal takes it at its next event (in lockstep: its next turn)
 }
 
 void MissionServer::push(Event event) {
@@ -266,6 +297,12 @@ bool MissionServer::apply(const mission::Mission::Step& step) {
     goal_server_->publishFeedback(f);
   }
   if (step.move_base_goal) sendMoveBaseGoal(*step.move_base_goal);
+  if (step.law) {
+    std_msgs::Header header;
+    header.stamp = ros::Time(step.law->stamp);
+    header.frame_id = step.law->frame;
+    terms_pub_.publish(ros_conversions::toLawTermsMsg(step.law->terms, law_mode_, header));
+  }
   if (step.outcome == mission::Mission::Outcome::kActive) return false;
   endTurn(0.0);  // the result's wait for the last feedback line holds up no one
   finish(step);
@@ -317,13 +354,16 @@ void MissionServer::execute(ActionServer* server, const InfoGoalConstPtr& goal) 
   }
   ROS_INFO("new goal: Pose_B (%.3f, %.3f, %.3f rad), control law %s", g.x, g.y, g.yaw,
            g.motion_control_law ? "on" : "off");
-  mission::Mission mission(cfg_.mission, [this](const std::string& frame, double stamp, Pose2D* laser,
-                                                std::string* why) { return locateLaser(frame, stamp, laser, why); });
+  mission::MissionConfig config;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     events_.clear();
     accepting_ = true;
+    config = live_;  // with every change so far; later ones come through the queue
   }
+  law_mode_ = config.law.mode;
+  mission::Mission mission(config, [this](const std::string& frame, double stamp, Pose2D* laser,
+                                          std::string* why) { return locateLaser(frame, stamp, laser, why); });
   // Lockstep: a turn at each scan while scans steer the mission, at move_base's result, and
   // every lockstep_period; the mission sees only what came before the turn, and sim time
   // stands still until the turn is done.
@@ -360,6 +400,11 @@ void MissionServer::execute(ActionServer* server, const InfoGoalConstPtr& goal) 
         case Event::Kind::kRejectedScan: over = apply(mission.onRejectedScan(e.text, now())); break;
         case Event::Kind::kMoveBaseFeedback: over = apply(mission.onMoveBaseFeedback(e.robot, now())); break;
         case Event::Kind::kMoveBaseDone: over = apply(mission.onMoveBaseDone(e.succeeded, e.state, e.text, now())); break;
+        case Event::Kind::kTuning:
+          mission.setLawConfig(e.tuning->law);
+          mission.setDetectorConfig(e.tuning->detector);
+          law_mode_ = e.tuning->law.mode;
+          break;
       }
     }
     if (over) break;

@@ -6,6 +6,7 @@
 
 #include <actionlib/client/simple_action_client.h>
 #include <actionlib/server/simple_action_server.h>
+#include <dynamic_reconfigure/server.h>
 #include <ros/callback_queue.h>
 #include <move_base_msgs/MoveBaseAction.h>
 #include <ros/ros.h>
@@ -20,6 +21,7 @@
 #include <string>
 
 #include "assignment1/InfoAction.h"
+#include "assignment1/ServerTuningConfig.h"
 #include "assignment1/mission/cluster_plot.h"
 #include "assignment1/mission/mission.h"
 #include "lockstep_participant.h"
@@ -48,6 +50,7 @@ class MissionServer {
   /// Waits for the goal's thread (which ends at shutdown) before the members go.
   ~MissionServer() {
     clock_watch_.stop();
+    tuning_spinner_.stop();
     server_->shutdown();
     move_base_spinner_.stop();
   }
@@ -58,7 +61,7 @@ class MissionServer {
 
   // What the callbacks hand to the goal's thread, in the order they came.
   struct Event {
-    enum class Kind { kScan, kRejectedScan, kMoveBaseFeedback, kMoveBaseDone };
+    enum class Kind { kScan, kRejectedScan, kMoveBaseFeedback, kMoveBaseDone, kTuning };
     Event(Kind k, unsigned id) : kind(k), move_base_goal(id) {}
     Kind kind;
     unsigned move_base_goal;  // the move_base goal a move_base event belongs to
@@ -66,6 +69,7 @@ class MissionServer {
     Vec2 robot;
     bool succeeded = false;
     std::string state, text;  // move_base's state and text; why a scan was rejected
+    std::shared_ptr<const mission::MissionConfig> tuning;  // live tuning: the law and detector to use
   };
 
   /// Lockstep: the inputs that tf and actionlib subscribe to, without Nagle's delay.
@@ -75,6 +79,8 @@ class MissionServer {
   void watchClock();
   void execute(ActionServer* server, const InfoGoalConstPtr& goal);
   void onScan(const sensor_msgs::LaserScan::ConstPtr& msg);
+  /// dynamic_reconfigure's callback, on a thread of its own: it only hands the change over.
+  void onTuning(ServerTuningConfig& config, uint32_t level);
   void push(Event event);
   /// Carries out one step of the mission; true when the goal is over.
   bool apply(const mission::Mission::Step& step);
@@ -112,6 +118,18 @@ class MissionServer {
   bool jumped_back_ = false;  // it went back since; the action server is to be restarted
   ros::Publisher cmd_pub_, image_pub_, markers_pub_;
   ros::Subscriber scan_sub_;
+  // Live tuning (README "Live tuning"): dynamic_reconfigure on a queue and thread of its own, so
+  // that a call never runs between the lockstep-counted callbacks of the global queue. live_ is
+  // the configuration the next goal starts with (under mutex_); a running goal gets each change
+  // through the event queue, at its next turn.
+  mission::MissionConfig live_;
+  ServerTuningConfig tuning_;  // as last reported (the callback's thread only)
+  mission::CorridorLawConfig::Mode law_mode_{};  // the running goal's (its thread only)
+  ros::Publisher terms_pub_;   // ~corridor_law_terms: not a lockstep input of anyone
+  ros::CallbackQueue tuning_queue_;
+  boost::recursive_mutex tuning_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<ServerTuningConfig>> tuning_server_;
+  ros::AsyncSpinner tuning_spinner_{1, &tuning_queue_};
 };
 
 }  // namespace assignment1

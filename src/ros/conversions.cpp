@@ -44,6 +44,30 @@ geometry_msgs::Twist toTwistMsg(const Twist& t) {
   return m;
 }
 
+CorridorLawTerms toLawTermsMsg(const mission::CorridorCommand& c, mission::CorridorLawConfig::Mode mode,
+                               const std_msgs::Header& header) {
+  CorridorLawTerms m;
+  m.header = header;
+  m.mode = mode == mission::CorridorLawConfig::Mode::kReport ? "report" : "centering";
+  m.valid = c.valid;
+  m.goal_angle = c.goal_angle;
+  m.goal_clear = c.goal_clear;
+  m.heading = c.heading;
+  m.centering = c.centering;
+  m.z_rot_clockwise = c.z_rot_clockwise;
+  m.z_rot_counterclockwise = c.z_rot_counterclockwise;
+  m.error = c.error;
+  m.prev_error = c.prev_error;
+  m.proportional = c.proportional;
+  m.derivative = c.derivative;
+  m.saturated = c.saturated;
+  m.left = c.left;
+  m.right = c.right;
+  m.linear = c.linear;
+  m.angular = c.angular;
+  return m;
+}
+
 Scan toScan(const sensor_msgs::LaserScan& m) {
   Scan s;
   s.stamp = m.header.stamp.toSec();

@@ -43,6 +43,28 @@ TEST(Conversions, TwistUsesForwardAndYawRateOnly) {
   EXPECT_EQ(t.w, -0.2);
 }
 
+TEST(Conversions, LawTermsKeepEveryTermAndTheScansHeader) {
+  mission::CorridorCommand c;
+  c.valid = c.goal_clear = c.saturated = true;
+  c.goal_angle = 0.1, c.heading = 0.2, c.centering = 0.3, c.z_rot_clockwise = -0.4, c.z_rot_counterclockwise = 0.5;
+  c.error = 0.6, c.prev_error = 0.7, c.proportional = 0.8, c.derivative = 0.9, c.left = 1.1, c.right = INFINITY;
+  c.linear = 0.25, c.angular = -1.0;
+  std_msgs::Header h;
+  h.stamp = ros::Time(12.5);
+  h.frame_id = "base_laser_link";
+  const CorridorLawTerms m = toLawTermsMsg(c, mission::CorridorLawConfig::Mode::kCentering, h);
+  EXPECT_EQ(m.header.stamp, h.stamp);
+  EXPECT_EQ(m.header.frame_id, "base_laser_link");
+  EXPECT_EQ(m.mode, "centering");
+  EXPECT_EQ(toLawTermsMsg(c, mission::CorridorLawConfig::Mode::kReport, h).mode, "report");
+  EXPECT_TRUE(m.valid && m.goal_clear && m.saturated);
+  const double got[] = {m.goal_angle, m.heading, m.centering, m.z_rot_clockwise, m.z_rot_counterclockwise, m.error,
+                        m.prev_error, m.proportional, m.derivative, m.left, m.linear, m.angular};
+  const double want[] = {0.1, 0.2, 0.3, -0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.1, 0.25, -1.0};
+  for (size_t i = 0; i < 12; ++i) EXPECT_EQ(got[i], want[i]) << "field " << i;
+  EXPECT_EQ(m.right, INFINITY) << "no right wall";
+}
+
 // Three beams at -1, -0.5 and 0 rad: a return, nothing in range, a return.
 sensor_msgs::LaserScan threeBeams() {
   sensor_msgs::LaserScan m;

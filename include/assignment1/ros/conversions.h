@@ -19,6 +19,8 @@
 #include "assignment1/common/scan.h"
 #include "assignment1/common/scan_check.h"
 #include "assignment1/common/twist.h"
+#include "assignment1/CorridorLawTerms.h"
+#include "assignment1/mission/corridor_law.h"
 
 namespace assignment1::ros_conversions {
 
@@ -34,6 +36,10 @@ geometry_msgs::Transform toTransformMsg(const Pose2D& p);
 
 Twist toTwist(const geometry_msgs::Twist& t);
 geometry_msgs::Twist toTwistMsg(const Twist& t);
+
+/// The corridor law's terms on one scan (the server's ~corridor_law_terms); `mode` the law's.
+CorridorLawTerms toLawTermsMsg(const mission::CorridorCommand& c, mission::CorridorLawConfig::Mode mode,
+                               const std_msgs::Header& header);
 
 /// The scan's geometry and ranges; the stamp in seconds of its clock.
 Scan toScan(const sensor_msgs::LaserScan& m);
