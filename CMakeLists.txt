@@ -108,7 +108,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   catkin_add_gtest(test_sim_core
     test/unit/test_world.cpp test/unit/test_world_fuzz.cpp test/unit/test_scene.cpp test/unit/test_kinematics.cpp
-    test/unit/test_simulation.cpp test/unit/test_nav.cpp test/unit/test_mission.cpp
+    test/unit/test_simulation.cpp test/unit/test_nav.cpp test/unit/test_mission.cpp test/unit/test_cluster_plot.cpp
     test/unit/test_mission_stages.cpp test/unit/test_scan_check.cpp test/unit/test_lockstep.cpp test/unit/main.cpp)
   target_include_directories(test_sim_core PRIVATE test)
   if(NOT TARGET test_sim_core)

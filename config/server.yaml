@@ -62,8 +62,17 @@ max_detection_range: 6.0     # m
 result_frame: base_link      # base_link (the report's robot frame) or map (through tf)
 global_frame: map            # Pose_B's frame
 # plot_path: $ROS_HOME/assignment1_clusters.png by default
-plot_size: 500               # px (report)
-plot_range: 6.0              # m from the robot to the image's edge
+plot_view: map               # map: in global_frame over the occupancy map (the `map` topic), with
+                             #   the path, the robot, Pose_B, the tables, axes and a legend;
+                             #   robot: the report's square view in the laser's frame
+base_frame: base_link        # the robot's frame: its path and disc in the map view
+plot_width: 1000             # px, the map view's width (its height follows, metres-true)
+plot_margin: 1.0             # m of the map view around the path, Pose_B, the robot and the tables
+plot_map_context: 3.0        # m: the map's known area this far beyond them is shown too
+plot_path_spacing: 0.05      # m between two poses of the path kept for the map view
+plot_size: 500               # px, the robot view (report)
+plot_range: 6.0              # m from the laser to the robot view's top edge (the laser sits at 70 %
+                             #   of its height: 2.6 m behind it, 4.3 m to each side)
 plot_robot_radius: 0.27      # m, the robot's disc in the picture
 plot_table_radius: 0.1831    # m, the picture's circle and the marker of a table with no fitted
                              #   radius (report mode): the report's tables

@@ -91,10 +91,21 @@ ServerConfig readServerConfig(ParamReader& p) {
   c.feedback_grace = p.number("feedback_grace", c.feedback_grace, 0.0, 10.0);
   c.clock_stall_timeout = p.number("clock_stall_timeout", c.clock_stall_timeout, 0.0, 1e6);
   c.plot_path = p.text("plot_path", defaultPlotPath());
+  const std::string view = p.text("plot_view", "map");
+  if (view != "map" && view != "robot") p.problem("plot_view", "must be 'map' or 'robot', got '" + view + "'");
+  c.plot_in_map = view != "robot";
+  c.base_frame = p.text("base_frame", c.base_frame);
+  c.map_plot.width = p.integer("plot_width", c.map_plot.width, 300, 5000);
+  c.map_plot.margin = p.number("plot_margin", c.map_plot.margin, 0.0, 100.0);
+  c.map_plot.map_context = p.number("plot_map_context", c.map_plot.map_context, 0.0, 1000.0);
+  c.plot_path_spacing = p.number("plot_path_spacing", c.plot_path_spacing, 0.0, 10.0);
   c.plot.size = p.integer("plot_size", c.plot.size, 50, 5000);
   c.plot.range = p.number("plot_range", c.plot.range, 0.5, 100.0);
   c.plot.robot_radius = p.number("plot_robot_radius", c.plot.robot_radius, 0.0, 10.0);
   c.plot.table_radius = p.number("plot_table_radius", c.plot.table_radius, 1e-3, 10.0);
+  c.map_plot.robot_radius = c.plot.robot_radius;
+  c.map_plot.table_radius = c.plot.table_radius;
+  c.plot.laser_in_base = {l.laser_offset, 0.0, 0.0};  // unless tf knows better
   c.move_base_action = p.text("move_base_action", c.move_base_action);
   c.lockstep = p.flag("lockstep", c.lockstep);
   c.lockstep_period = p.number("lockstep_period", c.lockstep_period, 0.01, 1e3);
@@ -113,13 +124,16 @@ MissionServer::MissionServer(const ServerConfig& config)
         return nh;
       }()),
       move_base_(move_base_nh_, cfg_.move_base_action, false),
-      server_(makeActionServer()) {
+      server_(makeActionServer()),
+      path_(cfg_.plot_path_spacing) {
   // The listener's queue is the global one, which the node's spinner thread serves: lookups may wait.
   tf_.setUsingDedicatedThread(true);
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   image_pub_ = pnh_.advertise<sensor_msgs::Image>("clusters_image", 1, true);
   markers_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("tables", 1, true);
   scan_sub_ = nh_.subscribe("scan", 5, &MissionServer::onScan, this, ros::TransportHints().tcpNoDelay());
+  // The map, for the picture only: latched and sent once, so no lockstep input (not counted).
+  if (cfg_.plot_in_map) map_sub_ = nh_.subscribe("map", 1, &MissionServer::onMap, this);
   // Lockstep: each counter after the subscription it counts for, on the same queue.
   const std::string mb = cfg_.move_base_action;
   lockstep_.countReceived<sensor_msgs::LaserScan>(nh_, "scan");
@@ -196,6 +210,32 @@ void MissionServer::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   }
   e.scan = msg;
   push(std::move(e));
+}
+
+void MissionServer::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+  const size_t cells = size_t(msg->info.width) * size_t(msg->info.height);
+  if (msg->data.size() != cells || !(msg->info.resolution > 0.0f)) {
+    ROS_WARN("ignoring a map on %s: %zu cells for %u x %u, resolution %g", map_sub_.getTopic().c_str(),
+             msg->data.size(), msg->info.width, msg->info.height, double(msg->info.resolution));
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  map_ = msg;
+}
+
+void MissionServer::recordPath(double stamp) {
+  geometry_msgs::TransformStamped t;
+  try {
+    t = tf_.lookupTransform(cfg_.global_frame, cfg_.base_frame, ros::Time(stamp));
+  } catch (const tf2::TransformException&) {
+    try {  // the scan came before the tf of its instant: the latest will do for a picture
+      t = tf_.lookupTransform(cfg_.global_frame, cfg_.base_frame, ros::Time(0));
+    } catch (const tf2::TransformException& e) {
+      ROS_WARN_THROTTLE(10.0, "the picture's path misses a pose: %s", e.what());
+      return;
+    }
+  }
+  path_.add(ros_conversions::toPose2D(t.transform));
 }
 
 void MissionServer::push(Event event) {
@@ -317,6 +357,8 @@ void MissionServer::execute(ActionServer* server, const InfoGoalConstPtr& goal) 
   }
   ROS_INFO("new goal: Pose_B (%.3f, %.3f, %.3f rad), control law %s", g.x, g.y, g.yaw,
            g.motion_control_law ? "on" : "off");
+  path_.clear();
+  pose_b_ = {g.x, g.y, g.yaw};
   mission::Mission mission(cfg_.mission, [this](const std::string& frame, double stamp, Pose2D* laser,
                                                 std::string* why) { return locateLaser(frame, stamp, laser, why); });
   {
@@ -355,6 +397,7 @@ void MissionServer::execute(ActionServer* server, const InfoGoalConstPtr& goal) 
       if (from_move_base && e.move_base_goal != move_base_goal_) continue;  // an older goal's
       switch (e.kind) {
         case Event::Kind::kScan:
+          if (cfg_.plot_in_map) recordPath(e.scan->header.stamp.toSec());
           over = apply(mission.onScan(ros_conversions::toScan(*e.scan), e.scan->header.frame_id, now()));
           break;
         case Event::Kind::kRejectedScan: over = apply(mission.onRejectedScan(e.text, now())); break;
@@ -386,17 +429,66 @@ void MissionServer::execute(ActionServer* server, const InfoGoalConstPtr& goal) 
   ++move_base_goal_;  // whatever move_base still says of this goal's move_base goal is stale
 }
 
+bool MissionServer::mapPicture(const mission::Mission::Step& step, mission::MapPlotInput* in, std::string* why) {
+  const ros::Time stamp(step.scan_stamp);
+  try {
+    // The tables and the laser come in result_frame; the picture is in the global frame.
+    const Pose2D to_map = ros_conversions::toPose2D(
+        tf_.lookupTransform(cfg_.global_frame, cfg_.mission.result_frame, stamp).transform);
+    in->laser = to_map.compose(step.laser);
+    for (const mission::Table& t : step.tables) in->tables.push_back({to_map.transform(t.position), t.radius});
+    in->robot = ros_conversions::toPose2D(tf_.lookupTransform(cfg_.global_frame, cfg_.base_frame, stamp).transform);
+  } catch (const tf2::TransformException& e) {
+    *why = e.what();
+    return false;
+  }
+  nav_msgs::OccupancyGrid::ConstPtr map;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    map = map_;
+  }
+  if (map && map->header.frame_id == cfg_.global_frame) in->map = ros_conversions::toGrid(*map);
+  else if (map) ROS_WARN("the map is in %s, not %s: the picture is drawn without it", map->header.frame_id.c_str(),
+                         cfg_.global_frame.c_str());
+  else ROS_WARN("no map on %s: the picture is drawn without one", map_sub_.getTopic().c_str());
+  in->path = path_.poses();
+  in->pose_b = pose_b_;
+  in->detection = step.detection;
+  in->frame = cfg_.global_frame;
+  in->base_frame = cfg_.base_frame;
+  in->detector_mode = cfg_.mission.detector.mode == mission::DetectorConfig::Mode::kReport ? "report" : "circle_fit";
+  in->sim_time = now();
+  return true;
+}
+
 void MissionServer::publishPictures(const mission::Mission::Step& step) {
-  const cv::Mat img = mission::plotClusters(step.detection, cfg_.plot);
+  std_msgs::Header header;  // the frame the picture is drawn in; the markers' is result_frame
+  header.stamp = ros::Time(step.scan_stamp);
+  cv::Mat img;
+  mission::MapPlotInput in;
+  std::string why;
+  if (cfg_.plot_in_map && mapPicture(step, &in, &why)) {
+    img = mission::plotClustersInMap(in, cfg_.map_plot);
+    header.frame_id = cfg_.global_frame;
+  } else {
+    if (cfg_.plot_in_map) ROS_WARN("the picture falls back to the robot view: %s", why.c_str());
+    mission::PlotConfig plot = cfg_.plot;
+    plot.frame = step.scan_frame;
+    try {  // where the laser sits on the base: the disc is the base's
+      plot.laser_in_base = ros_conversions::toPose2D(
+          tf_.lookupTransform(cfg_.base_frame, step.scan_frame, ros::Time(step.scan_stamp)).transform);
+    } catch (const tf2::TransformException&) {
+      // laser_offset ahead of the base, as the law assumes
+    }
+    img = mission::plotClusters(step.detection, plot);
+    header.frame_id = step.scan_frame;
+  }
   try {
     if (cv::imwrite(cfg_.plot_path, img)) ROS_INFO("cluster image written to %s", cfg_.plot_path.c_str());
     else ROS_WARN("could not write the cluster image to %s", cfg_.plot_path.c_str());
   } catch (const cv::Exception& e) {
     ROS_WARN("could not write the cluster image to %s: %s", cfg_.plot_path.c_str(), e.what());
   }
-  std_msgs::Header header;  // the picture is drawn in the laser's frame, the markers in result_frame
-  header.stamp = ros::Time(step.scan_stamp);
-  header.frame_id = step.scan_frame;
   image_pub_.publish(ros_conversions::toImageMsg(img, header));
   header.frame_id = cfg_.mission.result_frame;
 

@@ -8,6 +8,7 @@
 #include <actionlib/server/simple_action_server.h>
 #include <ros/callback_queue.h>
 #include <move_base_msgs/MoveBaseAction.h>
+#include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 #include <tf2_ros/buffer.h>
@@ -33,7 +34,11 @@ struct ServerConfig {
   double feedback_grace = 0.2;       // wall s between the last feedback line and the result
   double clock_stall_timeout = 5.0;  // wall s of sim time standing still during a goal: abort; 0: never
   std::string plot_path;             // default: $ROS_HOME/assignment1_clusters.png
-  mission::PlotConfig plot;
+  mission::PlotConfig plot;           // the robot view
+  mission::MapPlotConfig map_plot;    // the map view
+  bool plot_in_map = true;            // plot_view: map (over the occupancy map) or robot
+  std::string base_frame = "base_link";  // the robot's frame: its path and disc in the picture
+  double plot_path_spacing = 0.05;    // m between the path's poses kept for the picture
   std::string move_base_action = "move_base";
   bool lockstep = false;          // take part in the simulator's lockstep (README "Lockstep")
   double lockstep_period = 0.25;  // sim s between turns while a goal runs, besides one per scan
@@ -81,6 +86,11 @@ class MissionServer {
   void sendMoveBaseGoal(const Pose2D& pose_b);
   void finish(const mission::Mission::Step& step);
   void publishPictures(const mission::Mission::Step& step);
+  /// The map view's data from the step and tf; false (with why) when tf cannot place it in the map.
+  bool mapPicture(const mission::Mission::Step& step, mission::MapPlotInput* input, std::string* why);
+  void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg);
+  /// The base's pose in the global frame at `stamp` (or the latest), into the picture's path.
+  void recordPath(double stamp);
   bool locateLaser(const std::string& frame, double stamp, Pose2D* laser, std::string* why);
   /// Lockstep: ends the goal thread's turn, if it is in one, asking for the next at >= `next`.
   void endTurn(double next);
@@ -112,6 +122,11 @@ class MissionServer {
   bool jumped_back_ = false;  // it went back since; the action server is to be restarted
   ros::Publisher cmd_pub_, image_pub_, markers_pub_;
   ros::Subscriber scan_sub_;
+  // The map view's: the latest map (under mutex_) and the goal's path (the goal thread's only).
+  ros::Subscriber map_sub_;
+  nav_msgs::OccupancyGrid::ConstPtr map_;
+  mission::PathRecorder path_;
+  Pose2D pose_b_;
 };
 
 }  // namespace assignment1

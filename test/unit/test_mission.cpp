@@ -8,7 +8,6 @@
 #include <random>
 #include <string>
 
-#include "assignment1/mission/cluster_plot.h"
 #include "assignment1/mission/corridor_law.h"
 #include "assignment1/mission/mission.h"
 #include "assignment1/mission/table_detector.h"
@@ -370,18 +369,6 @@ TEST(Detector, AverageScansKeepsOnlyBeamsValidInEveryScan) {
   const Scan m = averageScans({a, b});
   EXPECT_FLOAT_EQ(m.ranges[0], 1.5f);
   EXPECT_TRUE(std::isinf(m.ranges[2]));
-}
-
-TEST(ClusterPlot, DrawsAnImageOfTheConfiguredSize) {
-  const sim::World w = worldOf("cylinders:\n  - {center: [2.2, 0.5], radius: 0.1831}\n");
-  const cv::Mat img = plotClusters(detectTables(simScan(w, {0, 0, 0}, MissionConfig{}.detection_scans), DetectorConfig{}));
-  EXPECT_EQ(img.rows, 500);
-  EXPECT_EQ(img.cols, 500);
-  EXPECT_EQ(img.type(), CV_8UC3);
-  // The table (2.2 m ahead, 0.5 m left of the laser at 2.0 m) is drawn in colour, not white.
-  const double px = 250.0 / 6.0;
-  const cv::Vec3b at = img.at<cv::Vec3b>(int(250 - 2.0 * px), int(250 - 0.5 * px));
-  EXPECT_NE(at, cv::Vec3b(255, 255, 255));
 }
 
 // The whole mission in-process: the server's Mission with the navigator as its move_base,
