@@ -236,7 +236,9 @@ MapPlotLayout layoutMapPlot(const MapPlotInput& in, const MapPlotConfig& cfg) {
   }
   L.size = cv::Size(cfg.width, y + row_h + 6);
 
-  // Table labels, each where it covers no other label, table, the robot or Pose_B, inside the plot.
+  // Table labels, each where it covers the least: nothing of the other labels, the tables, the
+  // robot or Pose_B if it can, then as little of the path, the returns and the walls as it can,
+  // inside the plot; next to its table if it can, one step farther out (with a leader) else.
   std::vector<cv::Rect> taken;
   auto disc = [&](Vec2 c, double r) {
     const cv::Point2d p = L.to_pixel(c);
@@ -246,6 +248,22 @@ MapPlotLayout layoutMapPlot(const MapPlotInput& in, const MapPlotConfig& cfg) {
   if (in.robot) taken.push_back(disc(in.robot->position(), rr));
   taken.push_back(disc(in.pose_b.position(), 0.15));
   for (const MapPlotTable& t : in.tables) taken.push_back(disc(t.center, t.radius > 0 ? t.radius : cfg.table_radius));
+  std::vector<cv::Point> dots;  // the path's and the returns' pixels
+  for (const Pose2D& p : in.path) dots.push_back(round(L.to_pixel(p.position())));
+  for (const Cluster& c : in.detection.clusters)
+    for (const Vec2& p : c.points) dots.push_back(round(L.to_pixel(in.laser.transform(p))));
+  dots.push_back(round(L.to_pixel(in.laser.position())));
+  auto cost = [&](const cv::Rect& r) {
+    if ((r & L.plot_area) != r) return 1e12;
+    double c = 0.0;
+    for (const cv::Rect& o : taken) c += 20.0 * area(r, o);
+    for (const cv::Point& d : dots) c += r.contains(d) ? 4.0 : 0.0;
+    if (in.map)
+      for (int y = r.y; y < r.br().y; y += 4)
+        for (int x = r.x; x < r.br().x; x += 4)
+          if (in.map->atPoint(L.to_pixel.world({x + 0.5, y + 0.5})) > 50) c += 1.0;
+    return c;
+  };
   for (size_t i = 0; i < in.tables.size(); ++i) {
     const MapPlotTable& t = in.tables[i];
     TableLabel l;
@@ -260,17 +278,18 @@ MapPlotLayout layoutMapPlot(const MapPlotInput& in, const MapPlotConfig& cfg) {
     const cv::Size ts = textSize(l.text, f);
     const int w = ts.width + 6, h = ts.height + base + 6;
     const cv::Point2d c = L.to_pixel(t.center);
-    const double off = l.radius * s + 6;
-    const double cx[] = {off, -off - w, off, off, -0.5 * w, -0.5 * w, -off - w, -off - w};
-    const double cy[] = {-0.5 * h, -0.5 * h, -off - h, off, -off - h, off, -off - h, off};
     cv::Rect best;
-    long best_cost = -1;
-    for (int k = 0; k < 8; ++k) {
-      const cv::Rect r(int(std::lround(c.x + cx[k])), int(std::lround(c.y + cy[k])), w, h);
-      long cost = (r & L.plot_area) == r ? 0 : 1000000;
-      for (const cv::Rect& o : taken) cost += area(r, o);
-      if (best_cost < 0 || cost < best_cost) best = r, best_cost = cost;
-      if (cost == 0) break;
+    double best_cost = -1.0;
+    for (int ring = 0; ring < 2 && best_cost != 0.0; ++ring) {
+      const double off = l.radius * s + 6 + ring * 3 * h;
+      const double cx[] = {off, -off - w, off, off, -0.5 * w, -0.5 * w, -off - w, -off - w};
+      const double cy[] = {-0.5 * h, -0.5 * h, -off - h, off, -off - h, off, -off - h, off};
+      for (int k = 0; k < 8; ++k) {
+        const cv::Rect r(int(std::lround(c.x + cx[k])), int(std::lround(c.y + cy[k])), w, h);
+        const double cr = cost(r) + ring * 600.0;  // a leader costs as much as 150 dots covered
+        if (best_cost < 0 || cr < best_cost) best = r, best_cost = cr;
+        if (cr == 0.0) break;
+      }
     }
     l.box = best;
     taken.push_back(best);
@@ -322,16 +341,8 @@ cv::Mat drawMapPlot(const MapPlotInput& in, const MapPlotLayout& L, const MapPlo
   const cv::Rect& area = L.plot_area;
   const double s = L.to_pixel.px_per_m;
   cv::Mat plot = img(area);
-  // The map, pixel by pixel (outside the grid: unknown); without one, white.
-  if (in.map) {
-    for (int r = 0; r < plot.rows; ++r)
-      for (int c = 0; c < plot.cols; ++c) {
-        const Vec2 w = L.to_pixel.world({area.x + c + 0.5, area.y + r + 0.5});
-        const cv::Scalar col = cellColour(in.map->atPoint(w));
-        plot.at<cv::Vec3b>(r, c) = cv::Vec3b(uchar(col[0]), uchar(col[1]), uchar(col[2]));
-      }
-  }
-  // A light grid at the ticks, to read coordinates off anywhere.
+  // A light grid at the ticks, to read coordinates off anywhere; then the map, pixel by pixel,
+  // over it, free cells left as they are (outside the grid: unknown); without a map, white.
   for (double t : L.x_ticks) {
     const int px = int(std::lround(L.to_pixel({t, 0}).x));
     cv::line(img, {px, area.y}, {px, area.br().y - 1}, kGridLine, 1);
@@ -339,6 +350,16 @@ cv::Mat drawMapPlot(const MapPlotInput& in, const MapPlotLayout& L, const MapPlo
   for (double t : L.y_ticks) {
     const int py = int(std::lround(L.to_pixel({0, t}).y));
     cv::line(img, {area.x, py}, {area.br().x - 1, py}, kGridLine, 1);
+  }
+  if (in.map) {
+    for (int r = 0; r < plot.rows; ++r)
+      for (int c = 0; c < plot.cols; ++c) {
+        const Vec2 w = L.to_pixel.world({area.x + c + 0.5, area.y + r + 0.5});
+        const int8_t v = in.map->atPoint(w);
+        if (v == 0) continue;
+        const cv::Scalar col = cellColour(v);
+        plot.at<cv::Vec3b>(r, c) = cv::Vec3b(uchar(col[0]), uchar(col[1]), uchar(col[2]));
+      }
   }
   cv::Mat clip = img(area);  // drawing on `clip` keeps every mark inside the axes
   const cv::Point2d shift(-area.x, -area.y);
@@ -356,10 +377,6 @@ cv::Mat drawMapPlot(const MapPlotInput& in, const MapPlotLayout& L, const MapPlo
     cv::polylines(clip, pts, false, kPathColour, 2, cv::LINE_AA);
   }
   if (!in.path.empty()) cv::circle(clip, px(in.path.front().position()), 4, kPathColour, cv::FILLED, cv::LINE_AA);
-  // Pose_B: a ring and an arrow along its yaw.
-  const Vec2 pb = in.pose_b.position();
-  cv::circle(clip, px(pb), std::max(4, int(std::lround(0.12 * s))), kPoseBColour, 2, cv::LINE_AA);
-  cv::arrowedLine(clip, px(pb), px(in.pose_b.transform({0.5, 0.0})), kPoseBColour, 2, cv::LINE_AA, 0, 0.25);
   // The robot: its base's disc around base_link, its heading, and the laser.
   if (in.robot) {
     const int r = std::max(3, int(std::lround(cfg.robot_radius * s)));
@@ -368,17 +385,27 @@ cv::Mat drawMapPlot(const MapPlotInput& in, const MapPlotLayout& L, const MapPlo
     cv::line(clip, px(in.robot->position()), px(in.robot->transform({cfg.robot_radius + 0.1, 0.0})), kBlack, 2,
              cv::LINE_AA);
   }
+  // Pose_B: a ring and an arrow along its yaw, over the robot
+  // that stands on it.
+  const Vec2 pb = in.pose_b.position();
+  cv::circle(clip, px(pb), std::max(4, int(std::lround(0.12 * s))), kPoseBColour, 2, cv::LINE_AA);
+  cv::arrowedLine(clip, px(pb), px(in.pose_b.transform({0.5, 0.0})), kPoseBColour, 2, cv::LINE_AA, 0, 0.25);
   cv::rectangle(clip, px(in.laser.position()) - cv::Point(3, 3), px(in.laser.position()) + cv::Point(3, 3), kBlack,
                 cv::FILLED);
   // The tables and their labels, on a white ground to read over the map.
   int base = 0;
   textSize("Ag", f, &base);
   for (const TableLabel& l : L.tables) {
-    cv::circle(clip, px(l.center), std::max(3, int(std::lround(l.radius * s))), l.colour, 2, cv::LINE_AA);
-    cv::drawMarker(clip, px(l.center), l.colour, cv::MARKER_CROSS, 9, 2);
+    const int r = std::max(3, int(std::lround(l.radius * s)));
+    cv::drawMarker(clip, px(l.center), l.colour, cv::MARKER_CROSS, std::clamp(r, 3, 9), 1);  // inside the ring
   }
   for (const TableLabel& l : L.tables) {
     const cv::Rect box = l.box - cv::Point(area.x, area.y);
+    // A label set apart from its table gets a leader from the circle to the box's nearest point.
+    const cv::Point2d c = L.to_pixel(l.center) + shift;
+    const cv::Point2d near(std::clamp(c.x, double(box.x), double(box.br().x)), std::clamp(c.y, double(box.y), double(box.br().y)));
+    const double gap = std::hypot(near.x - c.x, near.y - c.y), r = l.radius * s;
+    if (gap > r + 12) cv::line(clip, round(c + (near - c) * (r / gap)), round(near), l.colour, 1, cv::LINE_AA);
     cv::rectangle(clip, box, kWhite, cv::FILLED);
     cv::rectangle(clip, box, l.colour, 1);
     cv::putText(clip, l.text, cv::Point(box.x + 3, box.y + box.height - base - 3), kFont, f, l.colour, 1, cv::LINE_AA);

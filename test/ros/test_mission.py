@@ -4,6 +4,7 @@ tables where the world file has them, failures with their reasons, and cancel.""
 import copy
 import math
 import os
+import struct
 import sys
 import threading
 import time
@@ -13,7 +14,7 @@ import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
 from nav_msgs.msg import Odometry
-from sensor_msgs.msg import LaserScan
+from sensor_msgs.msg import Image, LaserScan
 from std_msgs.msg import UInt32
 from std_srvs.srv import Empty
 
@@ -35,6 +36,8 @@ class MissionTest(unittest.TestCase):
         cls.tables = world_tables()
         cls.truth = Latest("/base_pose_ground_truth", Odometry)
         cls.scan = Latest("/scan", LaserScan)
+        cls.images = []  # every cluster picture, as it comes
+        cls.image_sub = rospy.Subscriber("/server/clusters_image", Image, cls.images.append, queue_size=5)
 
     def collisions(self):
         return rospy.wait_for_message("/simulator/collisions", UInt32, timeout=10).data
@@ -58,6 +61,7 @@ class MissionTest(unittest.TestCase):
         self.reset()
         settle(0.5)
         before = self.collisions()
+        images_before = len(self.images)
         state, text, result, feedback = self.run_mission(11.0, 0.0, math.radians(-45), law)
         self.assertEqual(state, GoalStatus.SUCCEEDED, text)
         fixed = [f for f in feedback if not f.startswith("Distance to Pose_B")]
@@ -66,6 +70,30 @@ class MissionTest(unittest.TestCase):
         self.assert_tables_match(result, expected_count=4)  # all four are in view from (11, 0)
         self.assertEqual(self.collisions(), before)
         self.assertEqual(rospy.get_param("/assignment1/result_frame"), "map")
+        self.check_map_picture(images_before)
+
+    def check_map_picture(self, images_before):
+        """The goal's picture, on ~clusters_image and in plot_path: the map view (the default),
+        1000 px wide, in the map frame, the same picture in both."""
+        deadline = time.time() + 10.0
+        while len(self.images) <= images_before and time.time() < deadline:
+            time.sleep(0.01)
+        self.assertGreater(len(self.images), images_before, "no picture on /server/clusters_image")
+        img = self.images[-1]
+        self.assertEqual(img.encoding, "bgr8")
+        self.assertEqual(img.header.frame_id, "map", "the map view is drawn in the global frame")
+        self.assertEqual(img.width, 1000)
+        # Metres-true over the default world's path and tables (about 15.5 x 8.2 m) plus the axes,
+        # title and legend: not a square, not a strip.
+        self.assertTrue(450 <= img.height <= 800, img.height)
+        self.assertEqual(img.step, 3 * img.width)
+        self.assertEqual(len(img.data), img.step * img.height)
+        self.assertGreater(len(set(img.data[::97])), 8, "a picture, not a blank")
+        path = rospy.get_param("/assignment1/cluster_image")
+        with open(path, "rb") as f:
+            head = f.read(24)
+        self.assertEqual(head[:8], b"\x89PNG\r\n\x1a\n", path)
+        self.assertEqual(struct.unpack(">II", head[16:24]), (img.width, img.height), "the file is the topic's picture")
 
     def test_1_full_mission_with_the_control_law(self):
         self.check_full_mission(law=True)

@@ -246,7 +246,7 @@ TEST(MapPlot, DrawsTheMapTablesAndRobotWhereTheLayoutSays) {
     EXPECT_EQ(at(t.center), cv::Vec3b(uchar(t.colour[0]), uchar(t.colour[1]), uchar(t.colour[2]))) << t.text;
   }
   // The robot's disc is filled around base_link, behind the heading mark.
-  const Vec2 behind = in.robot->transform({-0.5 * cfg.robot_radius, 0.0});
+  const Vec2 behind = in.robot->transform({-0.7 * cfg.robot_radius, 0.0});
   EXPECT_EQ(at(behind), cv::Vec3b(200, 235, 200));
   // A wall of the start room (x = 0.79, y 0.52 .. 1.72), off the grid lines: the map's occupied grey.
   EXPECT_EQ(at({0.79, 1.23}), cv::Vec3b(70, 70, 70));
