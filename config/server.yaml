@@ -65,7 +65,8 @@ global_frame: map            # Pose_B's frame
 plot_view: map               # map: in global_frame over the occupancy map (the `map` topic), with
                              #   the path, the robot, Pose_B, the tables, axes and a legend;
                              #   robot: the report's square view in the laser's frame
-base_frame: base_link        # the robot's frame: its path and disc in the map view
+base_frame: base_link        # the robot's frame: its path and disc in the map view, the robot
+                             #   view's label coordinates
 plot_width: 1000             # px, the map view's width (its height follows, metres-true)
 plot_margin: 1.0             # m of the map view around the path, Pose_B, the robot and the tables
 plot_map_context: 3.0        # m: the map's known area this far beyond them is shown too

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <string>
 
 namespace assignment1::mission {
@@ -74,12 +75,14 @@ cv::Mat plotClusters(const Detection& d, const PlotConfig& cfg) {
     const double r = c.radius > 0 ? c.radius : cfg.table_radius;
     cv::circle(img, pixel(c.center), std::max(2, int(std::lround(r * px_per_m))), colour, 2, cv::LINE_AA);
     cv::drawMarker(img, pixel(c.center), colour, cv::MARKER_CROSS, 8, 1);
-    // Its index, and its fitted radius where the detector fits one.
-    char label[48];
+    // Its index, its centre in the base's frame (the result's, with result_frame base_link) and
+    // its fitted radius where the detector fits one.
+    char label[80];
     ++table_index;
-    if (c.radius > 0) std::snprintf(label, sizeof label, "%d r=%.2f", table_index, c.radius);
-    else std::snprintf(label, sizeof label, "%d", table_index);
-    cv::putText(img, label, pixel(c.center) + cv::Point(10, -10), kFont, 0.5, colour, 1, cv::LINE_AA);
+    const Vec2 in_base = cfg.laser_in_base.transform(c.center);
+    std::snprintf(label, sizeof label, "%d (%.2f, %.2f)", table_index, in_base.x, in_base.y);
+    if (c.radius > 0) std::snprintf(label + std::strlen(label), sizeof label - std::strlen(label), " r=%.2f", c.radius);
+    cv::putText(img, label, pixel(c.center) + cv::Point(8, -8), kFont, 0.4, colour, 1, cv::LINE_AA);
   }
   // The robot: its base's disc around base_link (behind the laser), an arrow along its heading,
   // the laser a small square.
@@ -92,7 +95,8 @@ cv::Mat plotClusters(const Detection& d, const PlotConfig& cfg) {
   const cv::Point bar(15, cfg.size - 20);
   cv::line(img, bar, bar + cv::Point(int(std::lround(px_per_m)), 0), kBlack, 2);
   cv::putText(img, "1 m", bar + cv::Point(0, -6), kFont, 0.45, kBlack, 1, cv::LINE_AA);
-  cv::putText(img, cfg.frame + ": x up, y left", cv::Point(10, 20), kFont, 0.45, kBlack, 1, cv::LINE_AA);
+  cv::putText(img, cfg.frame + ": x up, y left; labels: index (x, y) in " + cfg.base_frame + ", radius [m]",
+              cv::Point(8, 18), kFont, 0.4, kBlack, 1, cv::LINE_AA);
   return img;
 }
 
@@ -158,7 +162,7 @@ MapPlotLayout layoutMapPlot(const MapPlotInput& in, const MapPlotConfig& cfg) {
   L.title.push_back(line);
   std::snprintf(line, sizeof line, "detector %s, %zu table%s, sim time %.1f s; frame %s (x right, y up)%s",
                 in.detector_mode.c_str(), in.tables.size(), in.tables.size() == 1 ? "" : "s", in.sim_time,
-                in.frame.c_str(), in.map ? "" : "; no map received");
+                in.frame.c_str(), in.map ? "" : "; drawn without a map");
   L.title.push_back(line);
   L.x_label = "x [m] (" + in.frame + ")";
   L.y_label = "y [m] (" + in.frame + ")";
@@ -224,7 +228,7 @@ MapPlotLayout layoutMapPlot(const MapPlotInput& in, const MapPlotConfig& cfg) {
     entries.push_back({LegendMark::kFree, "free"});
     entries.push_back({LegendMark::kUnknown, "unknown"});
   } else {
-    entries.push_back({LegendMark::kNoMap, "no map received: drawn without one"});
+    entries.push_back({LegendMark::kNoMap, "no map (none received, or not in " + in.frame + ")"});
   }
   const int mark_w = 26, gap = 18, row_h = th + 10;
   int x = left, y = L.plot_area.br().y + axis_below;
@@ -397,6 +401,7 @@ cv::Mat drawMapPlot(const MapPlotInput& in, const MapPlotLayout& L, const MapPlo
   textSize("Ag", f, &base);
   for (const TableLabel& l : L.tables) {
     const int r = std::max(3, int(std::lround(l.radius * s)));
+    cv::circle(clip, px(l.center), r, l.colour, 2, cv::LINE_AA);
     cv::drawMarker(clip, px(l.center), l.colour, cv::MARKER_CROSS, std::clamp(r, 3, 9), 1);  // inside the ring
   }
   for (const TableLabel& l : L.tables) {

@@ -474,6 +474,7 @@ void MissionServer::publishPictures(const mission::Mission::Step& step) {
     if (cfg_.plot_in_map) ROS_WARN("the picture falls back to the robot view: %s", why.c_str());
     mission::PlotConfig plot = cfg_.plot;
     plot.frame = step.scan_frame;
+    plot.base_frame = cfg_.base_frame;
     try {  // where the laser sits on the base: the disc is the base's
       plot.laser_in_base = ros_conversions::toPose2D(
           tf_.lookupTransform(cfg_.base_frame, step.scan_frame, ros::Time(step.scan_stamp)).transform);

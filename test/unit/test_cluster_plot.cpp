@@ -70,7 +70,7 @@ TEST(MapPlot, TitleNamesPoseBTheDetectorAndTheSimTime) {
   EXPECT_TRUE(contains(title, "sim time 88.9 s")) << title;
   EXPECT_TRUE(contains(title, "frame map")) << title;
   EXPECT_TRUE(contains(title, "4 tables")) << title;
-  EXPECT_FALSE(contains(title, "no map")) << title;
+  EXPECT_FALSE(contains(title, "without a map")) << title;
 }
 
 TEST(MapPlot, EveryTableLabelHasItsIndexCoordinatesAndRadius) {
@@ -214,7 +214,7 @@ TEST(MapPlot, ALargeMapShowsOnlyItsPartNearWhatMatters) {
 TEST(MapPlot, WithoutAMapItSaysSoAndStillDraws) {
   const MapPlotInput in = defaultMission(false);
   const MapPlotLayout l = layoutMapPlot(in);
-  EXPECT_TRUE(contains(l.title[1], "no map received")) << l.title[1];
+  EXPECT_TRUE(contains(l.title[1], "drawn without a map")) << l.title[1];
   EXPECT_TRUE(hasEntry(l, LegendMark::kNoMap));
   EXPECT_FALSE(hasEntry(l, LegendMark::kOccupied));
   const cv::Mat img = drawMapPlot(in, l);
@@ -243,7 +243,11 @@ TEST(MapPlot, DrawsTheMapTablesAndRobotWhereTheLayoutSays) {
   for (const TableLabel& t : l.tables) {
     const cv::Point2d q = l.to_pixel(t.center);
     ASSERT_TRUE(l.plot_area.contains(cv::Point(int(q.x), int(q.y))));
-    EXPECT_EQ(at(t.center), cv::Vec3b(uchar(t.colour[0]), uchar(t.colour[1]), uchar(t.colour[2]))) << t.text;
+    const cv::Vec3b colour(uchar(t.colour[0]), uchar(t.colour[1]), uchar(t.colour[2]));
+    EXPECT_EQ(at(t.center), colour) << t.text;
+    // Its circle: the rim on the far side from the laser, which no return marks.
+    const Vec2 away = t.center - in.laser.position();
+    EXPECT_EQ(at(t.center + (t.radius / norm(away)) * away), colour) << t.text << ": its circle";
   }
   // The robot's disc is filled around base_link, behind the heading mark.
   const Vec2 behind = in.robot->transform({-0.7 * cfg.robot_radius, 0.0});

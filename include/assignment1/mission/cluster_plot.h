@@ -31,6 +31,7 @@ struct PlotConfig {
                                  //   mode): the report's tables
   Pose2D laser_in_base{0.202, 0.0, 0.0};  // the laser in the base's frame: the disc is the base's
   std::string frame = "base_laser_link";  // the laser's frame, named in the picture
+  std::string base_frame = "base_link";    // the frame of the labels' coordinates
 };
 
 /// Where the robot view puts the laser: horizontally centred, 70 % of the way down, so that the
@@ -38,7 +39,8 @@ struct PlotConfig {
 /// nothing) little.
 inline constexpr double kRobotViewLaserRow = 0.7;
 
-/// BGR image; the laser's x axis pointing up, the base's disc around base_link.
+/// BGR image; the laser's x axis pointing up, the base's disc around base_link; each table
+/// labelled with its index, its centre in the base's frame and its radius.
 cv::Mat plotClusters(const Detection& detection, const PlotConfig& config = {});
 
 // ---- the map view ----
