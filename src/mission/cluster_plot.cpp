@@ -82,7 +82,15 @@ cv::Mat plotClusters(const Detection& d, const PlotConfig& cfg) {
     const Vec2 in_base = cfg.laser_in_base.transform(c.center);
     std::snprintf(label, sizeof label, "%d (%.2f, %.2f)", table_index, in_base.x, in_base.y);
     if (c.radius > 0) std::snprintf(label + std::strlen(label), sizeof label - std::strlen(label), " r=%.2f", c.radius);
-    cv::putText(img, label, pixel(c.center) + cv::Point(8, -8), kFont, 0.4, colour, 1, cv::LINE_AA);
+    // Above right of the table, or below it, moved in, where the right edge would cut it off.
+    const int label_w = textSize(label, 0.4).width;
+    cv::Point at = pixel(c.center) + cv::Point(8, -8);
+    if (at.x + label_w > cfg.size - 2) {
+      at.x = cfg.size - 2 - label_w;
+      at.y = pixel(c.center).y + int(std::lround(r * px_per_m)) + 14;
+    }
+    at.y = std::max(at.y, 12);
+    cv::putText(img, label, at, kFont, 0.4, colour, 1, cv::LINE_AA);
   }
   // The robot: its base's disc around base_link (behind the laser), an arrow along its heading,
   // the laser a small square.
