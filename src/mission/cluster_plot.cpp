@@ -142,7 +142,9 @@ MapPlotLayout layoutMapPlot(const MapPlotInput& in, const MapPlotConfig& cfg) {
   for (const MapPlotTable& t : in.tables) add(t.center, t.radius > 0 ? t.radius : cfg.table_radius);
   Extent e{b.x_min - cfg.margin, b.x_max + cfg.margin, b.y_min - cfg.margin, b.y_max + cfg.margin};
   // And the map's known cells near them (the walls around the path), not the whole of a large map.
-  if (in.map && in.map->width > 0 && in.map->height > 0) {
+  L.with_map = in.map && in.map->width > 0 && in.map->height > 0 && in.map->resolution > 0 &&
+               in.map->cells.size() == size_t(in.map->width) * size_t(in.map->height);
+  if (L.with_map) {
     const Grid& g = *in.map;
     int c0 = g.width, c1 = -1, r0 = g.height, r1 = -1;
     for (int r = 0; r < g.height; ++r)
@@ -170,7 +172,7 @@ MapPlotLayout layoutMapPlot(const MapPlotInput& in, const MapPlotConfig& cfg) {
   L.title.push_back(line);
   std::snprintf(line, sizeof line, "detector %s, %zu table%s, sim time %.1f s; frame %s (x right, y up)%s",
                 in.detector_mode.c_str(), in.tables.size(), in.tables.size() == 1 ? "" : "s", in.sim_time,
-                in.frame.c_str(), in.map ? "" : "; drawn without a map");
+                in.frame.c_str(), L.with_map ? "" : "; drawn without a map");
   L.title.push_back(line);
   L.x_label = "x [m] (" + in.frame + ")";
   L.y_label = "y [m] (" + in.frame + ")";
@@ -231,7 +233,7 @@ MapPlotLayout layoutMapPlot(const MapPlotInput& in, const MapPlotConfig& cfg) {
       {LegendMark::kReturns, "laser returns (clusters)"},
       {LegendMark::kTable, "table: index (x, y) r=radius [m]"},
   };
-  if (in.map) {
+  if (L.with_map) {
     entries.push_back({LegendMark::kOccupied, "occupied"});
     entries.push_back({LegendMark::kFree, "free"});
     entries.push_back({LegendMark::kUnknown, "unknown"});
@@ -270,7 +272,7 @@ MapPlotLayout layoutMapPlot(const MapPlotInput& in, const MapPlotConfig& cfg) {
     double c = 0.0;
     for (const cv::Rect& o : taken) c += 20.0 * area(r, o);
     for (const cv::Point& d : dots) c += r.contains(d) ? 4.0 : 0.0;
-    if (in.map)
+    if (L.with_map)
       for (int y = r.y; y < r.br().y; y += 4)
         for (int x = r.x; x < r.br().x; x += 4)
           if (in.map->atPoint(L.to_pixel.world({x + 0.5, y + 0.5})) > 50) c += 1.0;
@@ -363,7 +365,7 @@ cv::Mat drawMapPlot(const MapPlotInput& in, const MapPlotLayout& L, const MapPlo
     const int py = int(std::lround(L.to_pixel({0, t}).y));
     cv::line(img, {area.x, py}, {area.br().x - 1, py}, kGridLine, 1);
   }
-  if (in.map) {
+  if (L.with_map) {
     for (int r = 0; r < plot.rows; ++r)
       for (int c = 0; c < plot.cols; ++c) {
         const Vec2 w = L.to_pixel.world({area.x + c + 0.5, area.y + r + 0.5});

@@ -62,6 +62,7 @@ TEST(MapPlot, TitleNamesPoseBTheDetectorAndTheSimTime) {
   const MapPlotInput in = defaultMission();
   ASSERT_EQ(in.tables.size(), 4u) << "the default world's four tables, seen from Pose_B";
   const MapPlotLayout l = layoutMapPlot(in);
+  EXPECT_TRUE(l.with_map);
   std::string title;
   for (const std::string& line : l.title) title += line + "\n";
   EXPECT_TRUE(contains(title, "Pose_B")) << title;
@@ -219,6 +220,14 @@ TEST(MapPlot, WithoutAMapItSaysSoAndStillDraws) {
   EXPECT_FALSE(hasEntry(l, LegendMark::kOccupied));
   const cv::Mat img = drawMapPlot(in, l);
   EXPECT_EQ(img.size(), l.size);
+  // A map whose cells do not fit its size is no map.
+  MapPlotInput bad = in;
+  bad.map = sim::rasterise(sim::loadWorldFile(WORLDS_DIR "/robotics_library.yaml"), 0.05, 0.5);
+  bad.map->cells.pop_back();
+  const MapPlotLayout b = layoutMapPlot(bad);
+  EXPECT_FALSE(b.with_map);
+  EXPECT_TRUE(contains(b.title[1], "drawn without a map")) << b.title[1];
+  EXPECT_EQ(drawMapPlot(bad, b).size(), b.size);
   // An empty goal (no path, robot, table or map) is still a picture of Pose_B.
   MapPlotInput empty;
   empty.pose_b = {3.0, -2.0, 1.0};

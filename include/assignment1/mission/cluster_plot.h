@@ -124,6 +124,7 @@ struct MapPlotLayout {
   std::vector<LegendEntry> legend;
   std::vector<TableLabel> tables;
   double font_scale = 0.5;
+  bool with_map = false;           // a map was given, and its cells fit its size
 };
 
 /// The robot's path for the picture, in bounded memory: a pose is kept when it lies `spacing`
