@@ -94,7 +94,8 @@ class LockstepParticipant {
   void subscribe(ros::NodeHandle& nh, const std::string& topic,
                  const boost::function<void(const ros::MessageEvent<M const>&)>& callback) {
     ros::SubscribeOptions ops;
-    ops.template initByFullCallbackType<const ros::MessageEvent<M const>&>(nh.resolveName(topic), 1000, callback);
+    // Unbounded (0): a count that missed a message would hold the turn up until the guard.
+    ops.template initByFullCallbackType<const ros::MessageEvent<M const>&>(nh.resolveName(topic), 0, callback);
     ops.transport_hints = ros::TransportHints().tcpNoDelay();
     subscribers_.push_back(nh.subscribe(ops));
   }

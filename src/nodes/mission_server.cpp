@@ -121,7 +121,7 @@ MissionServer::MissionServer(const ServerConfig& config)
       pnh_("~"),
       lockstep_(cfg_.lockstep),
       no_delay_(noDelayInputs()),
-      listener_(tf_, nh_, false),
+      listener_(tf_, nh_, cfg_.lockstep ? 0 : 100),  // lockstep: drop none (tf_feed.h)
       move_base_nh_([this] {
         ros::NodeHandle nh;
         nh.setCallbackQueue(&move_base_queue_);
@@ -148,7 +148,7 @@ MissionServer::MissionServer(const ServerConfig& config)
   if (!cfg_.plan_topic.empty()) {
     // On move_base's queue: the plan is move_base's news too (and counted like it).
     // Lockstep counts each plan received: a queue that drops none.
-    plan_sub_ = move_base_nh_.subscribe(cfg_.plan_topic, cfg_.lockstep ? 1000 : 10, &MissionServer::onPlan, this,
+    plan_sub_ = move_base_nh_.subscribe(cfg_.plan_topic, cfg_.lockstep ? 0 : 10, &MissionServer::onPlan, this,
                                         ros::TransportHints().tcpNoDelay());
     lockstep_.countReceived<nav_msgs::Path>(move_base_nh_, cfg_.plan_topic);
   }

@@ -14,7 +14,6 @@
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 #include <tf2_ros/buffer.h>
-#include <tf2_ros/transform_listener.h>
 
 #include <condition_variable>
 #include <deque>
@@ -27,6 +26,7 @@
 #include "assignment1/mission/cluster_plot.h"
 #include "assignment1/mission/mission.h"
 #include "lockstep_participant.h"
+#include "tf_feed.h"
 #include "param_reader.h"
 
 namespace assignment1 {
@@ -121,7 +121,7 @@ class MissionServer {
   bool in_turn_ = false;  // the goal thread is in a lockstep turn, at turn_time_
   double turn_time_ = 0.0;
   tf2_ros::Buffer tf_;
-  tf2_ros::TransformListener listener_;  // on the global queue, served by one thread (lockstep counts)
+  TfFeed listener_;  // on the global queue, served by one thread (lockstep counts)
   ros::NodeHandle move_base_nh_;
   MoveBaseClient move_base_;
   ros::AsyncSpinner move_base_spinner_{1, &move_base_queue_};

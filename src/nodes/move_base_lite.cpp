@@ -226,14 +226,14 @@ MoveBaseLite::MoveBaseLite(MoveBaseLiteConfig config)
       pnh_("~"),
       lockstep_(cfg_.lockstep),
       no_delay_(noDelayTf(lockstep_, nh_)),
-      listener_(tf_, nh_, false),
+      listener_(tf_, nh_, cfg_.lockstep ? 0 : 100),  // lockstep: drop none (tf_feed.h)
       server_(nh_, "move_base", [this](const MoveBaseGoalConstPtr& goal) { execute(goal); }, false) {
   // The listener's queue is the global one, which ros::spin serves: lookups may wait.
   tf_.setUsingDedicatedThread(true);
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   // In lockstep the server counts every plan it receives: a queue of 1 would drop one
   // published while the last is still being sent, and the server's turn would wait for it.
-  plan_pub_ = pnh_.advertise<nav_msgs::Path>("plan", cfg_.lockstep ? 1000 : 1, true);
+  plan_pub_ = pnh_.advertise<nav_msgs::Path>("plan", cfg_.lockstep ? 0 : 1, true);
   goal_pub_ = pnh_.advertise<geometry_msgs::PoseStamped>("current_goal", 1, true);
   own_goal_pub_ = nh_.advertise<move_base_msgs::MoveBaseActionGoal>("move_base/goal", 1);
   map_sub_ = nh_.subscribe("map", 1, &MoveBaseLite::onMap, this, ros::TransportHints().tcpNoDelay());

@@ -14,7 +14,6 @@
 #include <sensor_msgs/LaserScan.h>
 #include <std_msgs/UInt32.h>
 #include <tf2_ros/buffer.h>
-#include <tf2_ros/transform_listener.h>
 
 #include <cstdint>
 #include <memory>
@@ -25,6 +24,7 @@
 #include "assignment1/nav/costmap.h"
 #include "assignment1/nav/navigator.h"
 #include "lockstep_participant.h"
+#include "tf_feed.h"
 #include "param_reader.h"
 
 namespace assignment1 {
@@ -94,7 +94,7 @@ class MoveBaseLite {
   bool in_turn_ = false;  // the goal's thread is in a lockstep turn, at turn_time_
   double turn_time_ = 0.0;
   tf2_ros::Buffer tf_;
-  tf2_ros::TransformListener listener_;  // on the global queue, served by one thread (lockstep counts)
+  TfFeed listener_;  // on the global queue, served by one thread (lockstep counts)
   Server server_;
   ros::Publisher cmd_pub_, plan_pub_, goal_pub_, own_goal_pub_;
   ros::Subscriber map_sub_, scan_sub_, odom_sub_, collisions_sub_, simple_goal_sub_, goal_sender_sub_;
