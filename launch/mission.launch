@@ -23,7 +23,7 @@
   <arg name="start_y" default="world" doc="the robot's start y in map (m); world: the world file's"/>
   <arg name="start_yaw_deg" default="world" doc="the robot's start yaw in map (degrees); world: the world file's"/>
   <arg name="output" default="log" doc="where the other nodes' log lines go: log or screen (their warnings and errors reach the terminal either way)"/>
-  <arg name="client_required" default="true" doc="roslaunch ends when the client ends (with its red 'REQUIRED process has died' banner); rosrun assignment1 run_mission sets false and ends the run itself, quietly"/>
+  <arg name="end_with_client" default="true" doc="roslaunch ends when the client ends: the client stops it as Ctrl-C would (no 'REQUIRED process has died' banner); rosrun assignment1 run_mission sets false and ends the run itself"/>
 
   <include file="$(find assignment1)/launch/simulation.launch">
     <arg name="world" value="$(arg world)"/>
@@ -45,7 +45,8 @@
     <arg name="output" value="$(arg output)"/>
   </include>
   <!-- (one eval for the whole attribute: roslaunch allows no other text beside an eval) -->
-  <node pkg="assignment1" type="client" name="client" required="$(arg client_required)" output="screen"
+  <node pkg="assignment1" type="client" name="client" output="screen"
         args="$(eval '%s %s 0 0 %s --timeout %s' % (arg('x'), arg('y'), arg('yaw'), arg('timeout'))
-                     + ('' if arg('control_law') else ' --no-control-law') + (' --json' if arg('json') else ''))"/>
+                     + ('' if arg('control_law') else ' --no-control-law') + (' --json' if arg('json') else '')
+                     + (' --end-launch' if arg('end_with_client') else ''))"/>
 </launch>

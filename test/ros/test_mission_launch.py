@@ -46,6 +46,9 @@ class MissionLaunchTest(unittest.TestCase):
         proc = mission("x:=11", "y:=0", "yaw:=-45")
         self.assertEqual(proc.returncode, 0, proc.stderr[-2000:])
         check_mission_json(self, json_line(proc.stdout), law=True)
+        # The launch ended with the client, which stopped it as Ctrl-C would: no red banner.
+        self.assertNotIn("REQUIRED", proc.stdout + proc.stderr)
+        self.assertIn("shutting down processing monitor", proc.stdout + proc.stderr)
 
     def test_with_move_base_only(self):
         proc = mission("x:=12", "y:=-2", "yaw:=0", "control_law:=false")
