@@ -1,8 +1,9 @@
 # Parameters of the mission `server` (private, ~name), with their defaults. The report's
 # numbers are the defaults; the code has the same ones.
 # Live (dynamic_reconfigure at /server, README "Live tuning"): the corridor law's and the
-# detector's parameters below, except ignored_beams, laser_offset, side_sector_* and
-# detection_scans; each takes effect at the next scan. The others are read once, at start.
+# detector's parameters below, except ignored_beams, laser_offset, side_sector_*, the end of
+# the corridor's corridor_* and detection_scans; a law change takes effect at the next scan, a
+# detector change at the next detection. The others are read once, at start.
 
 # --- corridor control law (report, 1.4) ---
 control_law_mode: centering  # centering (default) | report (the report's law exactly)

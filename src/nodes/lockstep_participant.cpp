@@ -17,7 +17,7 @@ LockstepParticipant::LockstepParticipant(bool enabled) : enabled_(enabled) {
   if (!enabled_) return;
   incarnation_ = std::to_string(getpid()) + "@" + std::to_string(ros::WallTime::now().toNSec());
   ros::NodeHandle nh;
-  report_pub_ = nh.advertise<LockstepReport>("lockstep/report", 0, ros::AdvertiseOptions().latch);
+  report_pub_ = nh.advertise<LockstepReport>("lockstep/report", sim::kLockstepPublisherQueue, ros::AdvertiseOptions().latch);
   // Ticks on a queue of their own, which the thread waiting for its turn serves itself: one
   // thread hand-over less per turn, and a turn is noticed however busy the node's callbacks are.
   ros::NodeHandle tick_nh;

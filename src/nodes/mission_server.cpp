@@ -435,6 +435,7 @@ void MissionServer::execute(ActionServer* server, const InfoGoalConstPtr& goal) 
     config = live_;  // with every change so far; later ones come through the queue
   }
   law_mode_ = config.law.mode;
+  detector_mode_ = config.detector.mode;
   mission::Mission mission(config, [this](const std::string& frame, double stamp, Pose2D* laser,
                                           std::string* why) { return locateLaser(frame, stamp, laser, why); });
   // Lockstep: a turn at each scan while scans steer the mission, at move_base's result, and
@@ -486,6 +487,7 @@ void MissionServer::execute(ActionServer* server, const InfoGoalConstPtr& goal) 
           mission.setLawConfig(e.tuning->law);
           mission.setDetectorConfig(e.tuning->detector);
           law_mode_ = e.tuning->law.mode;
+          detector_mode_ = e.tuning->detector.mode;
           break;
       }
     }
@@ -540,7 +542,7 @@ bool MissionServer::mapPicture(const mission::Mission::Step& step, mission::MapP
   in->detection = step.detection;
   in->frame = cfg_.global_frame;
   in->base_frame = cfg_.base_frame;
-  in->detector_mode = cfg_.mission.detector.mode == mission::DetectorConfig::Mode::kReport ? "report" : "circle_fit";
+  in->detector_mode = detector_mode_ == mission::DetectorConfig::Mode::kReport ? "report" : "circle_fit";
   in->sim_time = now();
   return true;
 }

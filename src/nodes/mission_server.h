@@ -139,6 +139,7 @@ class MissionServer {
   mission::MissionConfig live_;
   ServerTuningConfig tuning_;  // as last reported (the callback's thread only)
   mission::CorridorLawConfig::Mode law_mode_{};  // the running goal's (its thread only)
+  mission::DetectorConfig::Mode detector_mode_{};  // likewise, for the picture's title
   ros::Publisher terms_pub_;   // ~corridor_law_terms: not a lockstep input of anyone
   ros::CallbackQueue tuning_queue_;
   boost::recursive_mutex tuning_mutex_;

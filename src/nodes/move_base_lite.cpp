@@ -233,7 +233,7 @@ MoveBaseLite::MoveBaseLite(MoveBaseLiteConfig config)
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   // In lockstep the server counts every plan it receives: a queue of 1 would drop one
   // published while the last is still being sent, and the server's turn would wait for it.
-  plan_pub_ = pnh_.advertise<nav_msgs::Path>("plan", cfg_.lockstep ? 0 : 1, true);
+  plan_pub_ = pnh_.advertise<nav_msgs::Path>("plan", cfg_.lockstep ? sim::kLockstepPublisherQueue : 1, true);
   goal_pub_ = pnh_.advertise<geometry_msgs::PoseStamped>("current_goal", 1, true);
   own_goal_pub_ = nh_.advertise<move_base_msgs::MoveBaseActionGoal>("move_base/goal", 1);
   map_sub_ = nh_.subscribe("map", 1, &MoveBaseLite::onMap, this, ros::TransportHints().tcpNoDelay());

@@ -145,15 +145,15 @@ SimulatorNode::SimulatorNode(SimulatorConfig config, std::unique_ptr<sim::Simula
                    .advertise<rosgraph_msgs::Clock>(kOwnClock, 10);
   // In lockstep this node runs ahead of a participant between its turns, in bursts (a whole
   // corridor stage ahead of an idle move_base on a loaded machine), and a turn waits for every
-  // message counted: roscpp drops a link's oldest message once its queue is full, so in
-  // lockstep the queues are unbounded (0; tf2_ros's broadcaster would hold 100).
-  const uint32_t queue = cfg_.lockstep ? 0 : 10;
+  // message counted: the queues are deep (sim::kLockstepPublisherQueue; tf2_ros's broadcaster
+  // would hold 100).
+  const uint32_t queue = cfg_.lockstep ? sim::kLockstepPublisherQueue : 10;
   scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", queue);
   odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", queue);
   truth_pub_ = nh_.advertise<nav_msgs::Odometry>("base_pose_ground_truth", queue);
-  tf_pub_ = nh_.advertise<tf2_msgs::TFMessage>("/tf", cfg_.lockstep ? 0 : 100);
+  tf_pub_ = nh_.advertise<tf2_msgs::TFMessage>("/tf", cfg_.lockstep ? sim::kLockstepPublisherQueue : 100);
   map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, /*latch=*/true);
-  collisions_pub_ = pnh_.advertise<std_msgs::UInt32>("collisions", cfg_.lockstep ? 0 : 1, /*latch=*/true);
+  collisions_pub_ = pnh_.advertise<std_msgs::UInt32>("collisions", cfg_.lockstep ? sim::kLockstepPublisherQueue : 1, /*latch=*/true);
   cmd_sub_ = nh_.subscribe("cmd_vel", 100, &SimulatorNode::onCmdVel, this, ros::TransportHints().tcpNoDelay());
   if (cfg_.lockstep) {
     lockstep_ = std::make_unique<sim::LockstepScheduler>(ros::this_node::getName(), std::set<std::string>{cmd_sub_.getTopic()});

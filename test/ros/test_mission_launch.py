@@ -90,6 +90,12 @@ class MissionLaunchTest(unittest.TestCase):
         self.assertNotIn("REQUIRED", proc.stderr)
         self.assertRegex(proc.stdout.splitlines()[-1], r"^Mission ABORTED \(.*occupied cell\): .* picture: none$")
 
+    def test_a_client_that_refuses_its_goal_ends_the_launch(self):
+        # The client exits 2 at once (argparse); the launch must end with it, not run on.
+        proc = mission("yaw:=north")
+        self.assertIn("YAW must be a number, got 'north'", proc.stdout + proc.stderr)
+        self.assertIn("shutting down processing monitor", proc.stdout + proc.stderr)
+
     def test_run_mission_refuses_a_bad_argument(self):
         proc = quiet("x=11")
         self.assertEqual(proc.returncode, 2)

@@ -20,6 +20,12 @@ namespace assignment1::sim {
 /// participant so that none wakes up for another's: lockstep/tick/<node>, e.g. lockstep/tick/server.
 inline std::string lockstepTickTopic(const std::string& node) { return "lockstep/tick" + node; }
 
+/// In lockstep a turn waits for every message counted, and roscpp drops a link's oldest
+/// message once its queue is full: the publishers that participants count queue this many per
+/// subscriber (2000 s of sim time of the 50 Hz tf; a bound all the same, since a publisher's
+/// queue holds for RViz or `rostopic echo` too). Participants' own subscriptions are unbounded.
+inline constexpr unsigned kLockstepPublisherQueue = 100000;
+
 /// What a participant said in its latest report (the LockstepReport message, as plain data).
 struct LockstepReport {
   std::string node, incarnation;
