@@ -41,6 +41,16 @@ void reportTerms(const Scan& scan, const CorridorLawConfig& c, CorridorCommand* 
 }
 }  // namespace
 
+const char* modeName(CorridorLawConfig::Mode mode) {
+  return mode == CorridorLawConfig::Mode::kReport ? "report" : "centering";
+}
+
+bool parseMode(const std::string& name, CorridorLawConfig::Mode* mode) {
+  for (const auto m : {CorridorLawConfig::Mode::kCentering, CorridorLawConfig::Mode::kReport})
+    if (name == modeName(m)) return *mode = m, true;
+  return false;
+}
+
 void sideDistances(const Scan& scan, int ignored_beams, double sector_min, double sector_max, double* left,
                    double* right) {
   *left = *right = kInf;

@@ -285,6 +285,16 @@ Detection circleFitMode(const Scan& scan, const DetectorConfig& cfg) {
 
 }  // namespace
 
+const char* modeName(DetectorConfig::Mode mode) {
+  return mode == DetectorConfig::Mode::kReport ? "report" : "circle_fit";
+}
+
+bool parseMode(const std::string& name, DetectorConfig::Mode* mode) {
+  for (const auto m : {DetectorConfig::Mode::kCircleFit, DetectorConfig::Mode::kReport})
+    if (name == modeName(m)) return *mode = m, true;
+  return false;
+}
+
 std::vector<Cluster> dbscan(const std::vector<Vec2>& points, double eps, int min_points) {
   return min_points <= 1 ? singleLinkage(points, eps) : gridDbscan(points, eps, min_points);
 }

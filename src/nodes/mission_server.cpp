@@ -32,9 +32,8 @@ ServerConfig readServerConfig(ParamReader& p) {
   ServerConfig c;
   mission::MissionConfig& m = c.mission;
   mission::CorridorLawConfig& l = m.law;
-  const std::string law_mode = p.text("control_law_mode", "centering");
-  if (law_mode == "report") l.mode = mission::CorridorLawConfig::Mode::kReport;
-  else if (law_mode != "centering") p.problem("control_law_mode", "must be 'centering' or 'report', got '" + law_mode + "'");
+  const std::string law_mode = p.text("control_law_mode", mission::modeName(l.mode));
+  if (!mission::parseMode(law_mode, &l.mode)) p.problem("control_law_mode", "must be 'centering' or 'report', got '" + law_mode + "'");
   l.linear_velocity = p.number("linear_velocity", l.linear_velocity, 0.0, 2.0);
   l.kp = p.number("kp", l.kp, -100.0, 100.0);
   l.kd = p.number("kd", l.kd, -100.0, 100.0);
@@ -61,9 +60,8 @@ ServerConfig readServerConfig(ParamReader& p) {
   e.side_sector_min = l.side_sector_min;
   e.side_sector_max = l.side_sector_max;
   mission::DetectorConfig& d = m.detector;
-  const std::string det_mode = p.text("detector_mode", "circle_fit");
-  if (det_mode == "report") d.mode = mission::DetectorConfig::Mode::kReport;
-  else if (det_mode != "circle_fit") p.problem("detector_mode", "must be 'circle_fit' or 'report', got '" + det_mode + "'");
+  const std::string det_mode = p.text("detector_mode", mission::modeName(d.mode));
+  if (!mission::parseMode(det_mode, &d.mode)) p.problem("detector_mode", "must be 'circle_fit' or 'report', got '" + det_mode + "'");
   d.ignored_beams = l.ignored_beams;
   d.eps = p.number("eps", d.eps, 1e-3, 100.0);
   d.min_points = p.integer("min_points", d.min_points, 1, 10000);
@@ -182,8 +180,7 @@ MissionServer::MissionServer(const ServerConfig& config)
   clock_watch_ = nh_.createWallTimer(ros::WallDuration(0.25), [this](const ros::WallTimerEvent&) { watchClock(); });
   ROS_INFO("mission server ready at %s (control law: %s, detector: %s, results in %s)",
            nh_.resolveName("assignment1").c_str(),
-           cfg_.mission.law.mode == mission::CorridorLawConfig::Mode::kReport ? "report" : "centering",
-           cfg_.mission.detector.mode == mission::DetectorConfig::Mode::kReport ? "report" : "circle_fit",
+           mission::modeName(cfg_.mission.law.mode), mission::modeName(cfg_.mission.detector.mode),
            cfg_.mission.result_frame.c_str());
   if (cfg_.lockstep) ROS_INFO("taking part in the simulator's lockstep");
 }
@@ -542,7 +539,7 @@ bool MissionServer::mapPicture(const mission::Mission::Step& step, mission::MapP
   in->detection = step.detection;
   in->frame = cfg_.global_frame;
   in->base_frame = cfg_.base_frame;
-  in->detector_mode = detector_mode_ == mission::DetectorConfig::Mode::kReport ? "report" : "circle_fit";
+  in->detector_mode = mission::modeName(detector_mode_);
   in->sim_time = now();
   return true;
 }

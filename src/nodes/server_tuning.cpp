@@ -24,7 +24,7 @@ std::string text(const boost::any& v) {
 ServerTuningConfig toTuning(const mission::MissionConfig& m) {
   ServerTuningConfig t = ServerTuningConfig::__getDefault__();
   const mission::CorridorLawConfig& l = m.law;
-  t.control_law_mode = l.mode == LawMode::kReport ? "report" : "centering";
+  t.control_law_mode = mission::modeName(l.mode);
   t.linear_velocity = l.linear_velocity;
   t.kp = l.kp;
   t.kd = l.kd;
@@ -38,7 +38,7 @@ ServerTuningConfig toTuning(const mission::MissionConfig& m) {
   t.max_goal_angle = l.max_goal_angle;
   t.max_angular_velocity = l.max_angular_velocity;
   const mission::DetectorConfig& d = m.detector;
-  t.detector_mode = d.mode == DetectorMode::kReport ? "report" : "circle_fit";
+  t.detector_mode = mission::modeName(d.mode);
   t.eps = d.eps;
   t.min_points = d.min_points;
   t.variance_threshold = d.variance_threshold;
@@ -58,7 +58,7 @@ ServerTuningConfig toTuning(const mission::MissionConfig& m) {
 
 mission::MissionConfig withTuning(mission::MissionConfig m, const ServerTuningConfig& t) {
   mission::CorridorLawConfig& l = m.law;
-  l.mode = t.control_law_mode == "report" ? LawMode::kReport : LawMode::kCentering;
+  mission::parseMode(t.control_law_mode, &l.mode);  // fixTuning has refused any other name
   l.linear_velocity = t.linear_velocity;
   l.kp = t.kp;
   l.kd = t.kd;
@@ -72,7 +72,7 @@ mission::MissionConfig withTuning(mission::MissionConfig m, const ServerTuningCo
   l.max_goal_angle = t.max_goal_angle;
   l.max_angular_velocity = t.max_angular_velocity;
   mission::DetectorConfig& d = m.detector;
-  d.mode = t.detector_mode == "report" ? DetectorMode::kReport : DetectorMode::kCircleFit;
+  mission::parseMode(t.detector_mode, &d.mode);
   d.eps = t.eps;
   d.min_points = t.min_points;
   d.variance_threshold = t.variance_threshold;
@@ -93,12 +93,14 @@ mission::MissionConfig withTuning(mission::MissionConfig m, const ServerTuningCo
 std::string fixTuning(ServerTuningConfig* t, const ServerTuningConfig& before) {
   std::string out;
   const auto note = [&out](const std::string& line) { out += (out.empty() ? "" : "; ") + line; };
-  if (t->control_law_mode != "centering" && t->control_law_mode != "report") {
+  LawMode law_mode;
+  DetectorMode detector_mode;
+  if (!mission::parseMode(t->control_law_mode, &law_mode)) {
     note("control_law_mode must be 'centering' or 'report', got '" + t->control_law_mode + "': kept '" +
          before.control_law_mode + "'");
     t->control_law_mode = before.control_law_mode;
   }
-  if (t->detector_mode != "circle_fit" && t->detector_mode != "report") {
+  if (!mission::parseMode(t->detector_mode, &detector_mode)) {
     note("detector_mode must be 'circle_fit' or 'report', got '" + t->detector_mode + "': kept '" +
          before.detector_mode + "'");
     t->detector_mode = before.detector_mode;

@@ -48,7 +48,7 @@ CorridorLawTerms toLawTermsMsg(const mission::CorridorCommand& c, mission::Corri
                                const std_msgs::Header& header) {
   CorridorLawTerms m;
   m.header = header;
-  m.mode = mode == mission::CorridorLawConfig::Mode::kReport ? "report" : "centering";
+  m.mode = mode == mission::CorridorLawConfig::Mode::kReport ? "report" : "centering";  // (no link to the core)
   m.valid = c.valid;
   m.goal_angle = c.goal_angle;
   m.goal_clear = c.goal_clear;

@@ -81,13 +81,9 @@ Options parse(int argc, char** argv) {
     else if (a == "--starts") o.starts = int(number(a, v, 1, 1000));
     else if (a == "--jobs") o.jobs = int(number(a, v, 1, 256));
     else if (a == "--law") {
-      if (std::strcmp(v, "centering") == 0) o.law = mission::CorridorLawConfig::Mode::kCentering;
-      else if (std::strcmp(v, "report") == 0) o.law = mission::CorridorLawConfig::Mode::kReport;
-      else usageError("--law is centering or report, not '" + std::string(v) + "'");
+      if (!mission::parseMode(v, &o.law)) usageError("--law is centering or report, not '" + std::string(v) + "'");
     } else if (a == "--detector") {
-      if (std::strcmp(v, "circle_fit") == 0) o.detector = mission::DetectorConfig::Mode::kCircleFit;
-      else if (std::strcmp(v, "report") == 0) o.detector = mission::DetectorConfig::Mode::kReport;
-      else usageError("--detector is circle_fit or report, not '" + std::string(v) + "'");
+      if (!mission::parseMode(v, &o.detector)) usageError("--detector is circle_fit or report, not '" + std::string(v) + "'");
     } else {
       usageError("unknown argument '" + a + "'");
     }

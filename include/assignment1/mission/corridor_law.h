@@ -31,6 +31,11 @@ struct CorridorLawConfig {
   double max_angular_velocity = 1.0;  // rad/s, in centering mode
 };
 
+/// The mode's name in parameters, messages and pictures: "centering" or "report".
+const char* modeName(CorridorLawConfig::Mode mode);
+/// The mode called `name`; false (and `mode` untouched) when no mode is called so.
+bool parseMode(const std::string& name, CorridorLawConfig::Mode* mode);
+
 /// What the law computed on one scan, with its terms, so tests, logs and the server's
 /// `~corridor_law_terms` topic can show why the robot turned. They add up as
 ///   error = heading + centering + z_rot_clockwise + z_rot_counterclockwise,

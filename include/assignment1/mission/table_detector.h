@@ -2,6 +2,7 @@
 // variance + centroid method, and the default: segmentation + circle fitting.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "assignment1/common/scan.h"
@@ -35,6 +36,11 @@ struct DetectorConfig {
                                      //   one- or two-line fit (box and wall corners are two lines)
   double max_range = 6.0;            // m: farther segments are too sparse to fit well
 };
+
+/// The mode's name in parameters and pictures: "circle_fit" or "report".
+const char* modeName(DetectorConfig::Mode mode);
+/// The mode called `name`; false (and `mode` untouched) when no mode is called so.
+bool parseMode(const std::string& name, DetectorConfig::Mode* mode);
 
 struct Cluster {
   std::vector<Vec2> points;  // in the scan's frame
