@@ -60,29 +60,48 @@ add_library(assignment1_ros_conversions src/ros/conversions.cpp)
 target_link_libraries(assignment1_ros_conversions ${catkin_LIBRARIES} opencv_core)
 add_dependencies(assignment1_ros_conversions ${PROJECT_NAME}_generate_messages_cpp)
 
-add_executable(simulator src/nodes/simulator_node.cpp src/nodes/simulator_ros.cpp)
-target_link_libraries(simulator assignment1_sim assignment1_ros_conversions ${catkin_LIBRARIES})
-add_dependencies(simulator ${PROJECT_NAME}_generate_messages_cpp)
+# Each node's ROS side as a library, so that sim_stack can host several in one process.
+add_library(assignment1_simulator_node src/nodes/simulator_ros.cpp)
+target_link_libraries(assignment1_simulator_node assignment1_sim assignment1_ros_conversions ${catkin_LIBRARIES})
+add_dependencies(assignment1_simulator_node ${PROJECT_NAME}_generate_messages_cpp)
 
-add_executable(move_base_lite src/nodes/move_base_lite_node.cpp src/nodes/move_base_lite.cpp
-  src/nodes/lockstep_participant.cpp)
-target_link_libraries(move_base_lite assignment1_nav assignment1_ros_conversions ${catkin_LIBRARIES})
-add_dependencies(move_base_lite ${PROJECT_NAME}_generate_messages_cpp)
+add_library(assignment1_lockstep_participant src/nodes/lockstep_participant.cpp)
+target_link_libraries(assignment1_lockstep_participant ${catkin_LIBRARIES})
+add_dependencies(assignment1_lockstep_participant ${PROJECT_NAME}_generate_messages_cpp)
+
+add_library(assignment1_move_base_lite_node src/nodes/move_base_lite.cpp)
+target_link_libraries(assignment1_move_base_lite_node assignment1_lockstep_participant assignment1_nav
+  assignment1_ros_conversions ${catkin_LIBRARIES})
+add_dependencies(assignment1_move_base_lite_node ${PROJECT_NAME}_generate_messages_cpp)
+
+add_library(assignment1_server_node src/nodes/mission_server.cpp src/nodes/server_tuning.cpp)
+target_link_libraries(assignment1_server_node assignment1_lockstep_participant assignment1_mission
+  assignment1_ros_conversions opencv_imgcodecs ${catkin_LIBRARIES})
+add_dependencies(assignment1_server_node ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
+
+add_executable(simulator src/nodes/simulator_node.cpp)
+target_link_libraries(simulator assignment1_simulator_node)
+
+add_executable(move_base_lite src/nodes/move_base_lite_node.cpp)
+target_link_libraries(move_base_lite assignment1_move_base_lite_node)
 
 # The chassis filter for a navigation stack that reads the raw scan (simulation.launch nav:=real).
 add_executable(scan_self_filter src/nodes/scan_self_filter.cpp)
 target_link_libraries(scan_self_filter assignment1_nav assignment1_ros_conversions ${catkin_LIBRARIES})
 
-add_executable(server src/nodes/server_node.cpp src/nodes/mission_server.cpp src/nodes/lockstep_participant.cpp
-  src/nodes/server_tuning.cpp)
-target_link_libraries(server assignment1_mission assignment1_ros_conversions opencv_imgcodecs ${catkin_LIBRARIES})
-add_dependencies(server ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
+add_executable(server src/nodes/server_node.cpp)
+target_link_libraries(server assignment1_server_node)
+
+# The simulator with move_base_lite and the server in one process (README "One process").
+add_executable(sim_stack src/nodes/sim_stack_node.cpp)
+target_link_libraries(sim_stack assignment1_simulator_node assignment1_move_base_lite_node assignment1_server_node)
 
 catkin_install_python(PROGRAMS scripts/client scripts/sim_monitor scripts/evaluate scripts/check_nav scripts/run_mission
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-install(TARGETS assignment1_sim assignment1_nav assignment1_mission assignment1_ros_conversions simulator move_base_lite server
-  scan_self_filter
+install(TARGETS assignment1_sim assignment1_nav assignment1_mission assignment1_ros_conversions
+  assignment1_simulator_node assignment1_lockstep_participant assignment1_move_base_lite_node assignment1_server_node
+  simulator move_base_lite server sim_stack scan_self_filter
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -154,11 +173,9 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/nav_real.test)
   add_rostest(test/ros/reconfigure.test)
   # The .cfg's ranges are readServerConfig's: each bound accepted, just past it refused.
-  add_rostest_gtest(test_tuning_ranges test/ros/tuning_ranges.test test/ros/test_tuning_ranges.cpp
-    src/nodes/mission_server.cpp src/nodes/lockstep_participant.cpp src/nodes/server_tuning.cpp)
+  add_rostest_gtest(test_tuning_ranges test/ros/tuning_ranges.test test/ros/test_tuning_ranges.cpp)
   target_include_directories(test_tuning_ranges PRIVATE src/nodes)
-  target_link_libraries(test_tuning_ranges assignment1_mission assignment1_ros_conversions opencv_imgcodecs
-    ${catkin_LIBRARIES})
+  target_link_libraries(test_tuning_ranges assignment1_server_node ${catkin_LIBRARIES})
   add_dependencies(test_tuning_ranges ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
 endif()
 

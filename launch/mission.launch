@@ -23,6 +23,7 @@
   <arg name="start_y" default="world" doc="the robot's start y in map (m); world: the world file's"/>
   <arg name="start_yaw_deg" default="world" doc="the robot's start yaw in map (degrees); world: the world file's"/>
   <arg name="output" default="log" doc="where the other nodes' log lines go: log or screen (their warnings and errors reach the terminal either way)"/>
+  <arg name="one_process" default="$(arg lockstep)" doc="with nav:=lite, move_base_lite and the server run in the simulator's process (sim_stack): the same nodes and topics, handed over in memory, several times faster in lockstep (README &quot;One process&quot;); on by default with lockstep"/>
   <arg name="end_with_client" default="true" doc="roslaunch ends when the client ends: the client stops it as Ctrl-C would (no 'REQUIRED process has died' banner); rosrun assignment1 run_mission sets false and ends the run itself"/>
 
   <include file="$(find assignment1)/launch/simulation.launch">
@@ -36,8 +37,11 @@
     <arg name="start_y" value="$(arg start_y)"/>
     <arg name="start_yaw_deg" value="$(arg start_yaw_deg)"/>
     <arg name="output" value="$(arg output)"/>
+    <arg name="one_process" value="$(arg one_process)"/>
+    <arg name="host_server" value="$(eval arg('one_process') and arg('nav') == 'lite')"/>
   </include>
   <include file="$(find assignment1)/launch/server.launch">
+    <arg name="hosted" value="$(eval arg('one_process') and arg('nav') == 'lite')"/>
     <arg name="result_frame" value="$(arg result_frame)"/>
     <arg name="control_law_mode" value="$(arg control_law_mode)"/>
     <arg name="detector_mode" value="$(arg detector_mode)"/>

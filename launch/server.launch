@@ -5,11 +5,19 @@
   <arg name="detector_mode" default="circle_fit" doc="circle_fit or report"/>
   <arg name="lockstep" default="false" doc="take part in the simulator's lockstep (README &quot;Lockstep&quot;)"/>
   <arg name="output" default="screen" doc="where the node's log lines go: screen or log"/>
-  <node pkg="assignment1" type="server" name="server" output="$(arg output)">
+  <arg name="hosted" default="false" doc="only set the parameters of /server: the server runs in the simulator's process (simulation.launch host_server:=true)"/>
+  <node unless="$(arg hosted)" pkg="assignment1" type="server" name="server" output="$(arg output)">
     <rosparam file="$(find assignment1)/config/server.yaml" command="load"/>
     <param name="result_frame" value="$(arg result_frame)"/>
     <param name="control_law_mode" value="$(arg control_law_mode)"/>
     <param name="detector_mode" value="$(arg detector_mode)"/>
     <param name="lockstep" value="$(arg lockstep)" type="bool"/>
   </node>
+  <group if="$(arg hosted)" ns="server">
+    <rosparam file="$(find assignment1)/config/server.yaml" command="load"/>
+    <param name="result_frame" value="$(arg result_frame)"/>
+    <param name="control_law_mode" value="$(arg control_law_mode)"/>
+    <param name="detector_mode" value="$(arg detector_mode)"/>
+    <param name="lockstep" value="$(arg lockstep)" type="bool"/>
+  </group>
 </launch>

@@ -12,6 +12,9 @@
   <arg name="start_y" default="world" doc="the robot's start y in map (m); world: the world file's"/>
   <arg name="start_yaw_deg" default="world" doc="the robot's start yaw in map (degrees); world: the world file's"/>
   <arg name="output" default="screen" doc="where the nodes' log lines go: screen or log"/>
+  <arg name="one_process" default="$(arg lockstep)" doc="with nav:=lite, move_base_lite runs in the simulator's process (sim_stack): the same nodes and topics, handed over in memory, several times faster in lockstep (README &quot;One process&quot;); on by default with lockstep"/>
+  <arg name="host_server" default="false" doc="with one_process, the mission server runs in that process too (server.launch hosted:=true sets its parameters)"/>
+  <arg name="hosting" value="$(eval arg('one_process') and arg('nav') == 'lite')"/>
 
   <include file="$(find assignment1)/launch/simulator.launch">
     <arg name="world" value="$(arg world)"/>
@@ -22,12 +25,19 @@
     <arg name="start_y" value="$(arg start_y)"/>
     <arg name="start_yaw_deg" value="$(arg start_yaw_deg)"/>
     <arg name="output" value="$(arg output)"/>
+    <arg name="host_move_base" value="$(eval 'move_base' if arg('hosting') else '')"/>
+    <arg name="host_server" value="$(eval 'server' if arg('hosting') and arg('host_server') else '')"/>
   </include>
-  <node if="$(eval arg('nav') == 'lite')" pkg="assignment1" type="move_base_lite" name="move_base" output="$(arg output)">
+  <node if="$(eval arg('nav') == 'lite' and not arg('hosting'))" pkg="assignment1" type="move_base_lite" name="move_base"
+        output="$(arg output)">
     <rosparam file="$(find assignment1)/config/move_base_lite.yaml" command="load"/>
     <param name="lockstep" value="$(arg lockstep)" type="bool"/>
     <remap from="collisions" to="simulator/collisions"/>
   </node>
+  <group if="$(arg hosting)" ns="move_base">
+    <rosparam file="$(find assignment1)/config/move_base_lite.yaml" command="load"/>
+    <param name="lockstep" value="$(arg lockstep)" type="bool"/>
+  </group>
   <group unless="$(eval arg('nav') == 'lite')">
     <!-- Run while roslaunch parses, before anything starts: where move_base is not installed
          (or nav is neither lite nor real) it prints one line and fails, and roslaunch exits 1. -->

@@ -8,9 +8,14 @@
   <arg name="start_y" default="world" doc="the robot's start y in map (m); world: the world file's"/>
   <arg name="start_yaw_deg" default="world" doc="the robot's start yaw in map (degrees); world: the world file's"/>
   <arg name="output" default="screen" doc="where the node's log lines go: screen or log"/>
+  <arg name="host_move_base" default="" doc="run move_base_lite, named so (e.g. move_base), in the simulator's process (sim_stack, README &quot;One process&quot;); its parameters must be set in that namespace"/>
+  <arg name="host_server" default="" doc="run the mission server, named so (e.g. server), in the simulator's process, likewise"/>
 
   <param name="use_sim_time" value="true"/>
-  <node pkg="assignment1" type="simulator" name="simulator" required="true" output="$(arg output)">
+  <node pkg="assignment1" type="$(eval 'sim_stack' if arg('host_move_base') or arg('host_server') else 'simulator')"
+        name="simulator" required="true" output="$(arg output)">
+    <param name="host_move_base" value="$(arg host_move_base)" if="$(eval bool(arg('host_move_base') or arg('host_server')))"/>
+    <param name="host_server" value="$(arg host_server)" if="$(eval bool(arg('host_move_base') or arg('host_server')))"/>
     <rosparam file="$(find assignment1)/config/simulator.yaml" command="load"/>
     <param name="world" value="$(arg world)"/>
     <param name="real_time_factor" value="$(arg rtf)"/>

@@ -4,6 +4,8 @@
 # participant sent has been received by every other one that reads its topic.
 string node          # the participant's node name
 string incarnation   # differs each time the node starts: a restarted node joins afresh
+string publisher     # the caller id its messages carry; empty: `node`. Participants hosted in
+                     #   one process all carry the process's, and are counted together
 uint64 seq           # counts this incarnation's reports; a repeated report keeps its number
 time done            # the instant of its last finished turn
 time next            # its next turn is at the first instant >= next (after `done`); zero: none

@@ -13,18 +13,19 @@ namespace {
 constexpr double kSoon = 1e-3;  // "as soon as possible": the first instant after the last turn
 }
 
-LockstepParticipant::LockstepParticipant(bool enabled) : enabled_(enabled) {
+LockstepParticipant::LockstepParticipant(bool enabled, const ros::NodeHandle& nh, const std::string& name)
+    : enabled_(enabled), name_(name) {
   if (!enabled_) return;
-  incarnation_ = std::to_string(getpid()) + "@" + std::to_string(ros::WallTime::now().toNSec());
-  ros::NodeHandle nh;
-  report_pub_ = nh.advertise<LockstepReport>("lockstep/report", sim::kLockstepPublisherQueue, ros::AdvertiseOptions().latch);
+  incarnation_ = name_ + "/" + std::to_string(getpid()) + "@" + std::to_string(ros::WallTime::now().toNSec());
+  ros::NodeHandle report_nh(nh);
+  report_pub_ = report_nh.advertise<LockstepReport>("lockstep/report", sim::kLockstepPublisherQueue);
   // Ticks on a queue of their own, which the thread waiting for its turn serves itself: one
   // thread hand-over less per turn, and a turn is noticed however busy the node's callbacks are.
-  ros::NodeHandle tick_nh;
+  ros::NodeHandle tick_nh(nh);
   tick_nh.setCallbackQueue(&tick_queue_);
-  tick_sub_ = tick_nh.subscribe(sim::lockstepTickTopic(ros::this_node::getName()), 100, &LockstepParticipant::onTick, this,
+  tick_sub_ = tick_nh.subscribe(sim::lockstepTickTopic(name_), 100, &LockstepParticipant::onTick, this,
                                 ros::TransportHints().tcpNoDelay());
-  ros::NodeHandle heartbeat_nh;
+  ros::NodeHandle heartbeat_nh(nh);
   heartbeat_nh.setCallbackQueue(&heartbeat_queue_);
   // Every 0.5 s the latest report again, in case a connection lost it; an idle node sends a
   // fresh one, from which the simulator, standing still, learns exactly what reached it.
@@ -87,13 +88,17 @@ void LockstepParticipant::schedule(double next) {
 
 void LockstepParticipant::onTick(const ros::MessageEvent<LockstepTick const>& event) {
   const LockstepTick::ConstPtr& tick = event.getConstMessage();
-  if (tick->node != ros::this_node::getName()) return;
+  if (tick->node != name_) return;
   std::lock_guard<std::mutex> lock(mutex_);
+  // Every tick says who the simulator is and what it publishes, the first one as soon as this
+  // node joined (at stamp zero: no turn): its data needs no acknowledgement.
+  simulator_ = event.getPublisherName();
+  simulator_topics_.insert(tick->topics.begin(), tick->topics.end());
+  if (tick->stamp.isZero()) return;
   // A turn given just before this node said it needs none, or one of an instant it is past,
   // is taken by no one: sim time has moved on.
   if (tick->stamp < ros::Time::now() || tick->stamp.toSec() <= done_ + 1e-6 || (next_ <= 0.0 && wake_.empty()))
     return;
-  simulator_ = event.getPublisherName();
   turn_ = tick;
   cv_.notify_all();
 }
@@ -107,7 +112,7 @@ void LockstepParticipant::received(const std::string& topic, const std::string& 
     // The simulator's data only has to be in when a turn begins; what another node sent has
     // to be acknowledged, with whatever it changed in this node's schedule (this node's own
     // messages too: move_base_lite sends itself RViz's goals).
-    if (publisher == simulator_) return;
+    if (publisher == simulator_ && simulator_topics_.count(topic)) return;
   }
   if (then) then();
   std::lock_guard<std::mutex> lock(mutex_);
@@ -200,8 +205,9 @@ void LockstepParticipant::report() {
   }
   auto report = boost::make_shared<LockstepReport>();
   LockstepReport& r = *report;
-  r.node = ros::this_node::getName();
+  r.node = name_;
   r.incarnation = incarnation_;
+  if (ros::this_node::getName() != name_) r.publisher = ros::this_node::getName();
   r.seq = ++seq_;
   if (done_ >= 0.0) r.done = ros::Time(done_);
   if (next_ > 0.0) r.next = ros::Time(next_);

@@ -24,8 +24,12 @@ namespace assignment1 {
 
 class LockstepParticipant {
  public:
-  /// `enabled` false: every call below is a no-op (waitTurn never returns a turn).
-  explicit LockstepParticipant(bool enabled);
+  /// `enabled` false: every call below is a no-op (waitTurn never returns a turn). `nh`: the
+  /// node's handle (its namespace, remappings and callback queue); `name`: the participant's
+  /// full name, its node's, or its own when several participants share one process (their
+  /// messages all carry the process's name, which the reports say).
+  explicit LockstepParticipant(bool enabled, const ros::NodeHandle& nh = ros::NodeHandle(),
+                               const std::string& name = ros::this_node::getName());
   ~LockstepParticipant();
 
   bool enabled() const { return enabled_; }
@@ -106,6 +110,7 @@ class LockstepParticipant {
   void report();  // with mutex_ held
 
   const bool enabled_;
+  const std::string name_;
   std::string incarnation_;
   ros::CallbackQueue tick_queue_, own_queue_, heartbeat_queue_;
   std::unique_ptr<ros::AsyncSpinner> heartbeat_spinner_;
@@ -117,6 +122,7 @@ class LockstepParticipant {
   std::mutex mutex_;
   std::condition_variable cv_;
   std::string simulator_;  // the node that sends the ticks
+  std::set<std::string> simulator_topics_;  // what it publishes (from its ticks)
   LockstepTick::ConstPtr turn_;  // a turn given and not yet taken
   bool soon_ = false;            // turnSoon since the last turn began
   ros::WallTime turn_wait_complaint_;  // when a wait is worth a(nother) warning

@@ -1,5 +1,6 @@
 #include "mission_server.h"
 
+#include <boost/make_shared.hpp>
 #include <geometry_msgs/Twist.h>
 #include <tf2_msgs/TFMessage.h>
 #include <sensor_msgs/Image.h>
@@ -114,14 +115,15 @@ ServerConfig readServerConfig(ParamReader& p) {
   return c;
 }
 
-MissionServer::MissionServer(const ServerConfig& config)
+MissionServer::MissionServer(const ServerConfig& config, const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
     : cfg_(config),
-      pnh_("~"),
-      lockstep_(cfg_.lockstep),
+      nh_(nh),
+      pnh_(pnh),
+      lockstep_(cfg_.lockstep, nh_, pnh_.getNamespace()),
       no_delay_(noDelayInputs()),
       listener_(tf_, nh_, cfg_.lockstep ? 0 : 100),  // lockstep: drop none (tf_feed.h)
       move_base_nh_([this] {
-        ros::NodeHandle nh;
+        ros::NodeHandle nh(nh_);
         nh.setCallbackQueue(&move_base_queue_);
         return nh;
       }()),
@@ -168,7 +170,7 @@ MissionServer::MissionServer(const ServerConfig& config)
   // configuration is the one read: the .cfg's ranges are readServerConfig's.
   live_ = cfg_.mission;
   tuning_ = toTuning(live_);
-  ros::NodeHandle tuning_nh("~");
+  ros::NodeHandle tuning_nh(pnh_);
   tuning_nh.setCallbackQueue(&tuning_queue_);
   tuning_server_ = std::make_unique<dynamic_reconfigure::Server<ServerTuningConfig>>(tuning_mutex_, tuning_nh);
   tuning_server_->setCallback([this](ServerTuningConfig& c, uint32_t level) { onTuning(c, level); });
@@ -351,7 +353,7 @@ void MissionServer::sendMoveBaseGoal(const Pose2D& pose_b) {
 
 bool MissionServer::apply(const mission::Mission::Step& step) {
   if (step.cmd) {
-    cmd_pub_.publish(ros_conversions::toTwistMsg(*step.cmd));
+    cmd_pub_.publish(boost::make_shared<geometry_msgs::Twist>(ros_conversions::toTwistMsg(*step.cmd)));
     lockstep_.sent(cmd_pub_.getTopic());
   }
   if (step.cancel_move_base) {

@@ -53,7 +53,11 @@ ServerConfig readServerConfig(ParamReader& params);
 
 class MissionServer {
  public:
-  explicit MissionServer(const ServerConfig& config);
+  /// `nh`: the node's namespace, remappings and callback queue (one thread must serve it:
+  /// lockstep counts on it); `pnh`: its private namespace, whose name is the node's. By default
+  /// a node of its own; sim_stack hosts one beside the simulator.
+  explicit MissionServer(const ServerConfig& config, const ros::NodeHandle& nh = ros::NodeHandle(),
+                         const ros::NodeHandle& pnh = ros::NodeHandle("~"));
   /// Waits for the goal's thread (which ends at shutdown) before the members go.
   ~MissionServer() {
     clock_watch_.stop();

@@ -1,5 +1,6 @@
 #include "move_base_lite.h"
 
+#include <boost/make_shared.hpp>
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Path.h>
 #include <tf2_msgs/TFMessage.h>
@@ -221,10 +222,11 @@ MoveBaseLiteConfig readMoveBaseLiteConfig(ParamReader& p) {
   return c;
 }
 
-MoveBaseLite::MoveBaseLite(MoveBaseLiteConfig config)
+MoveBaseLite::MoveBaseLite(MoveBaseLiteConfig config, const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
     : cfg_(std::move(config)),
-      pnh_("~"),
-      lockstep_(cfg_.lockstep),
+      nh_(nh),
+      pnh_(pnh),
+      lockstep_(cfg_.lockstep, nh_, pnh_.getNamespace()),
       no_delay_(noDelayTf(lockstep_, nh_)),
       listener_(tf_, nh_, cfg_.lockstep ? 0 : 100),  // lockstep: drop none (tf_feed.h)
       server_(nh_, "move_base", [this](const MoveBaseGoalConstPtr& goal) { execute(goal); }, false) {
@@ -243,7 +245,7 @@ MoveBaseLite::MoveBaseLite(MoveBaseLiteConfig config)
   simple_goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &MoveBaseLite::onSimpleGoal, this);
   goal_sender_sub_ = nh_.subscribe("move_base/goal", 10, &MoveBaseLite::onGoalSent, this, ros::TransportHints().tcpNoDelay());
   if (cfg_.sender_check_period > 0.0) {
-    ros::NodeHandle sender_nh;
+    ros::NodeHandle sender_nh(nh_);
     sender_nh.setCallbackQueue(&sender_queue_);
     sender_timer_ = sender_nh.createWallTimer(ros::WallDuration(cfg_.sender_check_period),
                                               [this](const ros::WallTimerEvent&) { checkSender(); });
@@ -582,7 +584,7 @@ void MoveBaseLite::execute(const MoveBaseGoalConstPtr& first) {
       server_.setSucceeded(move_base_msgs::MoveBaseResult(), step.text);
       return;
     }
-    cmd_pub_.publish(ros_conversions::toTwistMsg(step.cmd));
+    cmd_pub_.publish(boost::make_shared<geometry_msgs::Twist>(ros_conversions::toTwistMsg(step.cmd)));
     lockstep_.sent(cmd_pub_.getTopic());
     if (have_pose) publishFeedback(pose, now);
   }

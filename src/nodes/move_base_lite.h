@@ -45,7 +45,11 @@ MoveBaseLiteConfig readMoveBaseLiteConfig(ParamReader& params);
 
 class MoveBaseLite {
  public:
-  explicit MoveBaseLite(MoveBaseLiteConfig config);
+  /// `nh`: the node's namespace, remappings and callback queue (one thread must serve it:
+  /// lockstep counts on it); `pnh`: its private namespace, whose name is the node's. By default
+  /// a node of its own; sim_stack hosts one beside the simulator.
+  explicit MoveBaseLite(MoveBaseLiteConfig config, const ros::NodeHandle& nh = ros::NodeHandle(),
+                        const ros::NodeHandle& pnh = ros::NodeHandle("~"));
   ~MoveBaseLite();
 
  private:

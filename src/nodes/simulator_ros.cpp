@@ -1,5 +1,6 @@
 #include "simulator_ros.h"
 
+#include <boost/make_shared.hpp>
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/callback_queue.h>
@@ -286,7 +287,7 @@ void SimulatorNode::publishTick(const std::string& node, const std::set<std::str
   const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(cfg_.lockstep_timeout);
   while (pub.getNumSubscribers() == 0 && ros::WallTime::now() < give_up && ros::ok())
     ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.001));
-  pub.publish(tick);
+  pub.publish(boost::make_shared<LockstepTick>(tick));
 }
 
 std::string SimulatorNode::waitingFor() {
@@ -329,6 +330,7 @@ void SimulatorNode::onLockstepReport(const LockstepReport::ConstPtr& m) {
   sim::LockstepReport r;
   r.node = m->node;
   r.incarnation = m->incarnation;
+  r.publisher = m->publisher;
   r.seq = m->seq;
   r.done = m->done.isZero() ? -1.0 : m->done.toSec();
   r.next = m->next.toSec();
@@ -345,7 +347,24 @@ void SimulatorNode::onLockstepReport(const LockstepReport::ConstPtr& m) {
   if (!joined.empty()) ROS_INFO("%s", joined.c_str());
   if (joined.empty() && !(quiet && lockstep_->has(r.node))) return;
   // Each participant its own tick topic, so that no one wakes up for another's turn.
-  if (!tick_pubs_.count(r.node)) tick_pubs_[r.node] = nh_.advertise<LockstepTick>(sim::lockstepTickTopic(r.node), 10);
+  if (!tick_pubs_.count(r.node)) {
+    // On connecting, a tick at stamp zero (no turn) tells the participant this node's name and
+    // data topics, whose messages it need not acknowledge, before its first turn.
+    const std::string node = r.node;
+    tick_pubs_[node] = nh_.advertise<LockstepTick>(
+        sim::lockstepTickTopic(node), 10, [this, node](const ros::SingleSubscriberPublisher& pub) {
+          LockstepTick hello;
+          hello.node = node;
+          for (const std::string& topic : {scan_pub_.getTopic(), odom_pub_.getTopic(), truth_pub_.getTopic(),
+                                           tf_pub_.getTopic(), map_pub_.getTopic(), collisions_pub_.getTopic(),
+                                           std::string("/tf_static")}) {
+            const auto it = published_.find(topic);
+            hello.topics.push_back(topic);
+            hello.counts.push_back(it == published_.end() ? 0 : it->second);
+          }
+          pub.publish(hello);
+        });
+  }
   std::map<std::string, int64_t>& missed = missed_[r.node];
   missed.clear();
   for (const auto& [topic, count] : published_) {
@@ -455,16 +474,17 @@ void SimulatorNode::publishOdometry() {
   odom_sent_ = true;
   last_odom_stamp_ = now();
   const Pose2D odom = sim_->odomPose();
-  odom_pub_.publish(odometry(cfg_.frames.odom, odom, sim_->odomTwist()));
+  // (Shared pointers: a subscriber in this process gets the message itself, unserialized.)
+  odom_pub_.publish(boost::make_shared<nav_msgs::Odometry>(odometry(cfg_.frames.odom, odom, sim_->odomTwist())));
   published(odom_pub_);
-  truth_pub_.publish(odometry(cfg_.frames.map, sim_->pose(), sim_->twist()));
+  truth_pub_.publish(boost::make_shared<nav_msgs::Odometry>(odometry(cfg_.frames.map, sim_->pose(), sim_->twist())));
   published(truth_pub_);
   rest_sent_ = sim_->atRest();
   // map -> odom from ground truth, as fake_localization does: map->base = map->odom * odom->base.
   const Pose2D map_to_odom = sim_->pose().compose(odom.inverse());
-  tf2_msgs::TFMessage tf;
-  tf.transforms = {transform(cfg_.frames.map, cfg_.frames.odom, map_to_odom, 0.0, now()),
-                   transform(cfg_.frames.odom, cfg_.frames.base_footprint, odom, 0.0, now())};
+  auto tf = boost::make_shared<tf2_msgs::TFMessage>();
+  tf->transforms = {transform(cfg_.frames.map, cfg_.frames.odom, map_to_odom, 0.0, now()),
+                    transform(cfg_.frames.odom, cfg_.frames.base_footprint, odom, 0.0, now())};
   tf_pub_.publish(tf);
   published("/tf");
 }
@@ -473,11 +493,11 @@ void SimulatorNode::publishScan() {
   const sim::LaserConfig& l = sim_->config().laser;
   const Scan& s = sim_->lastScan();
   // The geometry and ranges are the scan's own (the laser fills them from its config).
-  sensor_msgs::LaserScan m = ros_conversions::toLaserScanMsg(s);
-  m.header.stamp = ros::Time(s.stamp);
-  m.header.frame_id = cfg_.frames.laser;
-  m.time_increment = float(l.timeIncrement());
-  m.scan_time = float(1.0 / l.rate);
+  auto m = boost::make_shared<sensor_msgs::LaserScan>(ros_conversions::toLaserScanMsg(s));
+  m->header.stamp = ros::Time(s.stamp);
+  m->header.frame_id = cfg_.frames.laser;
+  m->time_increment = float(l.timeIncrement());
+  m->scan_time = float(1.0 / l.rate);
   scan_pub_.publish(m);
   published(scan_pub_);
 }

@@ -40,34 +40,59 @@ void LockstepScheduler::onReceived(const std::string& topic, const std::string& 
   ++own_.received[{topic, publisher}];
 }
 
+std::string LockstepScheduler::callerOf(const std::string& node) const {
+  const auto it = reports_.find(node);
+  return it == reports_.end() || it->second.publisher.empty() ? node : it->second.publisher;
+}
+
+uint64_t LockstepScheduler::sentBy(const std::string& caller, const std::string& topic,
+                                   const std::string& receiver) const {
+  uint64_t n = 0;
+  for (const auto& [name, r] : reports_) {
+    if (name == receiver || callerOf(name) != caller) continue;
+    if (const auto it = r.sent.find(topic); it != r.sent.end()) n += it->second;
+  }
+  return n;
+}
+
 uint64_t LockstepScheduler::receivedBy(const std::string& receiver, const std::string& topic,
-                                       const std::string& sender) const {
+                                       const std::string& caller) const {
   const LockstepReport& r = receiver == self_ ? own_ : reports_.at(receiver);
-  const auto it = r.received.find({topic, sender});
+  const auto it = r.received.find({topic, caller});
   return it == r.received.end() ? 0 : it->second;
+}
+
+std::vector<std::string> LockstepScheduler::readersOf(const std::string& topic) const {
+  std::vector<std::string> readers;
+  if (own_.inputs.count(topic)) readers.push_back(self_);
+  for (const auto& [name, r] : reports_)
+    if (r.inputs.count(topic)) readers.push_back(name);
+  return readers;
+}
+
+void LockstepScheduler::resetBaseline(const std::string& receiver, const std::string& topic, const std::string& caller) {
+  baseline_[{receiver, topic, caller}] =
+      int64_t(sentBy(caller, topic, receiver)) - int64_t(receivedBy(receiver, topic, caller));
 }
 
 void LockstepScheduler::resetBaselines(const std::string& node) {
   // What was sent before this node (re)joined, or by its former self, is never delivered: count
   // from now on, for every pair it is one side of.
-  std::vector<std::string> others{self_};
-  for (const auto& [name, r] : reports_) others.push_back(name);
-  for (const std::string& other : others) {
-    if (other == node) continue;
-    for (const auto& [receiver, sender] : {std::pair{other, node}, std::pair{node, other}}) {
-      if (sender == self_) continue;  // the simulator sends only data, which turns wait for themselves
-      const LockstepReport& s = reports_.at(sender);
-      const LockstepReport& r = receiver == self_ ? own_ : reports_.at(receiver);
-      std::set<std::string> topics;
-      for (const auto& [topic, count] : s.sent) topics.insert(topic);
-      for (const auto& [key, count] : r.received)
-        if (key.second == sender) topics.insert(key.first);
-      for (const std::string& topic : topics) {
-        const auto sent = s.sent.find(topic);
-        baseline_[{receiver, topic, sender}] =
-            int64_t(sent == s.sent.end() ? 0 : sent->second) - int64_t(receivedBy(receiver, topic, sender));
-      }
-    }
+  const std::string caller = callerOf(node);
+  std::set<std::pair<std::string, std::string>> sent;  // (caller, topic) of every participant
+  for (const auto& [name, r] : reports_)
+    for (const auto& [topic, count] : r.sent) sent.insert({callerOf(name), topic});
+  for (const auto& [c, topic] : sent)
+    for (const std::string& receiver : readersOf(topic))
+      if (receiver == node || c == caller) resetBaseline(receiver, topic, c);
+  // Also what receivers had counted on topics no one of those senders lists (yet).
+  std::vector<std::string> receivers{self_};
+  for (const auto& [name, r] : reports_) receivers.push_back(name);
+  for (const std::string& receiver : receivers) {
+    const LockstepReport& r = receiver == self_ ? own_ : reports_.at(receiver);
+    for (const auto& [key, count] : r.received)
+      if ((receiver == node || key.second == caller) && !sent.count({key.second, key.first}))
+        resetBaseline(receiver, key.first, key.second);
   }
 }
 
@@ -82,24 +107,24 @@ std::string LockstepScheduler::blocker(double now, double wall, std::string* nod
       break;
     }
   }
-  for (auto s = reports_.begin(); who.empty() && s != reports_.end(); ++s) {
-    for (const auto& [topic, count] : s->second.sent) {
-      std::vector<std::string> receivers;
-      if (own_.inputs.count(topic)) receivers.push_back(self_);
-      for (const auto& [name, r] : reports_)
-        if (name != s->first && r.inputs.count(topic)) receivers.push_back(name);
-      for (const std::string& receiver : receivers) {
-        const auto b = baseline_.find({receiver, topic, s->first});
-        const int64_t got = int64_t(receivedBy(receiver, topic, s->first)) + (b == baseline_.end() ? 0 : b->second);
-        if (got >= int64_t(count)) continue;
-        // A receiver that is slow to say so is the one waited for; for the simulator's own
-        // inputs, it is the sender whose messages do not come.
-        who = receiver == self_ ? s->first : receiver;
-        why = receiver + " has received " + std::to_string(got) + " of the " + std::to_string(count) +
-              " messages " + s->first + " sent on " + topic;
-        break;
-      }
-      if (!who.empty()) break;
+  // Per publisher (caller id) and topic, what its participants sent, in a fixed order.
+  std::map<std::pair<std::string, std::string>, std::string> sent;  // -> the first participant sending it
+  for (const auto& [name, r] : reports_)
+    for (const auto& [topic, count] : r.sent) sent.emplace(std::pair{callerOf(name), topic}, name);
+  for (auto s = sent.begin(); who.empty() && s != sent.end(); ++s) {
+    const auto& [caller, topic] = s->first;
+    for (const std::string& receiver : readersOf(topic)) {
+      const int64_t count = int64_t(sentBy(caller, topic, receiver));
+      if (count == 0) continue;
+      const auto b = baseline_.find({receiver, topic, caller});
+      const int64_t got = int64_t(receivedBy(receiver, topic, caller)) + (b == baseline_.end() ? 0 : b->second);
+      if (got >= count) continue;
+      // A receiver that is slow to say so is the one waited for; for the simulator's own
+      // inputs, it is the sender whose messages do not come.
+      who = receiver == self_ ? s->second : receiver;
+      why = receiver + " has received " + std::to_string(got) + " of the " + std::to_string(count) + " messages " +
+            caller + " sent on " + topic;
+      break;
     }
   }
   if (who != waiting_on_) {
@@ -117,6 +142,7 @@ double LockstepScheduler::waitedFor(const std::string& node, double wall) const 
 bool LockstepScheduler::drop(const std::string& node) {
   const auto it = reports_.find(node);
   if (it == reports_.end()) return false;
+  const std::string caller = callerOf(node);
   dropped_[node] = it->second;
   reports_.erase(it);
   turn_given_.erase(node);
@@ -124,6 +150,12 @@ bool LockstepScheduler::drop(const std::string& node) {
     if (std::get<0>(it->first) == node || std::get<2>(it->first) == node) it = baseline_.erase(it);
     else ++it;
   }
+  // Those that publish as it did count on from here: what it sent may never arrive.
+  for (const auto& [name, r] : reports_)
+    if (callerOf(name) == caller) {
+      resetBaselines(name);
+      break;
+    }
   if (waiting_on_ == node) waiting_on_.clear();
   return true;
 }
@@ -144,7 +176,10 @@ std::string LockstepScheduler::nextTurn(double now, const std::set<std::string>&
 }
 
 size_t LockstepScheduler::senders(const std::string& topic) const {
-  return size_t(std::count_if(reports_.begin(), reports_.end(), [&](const auto& p) { return p.second.sent.count(topic) != 0; }));
+  std::set<std::string> callers;
+  for (const auto& [name, r] : reports_)
+    if (r.sent.count(topic)) callers.insert(callerOf(name));
+  return callers.size();
 }
 
 bool LockstepScheduler::timeNeeded() const {

@@ -22,12 +22,16 @@ class Participant:
     """Joins under `name` (a name it makes up, as a node would use its own)."""
 
     def __init__(self, name):
-        self.name, self.ticks, self.cv = name, [], threading.Condition()
+        self.name, self.ticks, self.hello, self.cv = name, [], None, threading.Condition()
         self.pub = rospy.Publisher("/lockstep/report", LockstepReport, queue_size=10, latch=True)
         rospy.Subscriber("/lockstep/tick" + name, LockstepTick, self.on_tick, queue_size=100)
 
     def on_tick(self, tick):
-        if tick.node == self.name:
+        if tick.node != self.name:
+            return
+        if tick.stamp.is_zero():  # no turn: the simulator's hello, with its name and data topics
+            self.hello = (tick._connection_header["callerid"], list(tick.topics))
+        else:
             with self.cv:
                 self.ticks.append(tick.stamp.to_sec())
                 self.cv.notify_all()
@@ -61,6 +65,9 @@ class LockstepProtocolTest(unittest.TestCase):
         time.sleep(0.2)
         b.report(0.0, 3.0)
         self.assertEqual(rounded(a.wait_tick(1)), [0.5])
+        self.assertIsNotNone(a.hello, "the hello comes before the first turn")
+        self.assertEqual(a.hello[0], "/simulator")
+        self.assertIn("/scan", a.hello[1])
         time.sleep(0.5)
         self.assertAlmostEqual(self.clock, 0.5, 6, "sim time waits for the turn")
         a.report(0.5, 1.0)

@@ -93,6 +93,44 @@ TEST(Lockstep, TimeWaitsUntilWhatAParticipantSentHasArrived) {
   EXPECT_EQ(s.blocker(0.1, 1.3, &who), "");
 }
 
+TEST(Lockstep, ParticipantsInOneProcessAreCountedTogetherByTheNameTheirMessagesCarry) {
+  // The simulator, the server and move_base in one process: every message carries /simulator.
+  LockstepScheduler s(kSim, {kCmd});
+  LockstepReport server = participant("/server", 0.0, 0.1), mbl = participant("/move_base", 0.0, 0.1);
+  server.publisher = mbl.publisher = kSim;
+  server.inputs = {"/move_base/feedback"};
+  s.onReport(server);
+  s.onReport(mbl);
+  server.sent = {{kCmd, 2}};
+  mbl.sent = {{kCmd, 1}, {"/move_base/feedback", 1}};
+  s.onReport(server);
+  s.onReport(mbl);
+  EXPECT_EQ(s.senders(kCmd), 1u) << "one publisher: the process's";
+  std::string who;
+  EXPECT_NE(s.blocker(0.1, 1.0, &who).find("received 0 of the 3 messages /simulator sent on /cmd_vel"),
+            std::string::npos);
+  s.onReceived(kCmd, kSim);
+  s.onReceived(kCmd, kSim);
+  s.blocker(0.1, 1.0, &who);
+  EXPECT_FALSE(who.empty()) << "two of three";
+  s.onReceived(kCmd, kSim);
+  EXPECT_NE(s.blocker(0.1, 1.0, &who).find("/server has received 0 of the 1 messages /simulator sent on /move_base/feedback"),
+            std::string::npos);
+  EXPECT_EQ(who, "/server");
+  server.received = {{{"/move_base/feedback", kSim}, 1}};
+  s.onReport(server);
+  EXPECT_EQ(s.blocker(0.1, 1.0, &who), "");
+  // One of them dropped: what the other sends is still waited for, its own past is not.
+  EXPECT_TRUE(s.drop("/move_base"));
+  EXPECT_EQ(s.blocker(0.1, 1.0, &who), "");
+  server.sent[kCmd] = 3;
+  s.onReport(server);
+  s.blocker(0.1, 1.0, &who);
+  EXPECT_EQ(who, "/server");
+  s.onReceived(kCmd, kSim);
+  EXPECT_EQ(s.blocker(0.1, 1.0, &who), "");
+}
+
 TEST(Lockstep, WhatWasSentBeforeAReceiverJoinedIsNotWaitedFor) {
   LockstepScheduler s(kSim, {kCmd});
   LockstepReport server = participant("/server", 0.0, 0.0);

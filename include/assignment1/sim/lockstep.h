@@ -29,6 +29,10 @@ inline constexpr unsigned kLockstepPublisherQueue = 100000;
 /// What a participant said in its latest report (the LockstepReport message, as plain data).
 struct LockstepReport {
   std::string node, incarnation;
+  // The name its messages carry to their receivers (the caller id): "" for its node name. When
+  // several participants share one process, they all carry the process's, and the scheduler
+  // counts what they sent on a topic together.
+  std::string publisher;
   uint64_t seq = 0;    // counts the incarnation's reports (a repeat keeps its number)
   double done = -1.0;  // the instant of its last finished turn; < 0: none yet
   double next = 0.0;   // its next turn at the first instant >= next; <= 0: none
@@ -64,20 +68,30 @@ class LockstepScheduler {
   bool timeNeeded() const;
 
   size_t participants() const { return reports_.size(); }
-  /// How many participants publish on `topic`.
+  /// How many publishers (caller ids: a process with several participants is one) the
+  /// participants publish on `topic` through.
   size_t senders(const std::string& topic) const;
   bool has(const std::string& node) const { return reports_.count(node) != 0; }
 
  private:
-  uint64_t receivedBy(const std::string& receiver, const std::string& topic, const std::string& sender) const;
+  /// The caller id `node`'s messages carry (the simulator's own: self_).
+  std::string callerOf(const std::string& node) const;
+  /// What the participants publishing as `caller` sent on `topic`, but `receiver`'s own.
+  uint64_t sentBy(const std::string& caller, const std::string& topic, const std::string& receiver) const;
+  uint64_t receivedBy(const std::string& receiver, const std::string& topic, const std::string& caller) const;
+  /// Counts from now on every (receiver, topic, caller) that `node` is the receiver or one of
+  /// the senders of.
   void resetBaselines(const std::string& node);
+  void resetBaseline(const std::string& receiver, const std::string& topic, const std::string& caller);
+  /// The participants that read `topic` (and the simulator, if it does).
+  std::vector<std::string> readersOf(const std::string& topic) const;
 
   std::string self_;
   LockstepReport own_;                          // the simulator as a receiver
   std::map<std::string, LockstepReport> reports_;
   std::map<std::string, double> turn_given_;    // node -> the instant it was given a turn at
   // Counts from before a node (re)joined, which no one can deliver any more:
-  // (receiver, topic, sender) -> sent minus received at that moment.
+  // (receiver, topic, sender's caller id) -> sent minus received at that moment.
   std::map<std::tuple<std::string, std::string, std::string>, int64_t> baseline_;
   std::map<std::string, LockstepReport> dropped_;  // their last report when they were dropped
   std::string waiting_on_;  // the node the current wait is for, and since when (wall)

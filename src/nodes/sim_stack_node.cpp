@@ -1,0 +1,91 @@
+// sim_stack: the simulator, with move_base_lite and the mission server hosted in the same
+// process (README "One process"). Each hosted node keeps its own name, parameters, private
+// topics and callback queue, served by a thread of its own, as in a process of its own; they
+// still talk only through topics, actions and tf. What changes is the transport: roscpp hands
+// a message to a subscriber in the same process directly, where between processes each one
+// passes through both nodes' network threads, and in lockstep that hand-over is most of a
+// turn's cost. They also share the simulator's clock instead of waiting for /clock.
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
+
+#include <csignal>
+#include <cstdio>
+#include <memory>
+#include <thread>
+
+#include "mission_server.h"
+#include "move_base_lite.h"
+#include "param_reader.h"
+#include "simulator_ros.h"
+
+namespace {
+
+// A hosted node: its handles (namespace "/", private namespace <stack's namespace>/<name>) on
+// one callback queue, and the thread that serves it.
+struct Hosted {
+  explicit Hosted(const std::string& name, const ros::M_string& remappings = {})
+      : nh("", remappings), pnh(ros::NodeHandle("", remappings), name) {
+    nh.setCallbackQueue(&queue);
+    pnh.setCallbackQueue(&queue);
+  }
+  ros::CallbackQueue queue;
+  ros::NodeHandle nh, pnh;
+  // One thread: lockstep counts a message as handled once the callbacks before it have run.
+  ros::AsyncSpinner spinner{1, &queue};
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  setvbuf(stdout, nullptr, _IOLBF, 0);
+  ros::init(assignment1::simulatorRemappings(argc, argv), "simulator", ros::init_options::NoSigintHandler);
+  std::signal(SIGINT, [](int) { assignment1::SimulatorNode::requestStop(); });
+  ros::NodeHandle private_nh("~");
+  assignment1::ParamReader params(private_nh);
+  const assignment1::SimulatorConfig config = assignment1::readSimulatorConfig(params);
+  // The hosted nodes' names, relative to this node's namespace; "" hosts none.
+  const std::string move_base_name = params.text("host_move_base", "move_base");
+  const std::string server_name = params.text("host_server", "server");
+  if (params.failed()) return 1;
+  std::unique_ptr<assignment1::sim::Simulation> sim = assignment1::loadSimulation(config);
+  if (!sim) return 1;
+  // The simulator first: its lockstep subscriptions are there when the hosted nodes join.
+  assignment1::SimulatorNode node(config, std::move(sim));
+
+  // The hosted nodes start on a thread of their own, since they wait for sim time to start
+  // (actionlib does), which the simulator's loop gives them. move_base_lite reads the
+  // simulator's collision count, as simulation.launch remaps it.
+  std::unique_ptr<Hosted> move_base_host, server_host;
+  std::unique_ptr<assignment1::MoveBaseLite> move_base;
+  std::unique_ptr<assignment1::MissionServer> server;
+  bool hosted_failed = false;
+  std::thread starter([&] {
+    if (!move_base_name.empty()) {
+      move_base_host = std::make_unique<Hosted>(move_base_name,
+                                                ros::M_string{{"collisions", private_nh.resolveName("collisions")}});
+      assignment1::ParamReader p(move_base_host->pnh);
+      const assignment1::MoveBaseLiteConfig c = assignment1::readMoveBaseLiteConfig(p);
+      if ((hosted_failed = p.failed())) return assignment1::SimulatorNode::requestStop();
+      move_base = std::make_unique<assignment1::MoveBaseLite>(c, move_base_host->nh, move_base_host->pnh);
+      move_base_host->spinner.start();
+    }
+    if (!server_name.empty()) {
+      server_host = std::make_unique<Hosted>(server_name);
+      assignment1::ParamReader p(server_host->pnh);
+      const assignment1::ServerConfig c = assignment1::readServerConfig(p);
+      if ((hosted_failed = p.failed())) return assignment1::SimulatorNode::requestStop();
+      server = std::make_unique<assignment1::MissionServer>(c, server_host->nh, server_host->pnh);
+      server_host->spinner.start();
+    }
+  });
+  // Until Ctrl-C; it shuts ROS down, which ends the hosted nodes' goals (and a start still
+  // waiting for sim time).
+  const int code = node.run();
+  starter.join();
+  for (Hosted* h : {server_host.get(), move_base_host.get()})
+    if (h) h->spinner.stop();
+  server.reset();
+  move_base.reset();
+  if (hosted_failed) return 1;
+  return code;
+}
