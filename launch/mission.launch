@@ -26,6 +26,13 @@
   <arg name="one_process" default="$(arg lockstep)" doc="with nav:=lite, move_base_lite and the server run in the simulator's process (sim_stack): the same nodes and topics, handed over in memory, several times faster in lockstep (README &quot;One process&quot;); on by default with lockstep"/>
   <arg name="end_with_client" default="true" doc="roslaunch ends when the client ends: the client stops it as Ctrl-C would (no 'REQUIRED process has died' banner); rosrun assignment1 run_mission sets false and ends the run itself"/>
 
+  <!-- First: roslaunch starts nodes in this order, and the client (a Python node) is the slowest
+       to start. (One eval for the whole attribute: roslaunch allows no other text beside an eval.) -->
+  <node pkg="assignment1" type="client" name="client" output="screen"
+        args="$(eval '%s %s 0 0 %s --timeout %s' % (arg('x'), arg('y'), arg('yaw'), arg('timeout'))
+                     + ('' if arg('control_law') else ' --no-control-law') + (' --json' if arg('json') else '')
+                     + (' --end-launch' if arg('end_with_client') else ''))"/>
+
   <include file="$(find assignment1)/launch/simulation.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="rtf" value="$(arg rtf)"/>
@@ -48,9 +55,4 @@
     <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="output" value="$(arg output)"/>
   </include>
-  <!-- (one eval for the whole attribute: roslaunch allows no other text beside an eval) -->
-  <node pkg="assignment1" type="client" name="client" output="screen"
-        args="$(eval '%s %s 0 0 %s --timeout %s' % (arg('x'), arg('y'), arg('yaw'), arg('timeout'))
-                     + ('' if arg('control_law') else ' --no-control-law') + (' --json' if arg('json') else '')
-                     + (' --end-launch' if arg('end_with_client') else ''))"/>
 </launch>

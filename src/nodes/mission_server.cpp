@@ -165,6 +165,7 @@ MissionServer::MissionServer(const ServerConfig& config, const ros::NodeHandle& 
   // Clients print the frame of the positions they get: it lives beside the action.
   nh_.setParam("assignment1/result_frame", cfg_.mission.result_frame);
   nh_.setParam("assignment1/cluster_image", cfg_.plot_path);
+  nh_.setParam("assignment1/tables_topic", markers_pub_.getTopic());
   // Live tuning: dynamic_reconfigure starts from the parameter server, where readServerConfig
   // has just checked every value (and written the defaults of the unset ones), so its first
   // configuration is the one read: the .cfg's ranges are readServerConfig's.
@@ -576,7 +577,17 @@ void MissionServer::publishPictures(const mission::Mission::Step& step) {
     ROS_WARN("could not write the cluster image to %s: %s", cfg_.plot_path.c_str(), e.what());
   }
   image_pub_.publish(ros_conversions::toImageMsg(img, header));
+  // The markers in the global frame, where they stay put when the robot drives on (and where
+  // clients read the tables in map: README "The client"); in result_frame without tf.
   header.frame_id = cfg_.mission.result_frame;
+  Pose2D to_global;
+  try {
+    to_global = ros_conversions::toPose2D(
+        tf_.lookupTransform(cfg_.global_frame, cfg_.mission.result_frame, header.stamp).transform);
+    header.frame_id = cfg_.global_frame;
+  } catch (const tf2::TransformException& e) {
+    ROS_WARN("the table markers stay in %s: %s", cfg_.mission.result_frame.c_str(), e.what());
+  }
 
   visualization_msgs::MarkerArray markers;
   visualization_msgs::Marker clear;
@@ -589,8 +600,9 @@ void MissionServer::publishPictures(const mission::Mission::Step& step) {
     m.ns = "tables";
     m.id = id++;
     m.type = visualization_msgs::Marker::CYLINDER;
-    m.pose.position.x = t.position.x;
-    m.pose.position.y = t.position.y;
+    const Vec2 p = to_global.transform(t.position);
+    m.pose.position.x = p.x;
+    m.pose.position.y = p.y;
     m.pose.position.z = 0.4;
     m.pose.orientation.w = 1.0;
     m.scale.x = m.scale.y = 2.0 * (t.radius > 0 ? t.radius : cfg_.plot.table_radius);

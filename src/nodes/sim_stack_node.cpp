@@ -8,9 +8,14 @@
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 
+#include <unistd.h>
+
 #include <csignal>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <memory>
+#include <sstream>
 #include <thread>
 
 #include "mission_server.h"
@@ -19,6 +24,29 @@
 #include "simulator_ros.h"
 
 namespace {
+
+// Whether the master was started by the roslaunch that started this process, which stops it
+// right after this node: unregistering each of the hosted nodes' topics and services from it
+// on the way out (one call at a time, about 0.3 s) would then change nothing.
+bool masterEndsWithOurLaunch() {
+  XmlRpc::XmlRpcValue args, result, payload;
+  args[0] = ros::this_node::getName();
+  if (!ros::master::execute("getPid", args, result, payload, false) || payload.getType() != XmlRpc::XmlRpcValue::TypeInt)
+    return false;
+  const auto read = [](const std::string& path) {
+    std::ifstream f(path);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+  };
+  const int pid = int(payload);
+  if (read("/proc/" + std::to_string(getppid()) + "/cmdline").find("roslaunch") == std::string::npos ||
+      read("/proc/" + std::to_string(pid) + "/cmdline").find("rosmaster") == std::string::npos)
+    return false;
+  std::istringstream stat(read("/proc/" + std::to_string(pid) + "/stat"));
+  std::string pid_field, comm, state;
+  int ppid = -1;
+  stat >> pid_field >> comm >> state >> ppid;  // (rosmaster's comm has no spaces)
+  return ppid == getppid();
+}
 
 // A hosted node: its handles (namespace "/", private namespace <stack's namespace>/<name>) on
 // one callback queue, and the thread that serves it.
@@ -77,6 +105,11 @@ int main(int argc, char** argv) {
       server = std::make_unique<assignment1::MissionServer>(c, server_host->nh, server_host->pnh);
       server_host->spinner.start();
     }
+  });
+  node.onStopped([] {
+    if (!masterEndsWithOurLaunch()) return;
+    std::fflush(nullptr);
+    ::_exit(0);
   });
   // Until Ctrl-C; it shuts ROS down, which ends the hosted nodes' goals (and a start still
   // waiting for sim time).

@@ -240,6 +240,7 @@ int SimulatorNode::run() {
   const double wall = (ros::WallTime::now() - wall0).toSec();
   ROS_INFO("simulated %.1f s in %.1f s of wall time (%.1fx real time), %u collisions", sim_->time(), wall,
            wall > 0 ? sim_->time() / wall : 0.0, sim_->collisions());
+  if (on_stopped_) on_stopped_();
   ros::shutdown();
   return 0;
 }

@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <set>
@@ -70,6 +71,8 @@ class SimulatorNode {
   int run();
   /// Async-signal-safe (for SIGINT): run() finishes its step, reports and shuts ROS down.
   static void requestStop();
+  /// `f` runs once the loop has ended, before ROS shuts down.
+  void onStopped(std::function<void()> f) { on_stopped_ = std::move(f); }
 
  private:
   ros::Time now() const { return ros::Time(sim_->time()); }
@@ -114,6 +117,7 @@ class SimulatorNode {
   // Lockstep: the participants, and what this node published (per topic, and at this instant).
   std::unique_ptr<sim::LockstepScheduler> lockstep_;
   std::map<std::string, uint64_t> published_;
+  std::function<void()> on_stopped_;
   std::set<std::string> published_now_;
   std::map<std::string, std::map<std::string, int64_t>> missed_;  // participant -> topic -> messages it joined too late for
   bool said_standing_ = false;

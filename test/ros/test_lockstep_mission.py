@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The mission in lockstep gives one answer: the client's JSON is the same byte for byte on every
-run, at rtf 0 and at rtf 10; a paced run (no lockstep) agrees with it on the state, the fixed
+run, at rtf 0 and at rtf 10, with the nodes in one process or each in its own; a paced run (no lockstep) agrees with it on the state, the fixed
 feedback lines and the tables to 2.5 mm (its scans are other draws of the noise: with 20 scans
 averaged, circle_fit is within about 1.1 mm of the true centre of the table 3.8 m from Pose_B, on
 either side, and paced runs were measured up to 2.04 mm from the lockstep one)."""
@@ -34,6 +34,10 @@ class LockstepMissionTest(unittest.TestCase):
 
     def test_the_same_json_on_another_run(self):
         self.assertEqual(mission("rtf:=0")[1], self.answer)
+
+    def test_the_same_json_with_each_node_in_a_process_of_its_own(self):
+        # rtf:=0 hosts move_base_lite and the server in the simulator's process (one_process).
+        self.assertEqual(mission("rtf:=0", "one_process:=false")[1], self.answer)
 
     def test_the_same_json_paced_at_rtf_10(self):
         self.assertEqual(mission("rtf:=10", "lockstep:=true")[1], self.answer)
