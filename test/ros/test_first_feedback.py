@@ -8,6 +8,7 @@ import sys
 import time
 import unittest
 
+import roslib.packages
 import rospy
 import rostest
 from std_srvs.srv import Empty
@@ -25,12 +26,15 @@ class FirstFeedbackTest(unittest.TestCase):
         rospy.init_node("test_first_feedback")
         rospy.wait_for_service("/simulator/reset", timeout=30)
         cls.reset = rospy.ServiceProxy("/simulator/reset", Empty)
+        # The client's own path: rosrun would look it up again on each run (about 1 s);
+        # client.test runs it through rosrun.
+        cls.client = roslib.packages.find_node("assignment1", "client")[0]
 
     def test_every_client_gets_the_first_line(self):
         for run in range(RUNS):
             self.reset()
             start = time.time()
-            proc = subprocess.run(["rosrun", "assignment1", "client", *POSE_B, "--no-control-law", "--json"],
+            proc = subprocess.run([self.client, *POSE_B, "--no-control-law", "--json"],
                                   capture_output=True, text=True, timeout=120)
             self.assertEqual(proc.returncode, 0,
                              "run %d: stderr %r, stdout %r" % (run, proc.stderr, proc.stdout[-500:]))
