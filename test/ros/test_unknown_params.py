@@ -31,17 +31,22 @@ def names(name, text):
 
 
 class UnknownParamsTest(unittest.TestCase):
-    def setUp(self):
+    @classmethod
+    def setUpClass(cls):
         rospy.init_node("test_unknown_params")
-        self.server = WatchedNode("server", "server")
+
+    def setUp(self):
+        self.server = None
 
     def tearDown(self):
-        self.server.stop()
+        if self.server:
+            self.server.stop()
 
     def lines(self):
         return self.server.lines()
 
     def test_one_warning_names_the_unknown_parameter_and_none_the_known_one(self):
+        self.server = WatchedNode("server", "server")
         deadline = time.time() + 30
         while not any("unknown parameter" in line for line in self.lines()[0]) and time.time() < deadline:
             self.assertIsNone(self.server.proc.poll(), "the server exited:\n" + "".join(self.lines()[0]))
@@ -68,6 +73,20 @@ class UnknownParamsTest(unittest.TestCase):
         # The known one was read and kept; the defaults the node wrote back are not unknown.
         self.assertEqual(rospy.get_param(KNOWN), 2.5)
         self.assertTrue(rospy.has_param("/server/kd"))
+
+    def test_a_bad_parameter_of_a_hosted_node_stops_sim_stack_with_its_reason(self):
+        # The server hosted in the simulator's process, under a name of its own here.
+        rospy.set_param("/simulator/host_move_base", "")
+        rospy.set_param("/simulator/host_server", "hosted_server")
+        rospy.set_param("/hosted_server/eps", -1.0)
+        self.server = WatchedNode("sim_stack", "simulator")
+        try:
+            code = self.server.proc.wait(timeout=30)
+        finally:
+            self.server.reader.join(5)
+        console = "".join(self.server.lines()[0])
+        self.assertEqual(code, 1, console)
+        self.assertIn("bad parameter /hosted_server/eps", console)
 
 
 if __name__ == "__main__":
