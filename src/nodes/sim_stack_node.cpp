@@ -10,6 +10,7 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -17,6 +18,7 @@
 #include <memory>
 #include <sstream>
 #include <thread>
+#include <type_traits>
 
 #include "mission_server.h"
 #include "move_base_lite.h"
@@ -86,28 +88,32 @@ int main(int argc, char** argv) {
   std::unique_ptr<Hosted> move_base_host, server_host;
   std::unique_ptr<assignment1::MoveBaseLite> move_base;
   std::unique_ptr<assignment1::MissionServer> server;
-  bool hosted_failed = false;
+  std::atomic<bool> hosted_failed{false};
+  // One hosted node from its parameters; with bad ones (their lines logged) the process stops.
+  const auto host = [&](auto* node_ptr, std::unique_ptr<Hosted>* h, const std::string& name,
+                        const ros::M_string& remappings, auto read_config) {
+    *h = std::make_unique<Hosted>(name, remappings);
+    assignment1::ParamReader p((*h)->pnh);
+    const auto config = read_config(p);
+    if (p.failed()) {
+      hosted_failed = true;
+      assignment1::SimulatorNode::requestStop();
+      return false;
+    }
+    using Node = typename std::remove_reference_t<decltype(*node_ptr)>::element_type;
+    *node_ptr = std::make_unique<Node>(config, (*h)->nh, (*h)->pnh);
+    (*h)->spinner.start();
+    return true;
+  };
   std::thread starter([&] {
-    if (!move_base_name.empty()) {
-      move_base_host = std::make_unique<Hosted>(move_base_name,
-                                                ros::M_string{{"collisions", private_nh.resolveName("collisions")}});
-      assignment1::ParamReader p(move_base_host->pnh);
-      const assignment1::MoveBaseLiteConfig c = assignment1::readMoveBaseLiteConfig(p);
-      if ((hosted_failed = p.failed())) return assignment1::SimulatorNode::requestStop();
-      move_base = std::make_unique<assignment1::MoveBaseLite>(c, move_base_host->nh, move_base_host->pnh);
-      move_base_host->spinner.start();
-    }
-    if (!server_name.empty()) {
-      server_host = std::make_unique<Hosted>(server_name);
-      assignment1::ParamReader p(server_host->pnh);
-      const assignment1::ServerConfig c = assignment1::readServerConfig(p);
-      if ((hosted_failed = p.failed())) return assignment1::SimulatorNode::requestStop();
-      server = std::make_unique<assignment1::MissionServer>(c, server_host->nh, server_host->pnh);
-      server_host->spinner.start();
-    }
+    if (!move_base_name.empty() &&
+        !host(&move_base, &move_base_host, move_base_name, {{"collisions", private_nh.resolveName("collisions")}},
+              assignment1::readMoveBaseLiteConfig))
+      return;
+    if (!server_name.empty()) host(&server, &server_host, server_name, {}, assignment1::readServerConfig);
   });
-  node.onStopped([] {
-    if (!masterEndsWithOurLaunch()) return;
+  node.onStopped([&] {
+    if (hosted_failed || !masterEndsWithOurLaunch()) return;
     std::fflush(nullptr);
     ::_exit(0);
   });
