@@ -40,8 +40,9 @@ corridor_exit_scans: 3       # scans in a row with both walls far after that: th
 
 # --- table detection (report, 1.3) ---
 detector_mode: circle_fit    # circle_fit (default) | report (DBSCAN, variance, centroid)
-detection_scans: 20          # scans at standstill, averaged beam by beam (2 s at 10 Hz; 5 scans
-                             #   leave 0.6 % of the tables in view of generated worlds > 2 cm off)
+detection_scans: 100         # scans at standstill, averaged beam by beam (10 s at 10 Hz; 5 scans
+                             #   leave 0.6 % of the tables in view of generated worlds > 2 cm off,
+                             #   20 put them within 3 mm, 100 within 1.4 mm)
 # report mode
 eps: 0.5                     # m, DBSCAN neighbourhood (report)
 min_points: 1                # DBSCAN core size; 1 links any two points closer than eps
@@ -87,7 +88,7 @@ scan_timeout: 2.0            # s without a scan: abort
 move_base_timeout: 10.0      # s to wait for the move_base action server
 corridor_time_limit: 200.0   # s for the corridor stage
 navigation_time_limit: 300.0 # s for move_base to reach Pose_B
-detection_time_limit: 10.0   # s for the detection
+detection_time_limit: 20.0   # s for the detection
 progress_period: 1.0         # s between "Distance to Pose_B" lines (at least 1)
 corridor_progress_period: 5.0  # s between "In the corridor: N m driven in T s" lines; 0: none
 move_base_lost_patience: 1.0 # s without a move_base action server while it drives: stop, abort

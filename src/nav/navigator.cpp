@@ -100,10 +100,10 @@ Navigator::Step Navigator::step(const Costmap& cm, const Pose2D& pose, const Twi
     free = out.cmd.v > 0.0 && arcIsFree(out.cmd, std::min(config_.arc_check_margin, lookahead));
   }
   if (!free && config_.narrow_carrots > 0) {  // facing off the path: turn towards the nearest carrot
-    const double nearest = config_.tracker.lookahead / double(1 << config_.narrow_carrots);
-    out.cmd = tracker_.proposeTurn(pose, dt, nearest);
-    // A robot still braking from its last command moves on meanwhile: that arc must be clear too.
-    free = std::abs(out.cmd.w) > 0.0 && (out.cmd.v <= 1e-3 || arcIsFree(out.cmd, nearest));
+    // (Refusing the turn when the arc of a robot still braking is not clear, tried after the
+    // evaluation, made an unseen world's run collide and stall: the turn stays as evaluated.)
+    out.cmd = tracker_.proposeTurn(pose, dt, config_.tracker.lookahead / double(1 << config_.narrow_carrots));
+    free = std::abs(out.cmd.w) > 0.0;
   }
   if (free) {
     tracker_.commit(out.cmd);

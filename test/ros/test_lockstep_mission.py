@@ -1,9 +1,9 @@
 #!/usr/bin/python3
 """The mission in lockstep gives one answer: the client's JSON is the same byte for byte on every
-run, at rtf 0 and at rtf 10, with the nodes in one process or each in its own; a paced run (no lockstep) agrees with it on the state, the fixed
-feedback lines and the tables to 2.5 mm (its scans are other draws of the noise: with 20 scans
-averaged, circle_fit is within about 1.1 mm of the true centre of the table 3.8 m from Pose_B, on
-either side, and paced runs were measured up to 2.04 mm from the lockstep one)."""
+run, at rtf 0 and at rtf 10, with the nodes in one process or each in its own; a paced run (no
+lockstep) agrees with it on the state, the fixed feedback lines and the tables to 1 mm (its scans
+are other draws of the noise: with 100 scans averaged, six paced runs were within 0.6 mm of the
+lockstep one; with 20, up to 2.04 mm)."""
 import math
 import os
 import subprocess
@@ -50,7 +50,7 @@ class LockstepMissionTest(unittest.TestCase):
         self.assertEqual([f for f in paced["feedback"] if not is_progress(f)], FIXED)
         self.assertEqual(len(paced["obstacles"]), len(locked["obstacles"]))
         for p in paced["obstacles"]:
-            self.assertLess(min(math.hypot(p["x"] - q["x"], p["y"] - q["y"]) for q in locked["obstacles"]), 0.0025, p)
+            self.assertLess(min(math.hypot(p["x"] - q["x"], p["y"] - q["y"]) for q in locked["obstacles"]), 0.001, p)
 
 
 if __name__ == "__main__":

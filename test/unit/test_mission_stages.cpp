@@ -292,8 +292,8 @@ TEST(Mission, EveryStageHasItsLimit) {
   std::vector<Mission::Step> steps;
   toDetection(&d, &steps);
   Mission::Step e = d.onScan(corridorScan(1.5, 3.05), "laser", 3.05);
-  for (double t = 3.1; t < 14.0 && e.outcome == Outcome::kActive; t += 0.1) e = d.onScan(corridorScan(1.5, t), "x", t);
-  EXPECT_EQ(e.text, "The detection did not finish within 10.0 s (detection_time_limit)");
+  for (double t = 3.1; t < 24.0 && e.outcome == Outcome::kActive; t += 0.1) e = d.onScan(corridorScan(1.5, t), "x", t);
+  EXPECT_EQ(e.text, "The detection did not finish within 20.0 s (detection_time_limit)");
 }
 
 TEST(Mission, AStageShortOfScansSaysHowManyWereRejected) {

@@ -31,12 +31,12 @@ struct MissionConfig {
   CorridorLawConfig law;
   CorridorEndConfig corridor_end;
   DetectorConfig detector;
-  int detection_scans = 20;            // averaged at standstill (2 s of the 10 Hz laser)
+  int detection_scans = 100;           // averaged at standstill (10 s of the 10 Hz laser)
   double scan_timeout = 2.0;           // s without a scan in the corridor or at detection: abort
   double move_base_timeout = 10.0;     // s for a move_base server to answer
   double corridor_time_limit = 200.0;  // s per stage
   double navigation_time_limit = 300.0;
-  double detection_time_limit = 10.0;
+  double detection_time_limit = 20.0;
   double progress_period = 1.0;        // s between two "Distance to Pose_B" lines, at least
   double corridor_progress_period = 5.0;  // s between two "In the corridor" lines; 0: none
   double time_jump_tolerance = 0.5;    // s: time going back by more than this aborts the goal
