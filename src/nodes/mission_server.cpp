@@ -366,6 +366,7 @@ bool MissionServer::apply(const mission::Mission::Step& step) {
     InfoFeedback f;
     f.status = line;
     goal_server_->publishFeedback(f);
+    last_feedback_ = ros::WallTime::now();
   }
   if (step.move_base_goal) sendMoveBaseGoal(*step.move_base_goal);
   if (step.law) {
@@ -408,8 +409,10 @@ void MissionServer::finish(const mission::Mission::Step& step) {
   }
   publishPictures(step);
   // Feedback and result travel on separate topics, and actionlib clients drop feedback
-  // that arrives after the result: give the last line time to get there first.
-  ros::WallDuration(cfg_.feedback_grace).sleep();
+  // that arrives after the result: give the last line time to get there first (counted from
+  // when it went out: the pictures took some of it).
+  const ros::WallDuration left = last_feedback_ + ros::WallDuration(cfg_.feedback_grace) - ros::WallTime::now();
+  if (left > ros::WallDuration(0)) left.sleep();
   goal_server_->setSucceeded(result, step.text);
 }
 

@@ -131,6 +131,7 @@ class MissionServer {
   ros::AsyncSpinner move_base_spinner_{1, &move_base_queue_};
   std::unique_ptr<ActionServer> server_;
   ActionServer* goal_server_ = nullptr;  // the one whose goal thread runs execute(); only that thread uses it
+  ros::WallTime last_feedback_;          // when the goal thread last sent a feedback line
   ros::WallTimer clock_watch_;
   ros::Time clock_seen_;     // sim time at the last look of watchClock
   bool jumped_back_ = false;  // it went back since; the action server is to be restarted
