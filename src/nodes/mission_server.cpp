@@ -130,7 +130,7 @@ MissionServer::MissionServer(const ServerConfig& config, const ros::NodeHandle& 
       move_base_(move_base_nh_, cfg_.move_base_action, false),
       server_(makeActionServer()),
       path_(cfg_.plot_path_spacing) {
-  // The listener's queue is the global one, which the node's spinner thread serves: lookups may wait.
+  // The listener's queue is nh_'s, which the node's spinner thread serves: lookups may wait.
   tf_.setUsingDedicatedThread(true);
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   image_pub_ = pnh_.advertise<sensor_msgs::Image>("clusters_image", 1, true);

@@ -125,7 +125,7 @@ class MissionServer {
   bool in_turn_ = false;  // the goal thread is in a lockstep turn, at turn_time_
   double turn_time_ = 0.0;
   tf2_ros::Buffer tf_;
-  TfFeed listener_;  // on the global queue, served by one thread (lockstep counts)
+  TfFeed listener_;  // on nh_'s queue, served by one thread (lockstep counts)
   ros::NodeHandle move_base_nh_;
   MoveBaseClient move_base_;
   ros::AsyncSpinner move_base_spinner_{1, &move_base_queue_};
@@ -138,7 +138,7 @@ class MissionServer {
   ros::Publisher cmd_pub_, image_pub_, markers_pub_;
   ros::Subscriber scan_sub_, plan_sub_;
   // Live tuning (README "Live tuning"): dynamic_reconfigure on a queue and thread of its own, so
-  // that a call never runs between the lockstep-counted callbacks of the global queue. live_ is
+  // that a call never runs between the lockstep-counted callbacks of nh_'s queue. live_ is
   // the configuration the next goal starts with (under mutex_); a running goal gets each change
   // through the event queue, at its next turn.
   mission::MissionConfig live_;

@@ -230,7 +230,7 @@ MoveBaseLite::MoveBaseLite(MoveBaseLiteConfig config, const ros::NodeHandle& nh,
       no_delay_(noDelayTf(lockstep_, nh_)),
       listener_(tf_, nh_, cfg_.lockstep ? 0 : 100),  // lockstep: drop none (tf_feed.h)
       server_(nh_, "move_base", [this](const MoveBaseGoalConstPtr& goal) { execute(goal); }, false) {
-  // The listener's queue is the global one, which ros::spin serves: lookups may wait.
+  // The listener's queue is nh_'s, which one thread serves (ros::spin, or sim_stack's spinner): lookups may wait.
   tf_.setUsingDedicatedThread(true);
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   // In lockstep the server counts every plan it receives: a queue of 1 would drop one
@@ -254,7 +254,7 @@ MoveBaseLite::MoveBaseLite(MoveBaseLiteConfig config, const ros::NodeHandle& nh,
   lockstep_.noDelay<actionlib_msgs::GoalID>(nh_, "move_base/cancel");
   server_.start();
   // Lockstep: each counter after the subscription it counts for (the action server's subscribes
-  // in start()), all on the global queue, which ros::spin serves with one thread.
+  // in start()), all on nh_'s queue, which one thread serves.
   lockstep_.countReceived<nav_msgs::OccupancyGrid>(nh_, "map");
   lockstep_.countReceived<sensor_msgs::LaserScan>(nh_, "scan");
   lockstep_.countReceived<nav_msgs::Odometry>(nh_, "odom");

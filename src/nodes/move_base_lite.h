@@ -98,7 +98,7 @@ class MoveBaseLite {
   bool in_turn_ = false;  // the goal's thread is in a lockstep turn, at turn_time_
   double turn_time_ = 0.0;
   tf2_ros::Buffer tf_;
-  TfFeed listener_;  // on the global queue, served by one thread (lockstep counts)
+  TfFeed listener_;  // on nh_'s queue, served by one thread (lockstep counts)
   Server server_;
   ros::Publisher cmd_pub_, plan_pub_, goal_pub_, own_goal_pub_;
   ros::Subscriber map_sub_, scan_sub_, odom_sub_, collisions_sub_, simple_goal_sub_, goal_sender_sub_;
