@@ -38,7 +38,7 @@ catkin_package(
 # ---- ROS-free core: no ros:: below this line until the nodes ----
 add_library(assignment1_sim
   src/sim/world.cpp src/sim/scene.cpp src/sim/laser.cpp src/sim/unicycle.cpp
-  src/sim/simulation.cpp src/sim/occupancy_grid.cpp src/sim/lockstep.cpp)
+  src/sim/simulation.cpp src/sim/occupancy_grid.cpp src/sim/lockstep.cpp src/sim/twist_mux.cpp)
 target_include_directories(assignment1_sim PUBLIC include PRIVATE ${BULLET_INCLUDE_DIRS})
 target_link_libraries(assignment1_sim PUBLIC ${BULLET_LIBRARIES} yaml-cpp)
 
@@ -91,17 +91,22 @@ target_link_libraries(scan_self_filter assignment1_nav assignment1_ros_conversio
 
 add_executable(server src/nodes/server_node.cpp)
 target_link_libraries(server assignment1_server_node)
+# The same server under the seed's name (`rosrun assignment1 assignment1_server`): its node is
+# /assignment1_server, with the same defaults (config/server.yaml is loaded by server.launch only).
+add_executable(assignment1_server src/nodes/server_node.cpp)
+target_link_libraries(assignment1_server assignment1_server_node)
+target_compile_definitions(assignment1_server PRIVATE SERVER_NODE_NAME="assignment1_server")
 
 # The simulator with move_base_lite and the server in one process (README "One process").
 add_executable(sim_stack src/nodes/sim_stack_node.cpp)
 target_link_libraries(sim_stack assignment1_simulator_node assignment1_move_base_lite_node assignment1_server_node)
 
-catkin_install_python(PROGRAMS scripts/client scripts/sim_monitor scripts/evaluate scripts/check_nav scripts/run_mission
+catkin_install_python(PROGRAMS scripts/client scripts/assignment1_client scripts/sim_monitor scripts/evaluate scripts/check_nav scripts/run_mission
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS assignment1_sim assignment1_nav assignment1_mission assignment1_ros_conversions
   assignment1_simulator_node assignment1_lockstep_participant assignment1_move_base_lite_node assignment1_server_node
-  simulator move_base_lite server sim_stack scan_self_filter
+  simulator move_base_lite server assignment1_server sim_stack scan_self_filter
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -133,7 +138,7 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/test_world.cpp test/unit/test_world_fuzz.cpp test/unit/test_scene.cpp test/unit/test_kinematics.cpp
     test/unit/test_simulation.cpp test/unit/test_nav.cpp test/unit/test_mission.cpp test/unit/test_cluster_plot.cpp
     test/unit/test_mission_stages.cpp test/unit/test_live_tuning.cpp test/unit/test_scan_check.cpp test/unit/test_lockstep.cpp
-    test/unit/main.cpp)
+    test/unit/test_twist_mux.cpp test/unit/test_seed_detector.cpp test/unit/main.cpp)
   target_include_directories(test_sim_core PRIVATE test)
   if(NOT TARGET test_sim_core)
     message(FATAL_ERROR "gtest not found: install libgtest-dev (tests would be skipped silently)")

@@ -49,8 +49,9 @@ raytrace_range: 3.0           # m: beams clear the cells they cross up to here
 
 # inputs
 scan_timeout: 1.0             # s: an older scan is stale; the robot stops until one arrives
-lockstep: false               # take part in the simulator's lockstep (README "Lockstep"): one turn
-                              #   per control cycle while a goal runs
+lockstep: auto                # take part in the simulator's lockstep (README "Lockstep"): one turn
+                              #   per control cycle while a goal runs; true, false, or auto: when
+                              #   the simulator runs in lockstep
 sender_check_period: 1.0      # wall s between checks that the node that sent the goal is still in
                               #   the ROS graph (gone: the goal is dropped, the robot stopped); 0: never
 map_timeout: 10.0             # s a goal waits for the first map before it is aborted

@@ -39,7 +39,9 @@ corridor_enter_scans: 30     # scans in a row between two walls: in the corridor
 corridor_exit_scans: 3       # scans in a row with both walls far after that: the end
 
 # --- table detection (report, 1.3) ---
-detector_mode: circle_fit    # circle_fit (default) | report (DBSCAN, variance, centroid)
+detector_mode: circle_fit    # circle_fit (default) | report (DBSCAN, variance, centroid, as the
+                             #   report says) | seed_code (as the seed's server code runs: the
+                             #   middle third of the beams, variances near the smallest one)
 detection_scans: 100         # scans at standstill, averaged beam by beam (10 s at 10 Hz; 5 scans
                              #   leave 0.6 % of the tables in view of generated worlds > 2 cm off,
                              #   20 put them within 3 mm, 100 within 1.4 mm)
@@ -47,6 +49,9 @@ detection_scans: 100         # scans at standstill, averaged beam by beam (10 s 
 eps: 0.5                     # m, DBSCAN neighbourhood (report)
 min_points: 1                # DBSCAN core size; 1 links any two points closer than eps
 variance_threshold: 0.012    # m^2 (report)
+# seed_code mode (eps as above)
+seed_variance_margin: 0.012  # m^2: clusters whose variance is this close to the scan's smallest
+                             #   one (and above 0) are tables, as the seed's code decides
 # circle-fit mode
 jump_distance: 0.1           # m: neighbouring returns farther apart than this, and
 jump_ratio: 4.0              #   than this many beam spacings at their range, split a segment
@@ -98,11 +103,15 @@ clock_stall_timeout: 5.0     # wall s of sim time standing still during a goal (
                              #   simulator): stop the robot, abort; 0: never
 feedback_grace: 0.2          # wall s from the last feedback line to the result: clients drop
                              #   feedback that arrives after the result
+action_name: info            # where the Info action is served (the seed's client looks for
+                             #   `info`); its goal's pose_B_yaw is in degrees, motion_control_law
+                             #   0 or 1; result_frame, cluster_image, tables_topic are set beside it
 move_base_action: move_base
 plan_topic: move_base/plan   # move_base's global plan (nav_msgs/Path), for "Distance to Pose_B"
                              #   along it: move_base_lite's ~plan; the real move_base's is
                              #   move_base/NavfnROS/plan (navfn) or move_base/GlobalPlanner/plan;
                              #   "": none (the straight line)
-lockstep: false              # take part in the simulator's lockstep (README "Lockstep")
+lockstep: auto               # take part in the simulator's lockstep (README "Lockstep"): true,
+                             #   false, or auto: when the simulator runs in lockstep
 lockstep_period: 0.25        # sim s between its turns while a goal runs, besides one per scan in
                              #   the corridor and at detection, and one at move_base's result

@@ -10,6 +10,10 @@ seed: 1                     # laser noise: each sweep's noise is drawn from (see
 # lockstep (README "Lockstep"): sim time advances only when every participant has done its turn
 lockstep: false             # true: the protocol on lockstep/tick and lockstep/report
 lockstep_timeout: 2.0       # wall s a participant may hold sim time up before it is dropped
+lockstep_idle_rtf: 1.0      # while no participant asks for time, sim time runs at this real-time
+                            #   factor, so that nodes taking no part (a user's server, the seed's)
+                            #   see it advance; 0: it stands still (mission.launch: every node that
+                            #   acts takes part)
 lockstep_wait_for: ""       # space-separated node names: sim time stands still until they joined
 
 # start_x, start_y, start_yaw: override the world file's start pose when set (m, m, rad)
@@ -42,9 +46,15 @@ laser_rate: 10.0            # Hz of sim time
 laser_x: 0.202              # m ahead of base_link
 laser_y: 0.0                # m to its left
 laser_height: 0.095         # m above the floor
-laser_noise_stddev: 0.005   # m, Gaussian range noise
-chassis_occlusion: true     # the outermost beams see the robot's own body
-chassis_occluded_beams: 20  # at each end
+laser_model: gazebo         # gazebo: as the course's Gazebo publishes TIAGo's laser (no noise, every
+                            #   beam cast at once, time_increment and scan_time 0); realistic: the
+                            #   real TiM571 (5 mm Gaussian range noise, a rotating mirror: each beam
+                            #   cast at its own time, so a turning robot's scan is skewed)
+# laser_noise_stddev:       # m, Gaussian range noise; unset: the model's (gazebo 0, realistic 0.005)
+chassis_occlusion: true     # the outermost beams see the robot's own body: with laser_model gazebo
+                            #   where TIAGo's base meets them (beams 0-18 and 647-665, 0.11-0.125 m
+                            #   away), with realistic a 0.27 m disc around base_link
+chassis_occluded_beams: 20  # realistic: how many beams at each end see the disc
 
 # map
 map_resolution: 0.05        # m per cell of /map

@@ -11,7 +11,7 @@
   <arg name="result_frame" default="base_link" doc="frame of the reported positions: base_link or map"/>
   <arg name="json" default="false" doc="the client prints one JSON object instead of lines"/>
   <arg name="control_law_mode" default="centering" doc="centering or report"/>
-  <arg name="detector_mode" default="circle_fit" doc="circle_fit or report"/>
+  <arg name="detector_mode" default="circle_fit" doc="circle_fit, report (the report's text) or seed_code (as the seed's server code runs)"/>
   <arg name="timeout" default="30.0" doc="seconds the client waits for the server"/>
   <!-- the simulation's -->
   <arg name="world" default="robotics_library" doc="a name in worlds/ or a path to a world file"/>

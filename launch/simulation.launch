@@ -14,6 +14,9 @@
   <arg name="output" default="screen" doc="where the nodes' log lines go: screen or log"/>
   <arg name="one_process" default="$(arg lockstep)" doc="with nav:=lite, move_base_lite runs in the simulator's process (sim_stack): the same nodes and topics, handed over in memory, several times faster in lockstep (README &quot;One process&quot;); on by default with lockstep"/>
   <arg name="host_server" default="false" doc="with one_process, the mission server runs in that process too (server.launch hosted:=true sets its parameters)"/>
+  <arg name="laser_model" default="gazebo" doc="gazebo (the course's Gazebo laser: no noise) or realistic (5 mm noise, a rotating mirror)"/>
+  <arg name="chassis" default="true" doc="the laser sees the robot's own body in its outermost beams, as TIAGo's does"/>
+  <arg name="lockstep_idle_rtf" default="1.0" doc="in lockstep, while no participant asks for time, sim time runs at this real-time factor for nodes that take no part (a server of your own); 0: it stands still"/>
   <arg name="hosting" value="$(eval arg('one_process') and arg('nav') == 'lite')"/>
 
   <include file="$(find assignment1)/launch/simulator.launch">
@@ -25,36 +28,17 @@
     <arg name="start_y" value="$(arg start_y)"/>
     <arg name="start_yaw_deg" value="$(arg start_yaw_deg)"/>
     <arg name="output" value="$(arg output)"/>
+    <arg name="laser_model" value="$(arg laser_model)"/>
+    <arg name="chassis" value="$(arg chassis)"/>
+    <arg name="lockstep_idle_rtf" value="$(arg lockstep_idle_rtf)"/>
     <arg name="host_move_base" value="$(eval 'move_base' if arg('hosting') else '')"/>
     <arg name="host_server" value="$(eval 'server' if arg('hosting') and arg('host_server') else '')"/>
   </include>
-  <node if="$(eval arg('nav') == 'lite' and not arg('hosting'))" pkg="assignment1" type="move_base_lite" name="move_base"
-        output="$(arg output)">
-    <rosparam file="$(find assignment1)/config/move_base_lite.yaml" command="load"/>
-    <param name="lockstep" value="$(arg lockstep)" type="bool"/>
-    <remap from="collisions" to="simulator/collisions"/>
-  </node>
-  <group if="$(arg hosting)" ns="move_base">
-    <rosparam file="$(find assignment1)/config/move_base_lite.yaml" command="load"/>
-    <param name="lockstep" value="$(arg lockstep)" type="bool"/>
-  </group>
-  <group unless="$(eval arg('nav') == 'lite')">
-    <!-- Run while roslaunch parses, before anything starts: where move_base is not installed
-         (or nav is neither lite nor real) it prints one line and fails, and roslaunch exits 1. -->
-    <param name="real_move_base" command="$(find assignment1)/scripts/check_nav $(arg nav)"/>
-    <!-- costmap_2d would mark the laser's chassis returns and inflate them over the robot -->
-    <node pkg="assignment1" type="scan_self_filter" name="scan_self_filter" output="$(arg output)">
-      <rosparam file="$(find assignment1)/config/scan_self_filter.yaml" command="load"/>
-    </node>
-    <node pkg="move_base" type="move_base" name="move_base" output="$(arg output)">
-      <rosparam file="$(find assignment1)/config/real_move_base/costmap_common_params.yaml" command="load" ns="global_costmap"/>
-      <rosparam file="$(find assignment1)/config/real_move_base/costmap_common_params.yaml" command="load" ns="local_costmap"/>
-      <rosparam file="$(find assignment1)/config/real_move_base/global_costmap_params.yaml" command="load"/>
-      <rosparam file="$(find assignment1)/config/real_move_base/local_costmap_params.yaml" command="load"/>
-      <rosparam file="$(find assignment1)/config/real_move_base/move_base_params.yaml" command="load"/>
-      <rosparam file="$(find assignment1)/config/real_move_base/dwa_local_planner_params.yaml" command="load"/>
-      <remap from="scan" to="scan_filtered"/>
-    </node>
-  </group>
+  <include file="$(find assignment1)/launch/navigation.launch">
+    <arg name="nav" value="$(arg nav)"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
+    <arg name="output" value="$(arg output)"/>
+    <arg name="hosted" value="$(arg hosting)"/>
+  </include>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find assignment1)/rviz/mission.rviz"/>
 </launch>

@@ -16,10 +16,10 @@ from assignment1.msg import InfoAction, InfoActionFeedback, InfoActionResult, In
 def main():
     label = sys.argv[1] if len(sys.argv) > 1 else "mission"
     rospy.init_node("bench_mission", disable_signals=True)
-    client = actionlib.SimpleActionClient("assignment1", InfoAction)
+    client = actionlib.SimpleActionClient("info", InfoAction)
     client.wait_for_server()  # (tools/bench puts a wall-time limit on the whole run)
     time.sleep(0.5)  # the server's publishers connect to us
-    goal = InfoGoal(pose_B_x=11.0, pose_B_y=0.0, pose_B_yaw=math.radians(-45.0), motion_control_law=1)
+    goal = InfoGoal(pose_B_x=11.0, pose_B_y=0.0, pose_B_yaw=-45.0, motion_control_law=1)
     # Sim time from the server's own stamps (its first feedback, at the goal, and its result):
     # this node's /clock may lag (in lockstep /clock goes out only at the participants' turns).
     stamps = {}

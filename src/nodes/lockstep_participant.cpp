@@ -13,6 +13,32 @@ namespace {
 constexpr double kSoon = 1e-3;  // "as soon as possible": the first instant after the last turn
 }
 
+LockstepMode readLockstepMode(ParamReader& params) {
+  const ros::NodeHandle& nh = params.node();
+  params.known("lockstep");
+  if (!nh.hasParam("lockstep")) {
+    nh.setParam("lockstep", std::string("auto"));
+    return LockstepMode::kFollow;
+  }
+  bool on = false;
+  std::string text;
+  if (nh.getParam("lockstep", on)) return on ? LockstepMode::kOn : LockstepMode::kOff;
+  if (nh.getParam("lockstep", text)) {
+    if (text == "auto") return LockstepMode::kFollow;
+    if (text == "true") return LockstepMode::kOn;
+    if (text == "false") return LockstepMode::kOff;
+  }
+  params.problem("lockstep", "must be true, false or auto (follow the simulator), got '" + text + "'");
+  return LockstepMode::kFollow;
+}
+
+bool resolveLockstep(LockstepMode mode, const ros::NodeHandle& nh) {
+  if (mode != LockstepMode::kFollow) return mode == LockstepMode::kOn;
+  while (ros::ok() && !ros::Time::isValid()) ros::WallDuration(0.005).sleep();
+  bool on = false;
+  return ros::ok() && nh.getParam(sim::kLockstepEnabledParam, on) && on;
+}
+
 LockstepParticipant::LockstepParticipant(bool enabled, const ros::NodeHandle& nh, const std::string& name)
     : enabled_(enabled), name_(name) {
   if (!enabled_) return;

@@ -19,8 +19,25 @@
 #include "assignment1/LockstepReport.h"
 #include "assignment1/LockstepTick.h"
 #include "assignment1/sim/lockstep.h"
+#include "param_reader.h"
 
 namespace assignment1 {
+
+/// A node's ~lockstep: take part, do not, or follow the simulator (the default, "auto"): take
+/// part when the simulator runs in lockstep, which it says in its parameter lockstep/enabled.
+enum class LockstepMode { kOff, kOn, kFollow };
+/// ~lockstep as true, false or "auto"; unset: "auto", written back.
+LockstepMode readLockstepMode(ParamReader& params);
+/// Whether to take part. kFollow waits for valid ROS time (the simulator sets lockstep/enabled
+/// before its first /clock; with a real clock, or Gazebo's, there is none: no lockstep), then
+/// reads the parameter relative to `nh`. False at shutdown.
+bool resolveLockstep(LockstepMode mode, const ros::NodeHandle& nh);
+/// `config` with `lockstep` resolved from `lockstep_mode`, for a node's member initialisers.
+template <class Config>
+Config withLockstepResolved(Config config, const ros::NodeHandle& nh) {
+  config.lockstep = resolveLockstep(config.lockstep_mode, nh);
+  return config;
+}
 
 class LockstepParticipant {
  public:

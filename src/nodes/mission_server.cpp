@@ -27,6 +27,16 @@ std::string defaultPlotPath() {
 
 double now() { return ros::Time::now().toSec(); }
 
+// The goal as the seed's client sends it and its server reads it: Pose_B's yaw in degrees, the
+// law as an int8 flag (0 or 1; anything else is refused, not taken as true).
+std::string toMissionGoal(const InfoGoal& goal, mission::MissionGoal* g) {
+  *g = {goal.pose_B_x, goal.pose_B_y, goal.pose_B_yaw * kPi / 180.0, goal.motion_control_law != 0};
+  if (goal.motion_control_law != 0 && goal.motion_control_law != 1)
+    return "Invalid goal: motion_control_law is " + std::to_string(int(goal.motion_control_law)) +
+           "; it is a flag: 0 (move_base only) or 1 (the corridor law first)";
+  return mission::Mission::goalProblem(*g);
+}
+
 }  // namespace
 
 ServerConfig readServerConfig(ParamReader& p) {
@@ -62,11 +72,12 @@ ServerConfig readServerConfig(ParamReader& p) {
   e.side_sector_max = l.side_sector_max;
   mission::DetectorConfig& d = m.detector;
   const std::string det_mode = p.text("detector_mode", mission::modeName(d.mode));
-  if (!mission::parseMode(det_mode, &d.mode)) p.problem("detector_mode", "must be 'circle_fit' or 'report', got '" + det_mode + "'");
+  if (!mission::parseMode(det_mode, &d.mode)) p.problem("detector_mode", "must be 'circle_fit', 'report' or 'seed_code', got '" + det_mode + "'");
   d.ignored_beams = l.ignored_beams;
   d.eps = p.number("eps", d.eps, 1e-3, 100.0);
   d.min_points = p.integer("min_points", d.min_points, 1, 10000);
   d.variance_threshold = p.number("variance_threshold", d.variance_threshold, 0.0, 100.0);
+  d.seed_variance_margin = p.number("seed_variance_margin", d.seed_variance_margin, 0.0, 100.0);
   d.jump_distance = p.number("jump_distance", d.jump_distance, 1e-3, 10.0);
   d.jump_ratio = p.number("jump_ratio", d.jump_ratio, 1.0, 1000.0);
   d.min_segment_points = p.integer("min_segment_points", d.min_segment_points, 3, 10000);
@@ -108,15 +119,17 @@ ServerConfig readServerConfig(ParamReader& p) {
   c.map_plot.robot_radius = c.plot.robot_radius;
   c.map_plot.table_radius = c.plot.table_radius;
   c.plot.laser_in_base = {l.laser_offset, 0.0, 0.0};  // unless tf knows better
+  c.action_name = p.text("action_name", c.action_name);
+  if (c.action_name.empty()) p.problem("action_name", "must not be empty");
   c.move_base_action = p.text("move_base_action", c.move_base_action);
   c.plan_topic = p.text("plan_topic", c.move_base_action + "/plan");
-  c.lockstep = p.flag("lockstep", c.lockstep);
+  c.lockstep_mode = readLockstepMode(p);
   c.lockstep_period = p.number("lockstep_period", c.lockstep_period, 0.01, 1e3);
   return c;
 }
 
 MissionServer::MissionServer(const ServerConfig& config, const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
-    : cfg_(config),
+    : cfg_(withLockstepResolved(config, nh)),
       nh_(nh),
       pnh_(pnh),
       lockstep_(cfg_.lockstep, nh_, pnh_.getNamespace()),
@@ -132,7 +145,8 @@ MissionServer::MissionServer(const ServerConfig& config, const ros::NodeHandle& 
       path_(cfg_.plot_path_spacing) {
   // The listener's queue is nh_'s, which the node's spinner thread serves: lookups may wait.
   tf_.setUsingDedicatedThread(true);
-  cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
+  // TIAGo's base controller input, as the seed's server drives the corridor (README "Running code written for TIAGo").
+  cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("mobile_base_controller/cmd_vel", 10);
   image_pub_ = pnh_.advertise<sensor_msgs::Image>("clusters_image", 1, true);
   markers_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("tables", 1, true);
   terms_pub_ = pnh_.advertise<CorridorLawTerms>("corridor_law_terms", 100);
@@ -163,9 +177,9 @@ MissionServer::MissionServer(const ServerConfig& config, const ros::NodeHandle& 
   cfg_.mission.scan_topic = scan_sub_.getTopic();
   cfg_.mission.move_base_name = nh_.resolveName(cfg_.move_base_action);
   // Clients print the frame of the positions they get: it lives beside the action.
-  nh_.setParam("assignment1/result_frame", cfg_.mission.result_frame);
-  nh_.setParam("assignment1/cluster_image", cfg_.plot_path);
-  nh_.setParam("assignment1/tables_topic", markers_pub_.getTopic());
+  nh_.setParam(cfg_.action_name + "/result_frame", cfg_.mission.result_frame);
+  nh_.setParam(cfg_.action_name + "/cluster_image", cfg_.plot_path);
+  nh_.setParam(cfg_.action_name + "/tables_topic", markers_pub_.getTopic());
   // Live tuning: dynamic_reconfigure starts from the parameter server, where readServerConfig
   // has just checked every value (and written the defaults of the unset ones), so its first
   // configuration is the one read: the .cfg's ranges are readServerConfig's.
@@ -182,7 +196,7 @@ MissionServer::MissionServer(const ServerConfig& config, const ros::NodeHandle& 
   // new goal as older than the last one (actionlib's goal-stamp rule): watch it in wall time.
   clock_watch_ = nh_.createWallTimer(ros::WallDuration(0.25), [this](const ros::WallTimerEvent&) { watchClock(); });
   ROS_INFO("mission server ready at %s (control law: %s, detector: %s, results in %s)",
-           nh_.resolveName("assignment1").c_str(),
+           nh_.resolveName(cfg_.action_name).c_str(),
            mission::modeName(cfg_.mission.law.mode), mission::modeName(cfg_.mission.detector.mode),
            cfg_.mission.result_frame.c_str());
   if (cfg_.lockstep) ROS_INFO("taking part in the simulator's lockstep");
@@ -199,7 +213,7 @@ std::unique_ptr<MissionServer::ActionServer> MissionServer::makeActionServer() {
   // Each server's goals run against that server, even while watchClock replaces server_.
   auto self = std::make_shared<ActionServer*>(nullptr);
   auto server = std::make_unique<ActionServer>(
-      nh_, "assignment1", [this, self](const InfoGoalConstPtr& goal) { execute(*self, goal); }, false);
+      nh_, cfg_.action_name, [this, self](const InfoGoalConstPtr& goal) { execute(*self, goal); }, false);
   *self = server.get();
   return server;
 }
@@ -420,13 +434,13 @@ void MissionServer::execute(ActionServer* server, const InfoGoalConstPtr& goal) 
   // The server running this goal: watchClock may replace server_ while the old one still
   // finishes this goal (its destructor joins this thread).
   goal_server_ = server;
-  const mission::MissionGoal g{goal->pose_B_x, goal->pose_B_y, goal->pose_B_yaw, goal->motion_control_law != 0};
-  if (std::string why = mission::Mission::goalProblem(g); !why.empty()) {
+  mission::MissionGoal g;
+  if (std::string why = toMissionGoal(*goal, &g); !why.empty()) {
     ROS_WARN("%s", why.c_str());
     goal_server_->setAborted(InfoResult(), why);
     return;
   }
-  ROS_INFO("new goal: Pose_B (%.3f, %.3f, %.3f rad), control law %s", g.x, g.y, g.yaw,
+  ROS_INFO("new goal: Pose_B (%.3f, %.3f, %.1f deg), control law %s", g.x, g.y, goal->pose_B_yaw,
            g.motion_control_law ? "on" : "off");
   path_.clear();
   pose_b_ = {g.x, g.y, g.yaw};

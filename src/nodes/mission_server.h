@@ -1,4 +1,4 @@
-// The mission's action server (action/Info.action at /assignment1): the ROS shell around
+// The mission's action server (action/Info.action at /info, as the seed's client looks for it): the ROS shell around
 // mission::Mission. It turns scans, move_base's news and time into calls of the mission and
 // carries out what they return. Only standard topics, actions and tf, so it runs the same
 // against the simulator and against Tiago with the real move_base.
@@ -42,9 +42,11 @@ struct ServerConfig {
   bool plot_in_map = true;            // plot_view: map (over the occupancy map) or robot
   std::string base_frame = "base_link";  // the robot's frame: its path and disc in the picture
   double plot_path_spacing = 0.05;    // m between the path's poses kept for the picture
+  std::string action_name = "info";  // where Info.action is served (the seed's client's name)
   std::string move_base_action = "move_base";
   std::string plan_topic = "move_base/plan";  // move_base's global plan (nav_msgs/Path); "": none
-  bool lockstep = false;          // take part in the simulator's lockstep (README "Lockstep")
+  LockstepMode lockstep_mode = LockstepMode::kFollow;  // ~lockstep: true, false, auto (README "Lockstep")
+  bool lockstep = false;          // taking part (lockstep_mode resolved when the node starts)
   double lockstep_period = 0.25;  // sim s between turns while a goal runs, besides one per scan
 };
 

@@ -186,7 +186,7 @@ MoveBaseLiteConfig readMoveBaseLiteConfig(ParamReader& p) {
   c.map_timeout = p.number("map_timeout", c.map_timeout, 0.0, 1e6);
   c.global_frame = p.text("global_frame", c.global_frame);
   c.robot_base_frame = p.text("robot_base_frame", c.robot_base_frame);
-  c.lockstep = p.flag("lockstep", c.lockstep);
+  c.lockstep_mode = readLockstepMode(p);
   nav::NavigatorConfig& n = c.navigator;
   n.planner_patience = p.number("planner_patience", n.planner_patience, 0.0, 1e6);
   n.controller_patience = p.number("controller_patience", n.controller_patience, 0.0, 1e6);
@@ -223,7 +223,7 @@ MoveBaseLiteConfig readMoveBaseLiteConfig(ParamReader& p) {
 }
 
 MoveBaseLite::MoveBaseLite(MoveBaseLiteConfig config, const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
-    : cfg_(std::move(config)),
+    : cfg_(withLockstepResolved(std::move(config), nh)),
       nh_(nh),
       pnh_(pnh),
       lockstep_(cfg_.lockstep, nh_, pnh_.getNamespace()),

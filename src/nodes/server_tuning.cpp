@@ -42,6 +42,7 @@ ServerTuningConfig toTuning(const mission::MissionConfig& m) {
   t.eps = d.eps;
   t.min_points = d.min_points;
   t.variance_threshold = d.variance_threshold;
+  t.seed_variance_margin = d.seed_variance_margin;
   t.jump_distance = d.jump_distance;
   t.jump_ratio = d.jump_ratio;
   t.min_segment_points = d.min_segment_points;
@@ -76,6 +77,7 @@ mission::MissionConfig withTuning(mission::MissionConfig m, const ServerTuningCo
   d.eps = t.eps;
   d.min_points = t.min_points;
   d.variance_threshold = t.variance_threshold;
+  d.seed_variance_margin = t.seed_variance_margin;
   d.jump_distance = t.jump_distance;
   d.jump_ratio = t.jump_ratio;
   d.min_segment_points = t.min_segment_points;
@@ -101,7 +103,7 @@ std::string fixTuning(ServerTuningConfig* t, const ServerTuningConfig& before) {
     t->control_law_mode = before.control_law_mode;
   }
   if (!mission::parseMode(t->detector_mode, &detector_mode)) {
-    note("detector_mode must be 'circle_fit' or 'report', got '" + t->detector_mode + "': kept '" +
+    note("detector_mode must be 'circle_fit', 'report' or 'seed_code', got '" + t->detector_mode + "': kept '" +
          before.detector_mode + "'");
     t->detector_mode = before.detector_mode;
   }

@@ -84,7 +84,8 @@ int main(int argc, char** argv) {
 
   // The hosted nodes start on a thread of their own, since they wait for sim time to start
   // (actionlib does), which the simulator's loop gives them. move_base_lite reads the
-  // simulator's collision count, as simulation.launch remaps it.
+  // simulator's collision count and drives nav_vel (TIAGo's twist_mux input), as
+  // simulation.launch remaps them.
   std::unique_ptr<Hosted> move_base_host, server_host;
   std::unique_ptr<assignment1::MoveBaseLite> move_base;
   std::unique_ptr<assignment1::MissionServer> server;
@@ -107,7 +108,7 @@ int main(int argc, char** argv) {
   };
   std::thread starter([&] {
     if (!move_base_name.empty() &&
-        !host(&move_base, &move_base_host, move_base_name, {{"collisions", private_nh.resolveName("collisions")}},
+        !host(&move_base, &move_base_host, move_base_name, {{"collisions", private_nh.resolveName("collisions")}, {"cmd_vel", "nav_vel"}},
               assignment1::readMoveBaseLiteConfig))
       return;
     if (!server_name.empty()) host(&server, &server_host, server_name, {}, assignment1::readServerConfig);

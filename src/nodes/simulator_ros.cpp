@@ -66,6 +66,7 @@ SimulatorConfig readSimulatorConfig(ParamReader& p) {
   c.real_time_factor = p.number("real_time_factor", c.real_time_factor, 0.0, 1e6);
   c.lockstep = p.flag("lockstep", c.lockstep);
   c.lockstep_timeout = p.number("lockstep_timeout", c.lockstep_timeout, 0.01, 1e6);
+  c.lockstep_idle_rtf = p.number("lockstep_idle_rtf", c.lockstep_idle_rtf, 0.0, 1e6);
   std::istringstream wait_for(p.text("lockstep_wait_for", ""));
   for (std::string name; wait_for >> name;) c.lockstep_wait_for.push_back(ros::names::resolve(name));
   c.odom_rate = p.number("odom_rate", c.odom_rate, 1e-3, 1e4);
@@ -109,7 +110,14 @@ SimulatorConfig readSimulatorConfig(ParamReader& p) {
   z.mount_x = p.number("laser_x", z.mount_x, -10.0, 10.0);
   z.mount_y = p.number("laser_y", z.mount_y, -10.0, 10.0);
   z.height = p.number("laser_height", z.height, 0.0, 10.0);
-  z.noise_stddev = p.number("laser_noise_stddev", z.noise_stddev, 0.0, 10.0);
+  // gazebo: the laser as the course's Gazebo publishes TIAGo's (no noise, every beam cast at
+  // once); realistic: the real TiM571's range noise and rotating mirror (README "Laser").
+  const std::string model = p.text("laser_model", "gazebo");
+  if (model == "gazebo") z.noise_stddev = 0.0, z.sweep = false, z.chassis_segments = sim::tiagoChassis();
+  else if (model != "realistic") p.problem("laser_model", "must be 'gazebo' or 'realistic', got '" + model + "'");
+  // Unset: the model's (NaN: not written back, since it depends on laser_model).
+  const double noise = p.number("laser_noise_stddev", NAN, 0.0, 10.0);
+  if (!std::isnan(noise)) z.noise_stddev = noise;
   z.chassis_occlusion = p.flag("chassis_occlusion", z.chassis_occlusion);
   z.chassis_beams = p.integer("chassis_occluded_beams", z.chassis_beams, 0, 100000);
   z.chassis_radius = s.robot_radius;
@@ -140,7 +148,7 @@ std::unique_ptr<sim::Simulation> loadSimulation(const SimulatorConfig& c) {
 }
 
 SimulatorNode::SimulatorNode(SimulatorConfig config, std::unique_ptr<sim::Simulation> sim)
-    : cfg_(std::move(config)), sim_(std::move(sim)), pnh_("~") {
+    : cfg_(std::move(config)), sim_(std::move(sim)), pnh_("~"), twist_mux_(sim::tiagoTwistMux()) {
   // The real /clock, past the global remapping that keeps this node off its own ticks.
   clock_pub_ = ros::NodeHandle("", {{ros::names::resolve(kOwnClock, false), "/clock"}})
                    .advertise<rosgraph_msgs::Clock>(kOwnClock, 10);
@@ -149,18 +157,32 @@ SimulatorNode::SimulatorNode(SimulatorConfig config, std::unique_ptr<sim::Simula
   // message counted: the queues are deep (sim::kLockstepPublisherQueue; tf2_ros's broadcaster
   // would hold 100).
   const uint32_t queue = cfg_.lockstep ? sim::kLockstepPublisherQueue : 10;
+  // TIAGo's base laser: Gazebo publishes scan_raw; the course's navigation copies it to scan
+  // (its filter chain is empty in the public simulation).
+  scan_raw_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan_raw", queue);
   scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", queue);
+  robot_pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("robot_pose", queue);
+  amcl_pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("amcl_pose", queue, /*latch=*/true);
   odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", queue);
   truth_pub_ = nh_.advertise<nav_msgs::Odometry>("base_pose_ground_truth", queue);
   tf_pub_ = nh_.advertise<tf2_msgs::TFMessage>("/tf", cfg_.lockstep ? sim::kLockstepPublisherQueue : 100);
   map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, /*latch=*/true);
   collisions_pub_ = pnh_.advertise<std_msgs::UInt32>("collisions", cfg_.lockstep ? sim::kLockstepPublisherQueue : 1, /*latch=*/true);
-  cmd_sub_ = nh_.subscribe("cmd_vel", 100, &SimulatorNode::onCmdVel, this, ros::TransportHints().tcpNoDelay());
+  std::set<std::string> cmd_topics;
+  for (size_t i = 0; i < twist_mux_.inputs().size(); ++i) {
+    const boost::function<void(const ros::MessageEvent<geometry_msgs::Twist const>&)> cb =
+        [this, i](const ros::MessageEvent<geometry_msgs::Twist const>& e) { onCmdVel(i, e); };
+    cmd_subs_.push_back(nh_.subscribe<geometry_msgs::Twist>(twist_mux_.inputs()[i].topic, 100, cb, ros::VoidConstPtr(),
+                                                            ros::TransportHints().tcpNoDelay()));
+    cmd_topics.insert(cmd_subs_.back().getTopic());
+  }
   if (cfg_.lockstep) {
-    lockstep_ = std::make_unique<sim::LockstepScheduler>(ros::this_node::getName(), std::set<std::string>{cmd_sub_.getTopic()});
+    lockstep_ = std::make_unique<sim::LockstepScheduler>(ros::this_node::getName(), cmd_topics);
     report_sub_ = nh_.subscribe("lockstep/report", 0, &SimulatorNode::onLockstepReport, this,
                                 ros::TransportHints().tcpNoDelay());
   }
+  // Before the first /clock: participants whose ~lockstep is auto read it once time is valid.
+  nh_.setParam(sim::kLockstepEnabledParam, cfg_.lockstep);
   reset_srv_ = pnh_.advertiseService("reset", &SimulatorNode::onReset, this);
   set_pose_srv_ = pnh_.advertiseService("set_pose", &SimulatorNode::onSetPose, this);
   odom_every_ = std::max<int64_t>(1, std::llround(1.0 / (cfg_.odom_rate * sim_->config().step)));
@@ -185,6 +207,8 @@ int SimulatorNode::run() {
   ros::WallTime anchor = wall0;
   ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
   int64_t step = 0;
+  bool idle_paced = false;  // lockstep, nobody asking for time: paced at ~lockstep_idle_rtf
+  double paced_at = cfg_.real_time_factor;
   while (ros::ok() && !g_stop) {
     queue->callAvailable();
     if (lockstep_) {
@@ -193,7 +217,11 @@ int SimulatorNode::run() {
       // the first step, which no participant can have asked anything of. Nobody asking for
       // time, it still runs until the base is at rest and the odometry out says so: a stop
       // command (a cancelled goal's) or anyone's cmd_vel takes effect.
-      const bool idle = !lockstep_->timeNeeded() && sim_->atRest() && rest_sent_;
+      // With ~lockstep_idle_rtf, time that no participant asks for runs paced instead, for the
+      // nodes that take no part (a server of the user's waits for scans, sleeps in sim time).
+      const bool nobody = !lockstep_->timeNeeded();
+      idle_paced = nobody && cfg_.lockstep_idle_rtf > 0.0;
+      const bool idle = nobody && !idle_paced && sim_->atRest() && rest_sent_;
       if ((idle || !waitingFor().empty()) && sim_->time() > 0.0) {
         if (!standStill()) break;
         anchor = ros::WallTime::now();  // no racing to catch up after standing still
@@ -208,15 +236,16 @@ int SimulatorNode::run() {
     ++step;
     // In lockstep every node would receive 100 ticks per sim second that nothing waits for:
     // there /clock goes out at each turn's instant, and 0.1 s of sim time after the last.
-    if (!lockstep_ || (now() - clock_sent_).toSec() > 0.1 - 1e-6) publishClock();
+    if (!lockstep_ || idle_paced || (now() - clock_sent_).toSec() > 0.1 - 1e-6) publishClock();
     else setOwnTime();
     if (lockstep_) {
       // The first turn due at this instant hears of it before the instant's data, which it
       // waits for: its wake-up overlaps their transfer.
       std::set<std::string> coming;
       if (!ev.collision.empty()) coming.insert(collisions_pub_.getTopic());
-      if (step % odom_every_ == 0) coming.insert({odom_pub_.getTopic(), truth_pub_.getTopic(), "/tf"});
-      if (ev.scan_ready) coming.insert(scan_pub_.getTopic());
+      if (step % odom_every_ == 0)
+        coming.insert({odom_pub_.getTopic(), truth_pub_.getTopic(), "/tf", robot_pose_pub_.getTopic()});
+      if (ev.scan_ready) coming.insert({scan_pub_.getTopic(), scan_raw_pub_.getTopic()});
       if (const std::string turn = lockstep_->nextTurn(sim_->time(), coming); !turn.empty()) publishTick(turn, coming);
     }
     if (!ev.collision.empty()) {
@@ -226,9 +255,15 @@ int SimulatorNode::run() {
     }
     if (step % odom_every_ == 0) publishOdometry();
     if (ev.scan_ready) publishScan();
-    if (cfg_.real_time_factor > 0.0) {
+    const double rtf = idle_paced ? cfg_.lockstep_idle_rtf : cfg_.real_time_factor;
+    if (rtf != paced_at) {  // a new pace counts from here
+      paced_at = rtf;
+      anchor = ros::WallTime::now();
+      sim0 = sim_->time();
+    }
+    if (rtf > 0.0) {
       // Pace against the wall clock; after a stall, re-anchor instead of racing to catch up.
-      const ros::WallTime due = anchor + ros::WallDuration((sim_->time() - sim0) / cfg_.real_time_factor);
+      const ros::WallTime due = anchor + ros::WallDuration((sim_->time() - sim0) / rtf);
       const ros::WallTime now = ros::WallTime::now();
       if (due > now) (due - now).sleep();
       else if ((now - due).toSec() > 1.0) {
@@ -240,6 +275,7 @@ int SimulatorNode::run() {
   const double wall = (ros::WallTime::now() - wall0).toSec();
   ROS_INFO("simulated %.1f s in %.1f s of wall time (%.1fx real time), %u collisions", sim_->time(), wall,
            wall > 0 ? sim_->time() / wall : 0.0, sim_->collisions());
+  nh_.deleteParam(sim::kLockstepEnabledParam);
   if (on_stopped_) on_stopped_();
   ros::shutdown();
   return 0;
@@ -301,8 +337,9 @@ std::string SimulatorNode::waitingFor() {
       names += (names.empty() ? "" : ", ") + name;
   }
   // A command sent before this node is connected to its sender would be lost.
-  if (names.empty() && cmd_sub_.getNumPublishers() < lockstep_->senders(cmd_sub_.getTopic()))
-    names = "this node is connected to every participant's " + cmd_sub_.getTopic() + " publisher";
+  for (const ros::Subscriber& sub : cmd_subs_)
+    if (names.empty() && sub.getNumPublishers() < lockstep_->senders(sub.getTopic()))
+      names = "this node is connected to every participant's " + sub.getTopic() + " publisher";
   all_joined_ = names.empty();
   return names;
 }
@@ -381,15 +418,16 @@ void SimulatorNode::published(const std::string& topic) {
   published_now_.insert(topic);
 }
 
-void SimulatorNode::onCmdVel(const ros::MessageEvent<geometry_msgs::Twist const>& event) {
-  if (lockstep_) lockstep_->onReceived(cmd_sub_.getTopic(), event.getPublisherName());
+void SimulatorNode::onCmdVel(size_t input, const ros::MessageEvent<geometry_msgs::Twist const>& event) {
+  if (lockstep_) lockstep_->onReceived(cmd_subs_[input].getTopic(), event.getPublisherName());
   const geometry_msgs::Twist::ConstPtr& msg = event.getConstMessage();
   if (!std::isfinite(msg->linear.x) || !std::isfinite(msg->angular.z)) {
     ROS_WARN_THROTTLE(5.0, "ignoring a cmd_vel that is not finite (linear.x %f, angular.z %f)", msg->linear.x,
                       msg->angular.z);
     return;
   }
-  sim_->command(ros_conversions::toTwist(*msg));
+  // TIAGo's twist_mux: a command that a higher-priority input overrides never reaches the base.
+  if (twist_mux_.accept(input, sim_->time())) sim_->command(ros_conversions::toTwist(*msg));
 }
 
 bool SimulatorNode::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
@@ -488,6 +526,30 @@ void SimulatorNode::publishOdometry() {
                     transform(cfg_.frames.odom, cfg_.frames.base_footprint, odom, 0.0, now())};
   tf_pub_.publish(tf);
   published("/tf");
+  publishLocalisation();
+}
+
+void SimulatorNode::publishLocalisation() {
+  const Pose2D pose = sim_->pose();
+  geometry_msgs::PoseWithCovarianceStamped m;
+  m.header.stamp = now();
+  m.header.frame_id = cfg_.frames.map;
+  m.pose.pose = ros_conversions::toPoseMsg(pose);
+  // robot_pose_publisher (PAL's robot_pose) fills no covariance; TIAGo publishes it at 50 Hz.
+  robot_pose_pub_.publish(boost::make_shared<geometry_msgs::PoseWithCovarianceStamped>(m));
+  published(robot_pose_pub_);
+  // amcl updates its estimate once the robot moved update_min_d (0.2 m) or turned
+  // update_min_a (10 deg) since the last one (TIAGo's amcl.yaml); the truth has no error, so
+  // only a small covariance.
+  const double moved = std::hypot(pose.x - amcl_sent_.x, pose.y - amcl_sent_.y);
+  if (amcl_sent_once_ && moved < 0.2 && std::abs(normalizeAngle(pose.yaw - amcl_sent_.yaw)) < 10.0 * kPi / 180.0)
+    return;
+  amcl_sent_ = pose;
+  amcl_sent_once_ = true;
+  m.pose.covariance[0] = m.pose.covariance[7] = cfg_.variance_xy;
+  m.pose.covariance[35] = cfg_.variance_yaw;
+  amcl_pose_pub_.publish(boost::make_shared<geometry_msgs::PoseWithCovarianceStamped>(m));
+  published(amcl_pose_pub_);
 }
 
 void SimulatorNode::publishScan() {
@@ -498,7 +560,9 @@ void SimulatorNode::publishScan() {
   m->header.stamp = ros::Time(s.stamp);
   m->header.frame_id = cfg_.frames.laser;
   m->time_increment = float(l.timeIncrement());
-  m->scan_time = float(1.0 / l.rate);
+  m->scan_time = l.sweep ? float(1.0 / l.rate) : 0.0f;  // as gazebo_ros_laser fills it: 0
+  scan_raw_pub_.publish(m);
+  published(scan_raw_pub_);
   scan_pub_.publish(m);
   published(scan_pub_);
 }

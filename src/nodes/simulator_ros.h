@@ -2,6 +2,7 @@
 // the core Simulation at a fixed rate and translates its state into the standard topics and tf.
 #pragma once
 
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
@@ -23,6 +24,7 @@
 #include "assignment1/SetPose.h"
 #include "assignment1/sim/lockstep.h"
 #include "assignment1/sim/simulation.h"
+#include "assignment1/sim/twist_mux.h"
 #include "param_reader.h"
 
 namespace assignment1 {
@@ -40,6 +42,8 @@ struct SimulatorConfig {
   std::string world_path;                  // the file `world` names
   double real_time_factor = 1.0;           // 0: as fast as possible
   bool lockstep = false;                   // sim time waits for the participants (README "Lockstep")
+  double lockstep_idle_rtf = 1.0;          // lockstep with no participant asking for time: sim time runs at
+                                           //   this real-time factor for the nodes that take no part; 0: stands still
   double lockstep_timeout = 2.0;           // wall s a participant may keep sim time waiting before it is dropped
   std::vector<std::string> lockstep_wait_for;  // sim time stands still until these nodes have joined
   double odom_rate = 50.0;                 // Hz of sim time
@@ -77,7 +81,8 @@ class SimulatorNode {
  private:
   ros::Time now() const { return ros::Time(sim_->time()); }
 
-  void onCmdVel(const ros::MessageEvent<geometry_msgs::Twist const>& event);
+  /// A velocity command on input `input` (of sim::tiagoTwistMux()): to the base if the mux lets it.
+  void onCmdVel(size_t input, const ros::MessageEvent<geometry_msgs::Twist const>& event);
   void onLockstepReport(const LockstepReport::ConstPtr& msg);
   /// Lockstep: gives the turns due at this instant and waits until they are done and every
   /// message between participants has arrived; false at shutdown.
@@ -100,14 +105,22 @@ class SimulatorNode {
   void publishCollisions();
   nav_msgs::Odometry odometry(const std::string& frame, const Pose2D& pose, const Twist& twist) const;
   void publishOdometry();
+  /// robot_pose at every odometry; amcl_pose (latched) when the robot moved as far as amcl's
+  /// update_min_d / update_min_a since the last one, as TIAGo's localisation publishes them.
+  void publishLocalisation();
   void publishScan();
 
   SimulatorConfig cfg_;
   std::unique_ptr<sim::Simulation> sim_;
   ros::NodeHandle nh_, pnh_;
-  ros::Publisher clock_pub_, scan_pub_, odom_pub_, truth_pub_, map_pub_, collisions_pub_, tf_pub_;
+  ros::Publisher clock_pub_, scan_pub_, scan_raw_pub_, odom_pub_, truth_pub_, map_pub_, collisions_pub_, tf_pub_;
+  ros::Publisher robot_pose_pub_, amcl_pose_pub_;  // TIAGo's localisation topics, from ground truth
+  Pose2D amcl_sent_;                               // the pose of the last amcl_pose
+  bool amcl_sent_once_ = false;
+  sim::TwistMux twist_mux_;
   std::map<std::string, ros::Publisher> tick_pubs_;  // per participant
-  ros::Subscriber cmd_sub_, report_sub_;
+  std::vector<ros::Subscriber> cmd_subs_;  // one per velocity input, in twist_mux_'s order
+  ros::Subscriber report_sub_;
   ros::ServiceServer reset_srv_, set_pose_srv_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
   int64_t odom_every_ = 1;

@@ -14,6 +14,7 @@ std::string validate(const LaserConfig& c) {
   if (!(c.rate > 0.0)) return "laser rate must be > 0";
   if (!(c.noise_stddev >= 0.0)) return "laser noise_stddev must be >= 0";
   if (c.chassis_beams < 0 || 2 * c.chassis_beams > c.beams) return "laser chassis_beams out of range";
+  if (c.chassis_segments.size() % 2 != 0) return "laser chassis_segments must come in pairs of points";
   return "";
 }
 
@@ -25,7 +26,27 @@ double distanceToRim(Vec2 p, Vec2 d, double r) {
   const double disc = b * b - c;
   return disc < 0.0 ? 0.0 : -b + std::sqrt(disc);
 }
+
+// Distance from p along the unit direction d to the segment ab; infinity when it misses.
+double distanceToSegment(Vec2 p, Vec2 d, Vec2 a, Vec2 b) {
+  const Vec2 e{b.x - a.x, b.y - a.y}, w{a.x - p.x, a.y - p.y};
+  const double den = d.x * e.y - d.y * e.x;
+  if (std::abs(den) < 1e-12) return std::numeric_limits<double>::infinity();
+  const double t = (w.x * e.y - w.y * e.x) / den;  // along the beam
+  const double u = (w.x * d.y - w.y * d.x) / den;  // along the segment
+  return t > 0.0 && u >= 0.0 && u <= 1.0 ? t : std::numeric_limits<double>::infinity();
+}
 }  // namespace
+
+std::vector<Vec2> tiagoChassis() {
+  // Each flank's groove: its outer wall (beams -110..-105 deg) and its floor (-104.7..-104 deg).
+  std::vector<Vec2> s;
+  for (const double side : {-1.0, 1.0}) {
+    s.insert(s.end(), {{0.150, side * 0.1035}, {0.1745, side * 0.1035}});
+    s.insert(s.end(), {{0.150, side * 0.121}, {0.1722, side * 0.121}});
+  }
+  return s;
+}
 
 Laser::Laser(const LaserConfig& config) : config_(config) {
   const LaserConfig& c = config_;
@@ -34,8 +55,14 @@ Laser::Laser(const LaserConfig& config) : config_(config) {
     const double bearing = c.angle_min + i * c.angleIncrement();
     const Vec2 dir{std::cos(bearing), std::sin(bearing)};
     local_directions_.push_back(dir);
-    const bool chassis = c.chassis_occlusion && (i < c.chassis_beams || i >= c.beams - c.chassis_beams);
-    max_ranges_.push_back(chassis ? std::min(c.range_max, distanceToRim(mount, dir, c.chassis_radius)) : c.range_max);
+    double max_range = c.range_max;
+    if (c.chassis_occlusion && !c.chassis_segments.empty()) {
+      for (size_t k = 0; k + 1 < c.chassis_segments.size(); k += 2)
+        max_range = std::min(max_range, distanceToSegment(mount, dir, c.chassis_segments[k], c.chassis_segments[k + 1]));
+    } else if (c.chassis_occlusion && (i < c.chassis_beams || i >= c.beams - c.chassis_beams)) {
+      max_range = std::min(c.range_max, distanceToRim(mount, dir, c.chassis_radius));
+    }
+    max_ranges_.push_back(max_range);
   }
 }
 

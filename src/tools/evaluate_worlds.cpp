@@ -83,7 +83,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--law") {
       if (!mission::parseMode(v, &o.law)) usageError("--law is centering or report, not '" + std::string(v) + "'");
     } else if (a == "--detector") {
-      if (!mission::parseMode(v, &o.detector)) usageError("--detector is circle_fit or report, not '" + std::string(v) + "'");
+      if (!mission::parseMode(v, &o.detector)) usageError("--detector is circle_fit, report or seed_code, not '" + std::string(v) + "'");
     } else {
       usageError("unknown argument '" + a + "'");
     }

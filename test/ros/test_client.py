@@ -1,5 +1,6 @@
 #!/usr/bin/python3
 """The client through the real script: argument errors, exit codes, JSON, Ctrl-C."""
+import math
 import os
 import re
 import select
@@ -16,11 +17,11 @@ from nav_msgs.msg import Odometry
 from std_srvs.srv import Empty
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mission_common import FIXED, Latest, check_mission_json, is_progress, json_line  # noqa: E402
+from mission_common import FIXED, Latest, check_mission_json, is_progress, json_line, yaw_of  # noqa: E402
 
 
-def client(*args, env=None, timeout=300):
-    return subprocess.run(["rosrun", "assignment1", "client"] + [str(a) for a in args], capture_output=True,
+def client(*args, env=None, timeout=300, name="client"):
+    return subprocess.run(["rosrun", "assignment1", name] + [str(a) for a in args], capture_output=True,
                           text=True, timeout=timeout, env=env)
 
 
@@ -39,7 +40,10 @@ class ClientTest(unittest.TestCase):
             self.assertIn(w, proc.stderr)
 
     def test_bad_arguments_exit_2_with_one_line(self):
-        self.assert_one_line_error(client(1, 2, 3), 2, "required")
+        self.assert_one_line_error(client(1, 2), 2, "expected 3, 4 or 5 numbers, got 2")
+        self.assert_one_line_error(client(1, 2, 3, 4, 5, 6), 2, "expected 3, 4 or 5 numbers, got 6")
+        self.assert_one_line_error(client(1, 2, -45, 2), 2, "FLAG must be 0")
+        self.assert_one_line_error(client(1, 2, -45, 1, "--no-control-law"), 2, "give one of them")
         self.assert_one_line_error(client(1, "x", 0, 0, 0), 2, "Y must be a number, got 'x'")
         self.assert_one_line_error(client(1, "nan", 0, 0, 0), 2, "finite")
         self.assert_one_line_error(client(1, 2, 0, "inf", 0), 2, "finite")
@@ -50,13 +54,14 @@ class ClientTest(unittest.TestCase):
     def test_help_explains_with_an_example(self):
         proc = client("--help")
         self.assertEqual(proc.returncode, 0)
-        for word in ("X", "ROLL", "YAW", "--no-control-law", "--timeout", "--json", "example: rosrun assignment1 client"):
+        for word in ("X", "ROLL", "YAW_DEG [FLAG]", "--no-control-law", "--timeout", "--json",
+                     "examples: rosrun assignment1 assignment1_client 11 0 -45 1"):
             self.assertIn(word, proc.stdout)
 
     def test_no_server_exits_3_naming_the_action(self):
         env = dict(os.environ, ROS_NAMESPACE="nowhere")
         proc = client(11, 0, 0, 0, -45, "--timeout", 1, env=env, timeout=30)
-        self.assert_one_line_error(proc, 3, "/nowhere/assignment1", "roslaunch assignment1 mission.launch")
+        self.assert_one_line_error(proc, 3, "/nowhere/info", "roslaunch assignment1 mission.launch")
         env = dict(os.environ, ROS_MASTER_URI="http://localhost:9")
         self.assert_one_line_error(client(11, 0, 0, 0, -45, env=env, timeout=30), 3, "no ROS master")
 
@@ -108,6 +113,19 @@ class ClientTest(unittest.TestCase):
         self.assertEqual(corridor[0], "In the corridor: 0.5 m driven in 5 s (commanded speed x time)")
         self.assertTrue(all(l.endswith(" m along move_base's plan") for l in stamped if l.startswith("Distance")),
                         stamped)
+
+    def test_the_seeds_command_lines(self):
+        # The seed's README: `assignment1_client 11 0 -45 1` (the law, then move_base) and
+        # `... 11 0 -45 0` or `... 11 0 -45` (move_base only); the yaw in degrees.
+        for args, law in (((11, 0, -45, 1), True), ((11, 0, -45, 0), False), ((11, 0, -45), False)):
+            self.reset()
+            proc = client(*args, "--json", name="assignment1_client")
+            self.assertEqual(proc.returncode, 0, proc.stderr)
+            check_mission_json(self, json_line(proc.stdout), law=law)
+            time.sleep(0.3)  # wall time: the latest ground truth is the robot at rest at Pose_B
+            pose = self.truth.get().pose.pose
+            self.assertAlmostEqual(pose.position.x, 11.0, delta=0.15, msg=args)
+            self.assertAlmostEqual(math.degrees(yaw_of(pose.orientation)), -45.0, delta=5.0, msg=args)
 
     def test_failed_mission_exits_1_with_the_reason(self):
         self.reset()

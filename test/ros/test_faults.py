@@ -31,13 +31,13 @@ class FaultsTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("test_faults")
-        cls.client = actionlib.SimpleActionClient("assignment1", InfoAction)
+        cls.client = actionlib.SimpleActionClient("info", InfoAction)
         assert cls.client.wait_for_server(rospy.Duration(60)), "no assignment1 action server"
         cls.truth = Latest("/base_pose_ground_truth", Odometry)
 
     def test_move_base_killed_while_driving_aborts_naming_it_and_stops_the_robot(self):
         feedback = []
-        self.client.send_goal(InfoGoal(pose_B_x=11.0, pose_B_y=0.0, pose_B_yaw=-0.785, motion_control_law=0),
+        self.client.send_goal(InfoGoal(pose_B_x=11.0, pose_B_y=0.0, pose_B_yaw=-45.0, motion_control_law=0),
                               feedback_cb=lambda f: feedback.append(f.status))
         deadline = time.time() + 60
         while not any(l.startswith("Distance to Pose_B") for l in feedback) and time.time() < deadline:

@@ -28,7 +28,7 @@ class MissionTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("test_mission")
-        cls.client = GoalClient("assignment1", InfoAction)
+        cls.client = GoalClient("info", InfoAction)
         assert cls.client.wait_for_server(rospy.Duration(60)), "no assignment1 action server"
         rospy.wait_for_service("/simulator/set_pose", timeout=30)
         cls.set_pose = rospy.ServiceProxy("/simulator/set_pose", SetPose)
@@ -62,14 +62,14 @@ class MissionTest(unittest.TestCase):
         settle(0.5)
         before = self.collisions()
         images_before = len(self.images)
-        state, text, result, feedback = self.run_mission(11.0, 0.0, math.radians(-45), law)
+        state, text, result, feedback = self.run_mission(11.0, 0.0, -45.0, law)
         self.assertEqual(state, GoalStatus.SUCCEEDED, text)
         fixed = [f for f in feedback if not is_progress(f)]
         self.assertEqual(fixed, FIXED if law else FIXED[2:])
         self.assertTrue(any(f.startswith("Distance to Pose_B") for f in feedback), "progress lines")
         self.assert_tables_match(result, expected_count=4)  # all four are in view from (11, 0)
         self.assertEqual(self.collisions(), before)
-        self.assertEqual(rospy.get_param("/assignment1/result_frame"), "map")
+        self.assertEqual(rospy.get_param("/info/result_frame"), "map")
         self.check_map_picture(images_before)
 
     def check_map_picture(self, images_before):
@@ -89,7 +89,7 @@ class MissionTest(unittest.TestCase):
         self.assertEqual(img.step, 3 * img.width)
         self.assertEqual(len(img.data), img.step * img.height)
         self.assertGreater(len(set(img.data[::97])), 8, "a picture, not a blank")
-        path = rospy.get_param("/assignment1/cluster_image")
+        path = rospy.get_param("/info/cluster_image")
         with open(path, "rb") as f:
             head = f.read(24)
         self.assertEqual(head[:8], b"\x89PNG\r\n\x1a\n", path)
@@ -151,7 +151,7 @@ class MissionTest(unittest.TestCase):
         settle(0.5)
         self.client.send_goal(InfoGoal(pose_B_x=11.0, pose_B_y=0.0, pose_B_yaw=0.0, motion_control_law=1))
         rospy.sleep(5.0)
-        other = GoalClient("assignment1", InfoAction)
+        other = GoalClient("info", InfoAction)
         self.assertTrue(other.wait_for_server(rospy.Duration(10)))
         feedback = []
         other.send_goal(InfoGoal(pose_B_x=3.0, pose_B_y=0.0, pose_B_yaw=0.0, motion_control_law=0),

@@ -28,7 +28,7 @@ class ReconfigureTest(unittest.TestCase):
     def setUpClass(cls):
         rospy.init_node("test_reconfigure")
         cls.tuning = dynamic_reconfigure.client.Client("/server", timeout=30)
-        cls.goals = GoalClient("assignment1", InfoAction)
+        cls.goals = GoalClient("info", InfoAction)
         assert cls.goals.wait_for_server(rospy.Duration(60)), "no assignment1 action server"
         cls.terms, cls.lock = [], threading.Lock()
         cls.sub = rospy.Subscriber("/server/corridor_law_terms", CorridorLawTerms, cls.on_terms, queue_size=1000)

@@ -16,7 +16,7 @@ class ServerAloneTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("test_server_alone")
-        cls.client = actionlib.SimpleActionClient("assignment1", InfoAction)
+        cls.client = actionlib.SimpleActionClient("info", InfoAction)
         assert cls.client.wait_for_server(rospy.Duration(30))
 
     def run_goal(self, goal, timeout=20.0):
@@ -55,7 +55,7 @@ class ServerAloneTest(unittest.TestCase):
         self.assertIn("nothing publishes /clock", proc.stderr)
 
     def test_result_frame_is_published_beside_the_action(self):
-        self.assertEqual(rospy.get_param("/assignment1/result_frame"), "base_link")
+        self.assertEqual(rospy.get_param("/info/result_frame"), "base_link")
 
 
 if __name__ == "__main__":

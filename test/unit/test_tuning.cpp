@@ -15,7 +15,7 @@ TEST(Tuning, TheCfgDefaultsAreTheCodesDefaults) {
   const ServerTuningConfig defaults = ServerTuningConfig::__getDefault__();
   EXPECT_EQ(tuningChanges(toTuning(mission::MissionConfig{}), defaults), "")
       << "cfg/ServerTuning.cfg's defaults (right) differ from MissionConfig{}'s (left)";
-  EXPECT_EQ(defaults.__getParamDescriptions__().size(), 28u) << "13 of the law, 15 of the detector";
+  EXPECT_EQ(defaults.__getParamDescriptions__().size(), 29u) << "13 of the law, 16 of the detector";
 }
 
 TEST(Tuning, EveryLiveParameterReachesItsFieldAndComesBack) {

@@ -1,5 +1,6 @@
 // Finding the cylindrical tables in a laser scan (report, 1.3): the report's DBSCAN +
-// variance + centroid method, and the default: segmentation + circle fitting.
+// variance + centroid method, the same method as the seed's code runs it (seed_code), and the
+// default: segmentation + circle fitting.
 #pragma once
 
 #include <string>
@@ -10,13 +11,27 @@
 namespace assignment1::mission {
 
 struct DetectorConfig {
-  enum class Mode { kReport, kCircleFit };
+  enum class Mode { kReport, kCircleFit, kSeedCode };
   Mode mode = Mode::kCircleFit;
-  int ignored_beams = 20;            // at each end (the chassis)
-  // report mode
-  double eps = 0.5;                  // m, DBSCAN neighbourhood (report: 0.5)
+  int ignored_beams = 20;            // at each end (the chassis); not used by seed_code mode
+  // report mode (eps also in seed_code mode)
+  double eps = 0.5;                  // m, DBSCAN neighbourhood (report: 0.5); seed_code mode links
+                                     //   two points only when strictly closer than this
   int min_points = 1;                // DBSCAN core size: 1 links any two points closer than eps
   double variance_threshold = 0.012; // m^2, clusters with variance up to this are tables
+  // seed_code mode: the seed's scanCallback as its code runs it, not as its report tells it.
+  // The seed counts its beams as size = int((angle_max - angle_min) / angle_increment) in
+  // float (one less than the ranges of a consistent scan) and keeps only the beams i with
+  // size * seed_window_begin / seed_window_parts < i < size * seed_window_end / seed_window_parts
+  // in integer arithmetic: the middle third, beams 222 to 442 (-36.6 to +36.2 degrees) of
+  // Tiago's 666.
+  int seed_window_parts = 3;         // the seed's window: beams strictly between the first
+  int seed_window_begin = 1;         //   begin/parts and end/parts of size (seed: 1/3 and 2/3)
+  int seed_window_end = 2;
+  double seed_variance_margin = 0.012;  // m^2: tables are the clusters of variance > 0 and at
+                                        //   most this above the smallest variance of any cluster
+                                        //   in the scan (0 when it has a lone point: then the
+                                        //   margin is an absolute bound)
   // circle-fit mode
   double jump_distance = 0.1;        // m: consecutive returns further apart than this, and
   double jump_ratio = 4.0;           //   than this many times the beam spacing at their range, split
@@ -37,7 +52,7 @@ struct DetectorConfig {
   double max_range = 6.0;            // m: farther segments are too sparse to fit well
 };
 
-/// The mode's name in parameters and pictures: "circle_fit" or "report".
+/// The mode's name in parameters and pictures: "circle_fit", "report" or "seed_code".
 const char* modeName(DetectorConfig::Mode mode);
 /// The mode called `name`; false (and `mode` untouched) when no mode is called so.
 bool parseMode(const std::string& name, DetectorConfig::Mode* mode);
@@ -47,7 +62,8 @@ struct Cluster {
   Vec2 centroid;
   double variance = 0.0;     // mean squared distance to the centroid, m^2
   bool is_table = false;
-  Vec2 center;               // the table's centre (centroid in report mode, circle centre else)
+  Vec2 center;               // the table's centre (centroid in report and seed_code modes,
+                             //   circle centre in circle-fit mode)
   double radius = 0.0;       // fitted radius (circle-fit mode)
   double residual = 0.0;     // RMS fit residual (circle-fit mode)
   double line_residual = 0.0;  // RMS of the best one- or two-line fit (circle-fit mode)
@@ -63,6 +79,13 @@ struct Detection {
 std::vector<Cluster> dbscan(const std::vector<Vec2>& points, double eps, int min_points);
 
 /// Detects tables in one scan (or in the per-beam mean of several, see averageScans).
+/// seed_code mode: `clusters` are the single-linkage clusters (at eps, strictly) of the points
+/// of the seed's beam window, numbered as the seed numbers them (by their first beam), every
+/// one with its centroid as `center`; `tables` are the centroids of the tables among them, in
+/// that order, in the scan's frame. Its points are the seed's: angles and coordinates in float
+/// (a LaserScan's float32 fields, see the .cpp), a beam of +inf or -inf is left out as the
+/// seed leaves it out, and so is NaN (the seed keeps it, and then reads past the end of its
+/// cluster list); finite ranges outside [range_min, range_max] are kept, as the seed keeps them.
 Detection detectTables(const Scan& scan, const DetectorConfig& config);
 
 /// The per-beam mean of scans taken at standstill (a beam valid in every scan), to cut noise.

@@ -21,15 +21,26 @@ struct LaserConfig {
   double mount_y = 0.0;
   double height = 0.095;         // beam plane above the floor
   double noise_stddev = 0.005;   // Gaussian range noise, metres
+  bool sweep = true;             // a rotating mirror: each beam at its own time; false: all at
+                                 //   once, as Gazebo's ray sensor casts them
   bool chassis_occlusion = true; // the outermost beams see the robot's own body
   int chassis_beams = 20;        // how many beams at each end
   double chassis_radius = 0.27;  // the body they see: a circle around base_link
+  // Or, when not empty, the body as segments in base_link (a, b, a, b, ...): every beam that
+  // meets one sees it there, whatever chassis_beams says (tiagoChassis()).
+  std::vector<Vec2> chassis_segments;
 
   double angleIncrement() const { return (angle_max - angle_min) / (beams - 1); }
   /// A rotating mirror sweeps 2*pi per scan period; the field of view takes this long.
-  double sweepDuration() const { return (angle_max - angle_min) / (2.0 * kPi) / rate; }
+  double sweepDuration() const { return sweep ? (angle_max - angle_min) / (2.0 * kPi) / rate : 0.0; }
   double timeIncrement() const { return sweepDuration() / (beams - 1); }
 };
+
+/// TIAGo's base (PMB2) where its laser's outermost beams meet it, in base_link: the groove in
+/// each flank of the front wedge, from a cut of pmb2_description's base.stl at the laser plane
+/// (faces towards the laser only, as a renderer culls). Beams 0-18 and 647-665 of the TiM571
+/// see it, 0.107-0.125 m from the laser (README "Laser").
+std::vector<Vec2> tiagoChassis();
 
 /// Returns an empty string when the configuration is usable, or the reason it is not.
 std::string validate(const LaserConfig& c);

@@ -20,6 +20,10 @@ namespace assignment1::sim {
 /// participant so that none wakes up for another's: lockstep/tick/<node>, e.g. lockstep/tick/server.
 inline std::string lockstepTickTopic(const std::string& node) { return "lockstep/tick" + node; }
 
+/// The parameter in which the simulator says whether it runs in lockstep (set before its first
+/// /clock, deleted when it stops): participants whose ~lockstep is "auto" follow it.
+inline constexpr const char* kLockstepEnabledParam = "lockstep/enabled";
+
 /// In lockstep a turn waits for every message counted, and roscpp drops a link's oldest
 /// message once its queue is full: the publishers that participants count queue this many per
 /// subscriber (2000 s of sim time of the 50 Hz tf; a bound all the same, since a publisher's
