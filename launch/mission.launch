@@ -11,6 +11,7 @@
   <arg name="result_frame" default="base_link" doc="frame of the reported positions: base_link or map"/>
   <arg name="json" default="false" doc="the client prints one JSON object instead of lines"/>
   <arg name="control_law_mode" default="centering" doc="centering or report"/>
+  <arg name="laser_model" default="gazebo" doc="gazebo (the course's Gazebo laser: no noise, all beams at once) or realistic (5 mm noise, a rotating mirror)"/>
   <arg name="detector_mode" default="circle_fit" doc="circle_fit, report (the report's text) or seed_code (as the seed's server code runs)"/>
   <arg name="timeout" default="30.0" doc="seconds the client waits for the server"/>
   <!-- the simulation's -->
@@ -45,6 +46,9 @@
     <arg name="start_yaw_deg" value="$(arg start_yaw_deg)"/>
     <arg name="output" value="$(arg output)"/>
     <arg name="one_process" value="$(arg one_process)"/>
+    <arg name="laser_model" value="$(arg laser_model)"/>
+    <!-- every node that acts takes part (the client only sends the goal): time nobody asks for stands still -->
+    <arg name="lockstep_idle_rtf" value="0"/>
     <arg name="host_server" value="$(eval arg('one_process') and arg('nav') == 'lite')"/>
   </include>
   <include file="$(find assignment1)/launch/server.launch">

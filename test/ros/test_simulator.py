@@ -46,14 +46,19 @@ class SimulatorTest(unittest.TestCase):
         self.assertAlmostEqual(scan.angle_min, -1.9199, places=4)
         self.assertAlmostEqual(scan.angle_max, 1.9199, places=4)
         self.assertAlmostEqual(scan.angle_increment, 3.8398 / 665, places=6)
-        self.assertAlmostEqual(scan.scan_time, 0.1, places=6)
-        self.assertGreater(scan.time_increment, 0.0)
+        # As gazebo_ros_laser fills them (laser_model gazebo): every beam cast at once.
+        self.assertEqual((scan.scan_time, scan.time_increment), (0.0, 0.0))
         self.assertAlmostEqual(scan.range_min, 0.05, places=6)
         self.assertAlmostEqual(scan.range_max, 25.0, places=6)
         self.assertTrue(all(0.05 <= r <= 25.0 or math.isinf(r) for r in scan.ranges))
-        # The outermost 20 beams see the chassis; the start room's walls are around 0.6-1.7 m.
-        self.assertTrue(all(r < 0.3 for r in scan.ranges[:20] + scan.ranges[-20:]))
-        self.assertTrue(any(0.3 < r < 3.0 for r in scan.ranges[20:-20]))
+        # TIAGo's base meets beams 0-18 and 647-665 at 0.107-0.125 m; the start room's walls are
+        # around 0.6-1.7 m.
+        self.assertTrue(all(0.1 < r < 0.13 for r in scan.ranges[:19] + scan.ranges[-19:]), scan.ranges[:20])
+        self.assertTrue(all(r > 0.3 for r in scan.ranges[19:-19]))
+        self.assertTrue(any(0.3 < r < 3.0 for r in scan.ranges[19:-19]))
+        # TIAGo publishes the same scan on scan_raw (Gazebo's) and scan (the course's navigation's copy).
+        raw = rospy.wait_for_message("/scan_raw", LaserScan, timeout=10)
+        self.assertEqual(len(raw.ranges), 666)
 
     def test_tf_chain_resolves(self):
         t = self.tf_buffer.lookup_transform("map", "base_laser_link", rospy.Time(0), rospy.Duration(10))
