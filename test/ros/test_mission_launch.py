@@ -55,6 +55,25 @@ class MissionLaunchTest(unittest.TestCase):
         self.assertEqual(proc.returncode, 0, proc.stderr[-2000:])
         check_mission_json(self, json_line(proc.stdout), law=False, count=2)  # two in view from there
 
+    def test_the_seeds_detector_in_the_laser_frame(self):
+        # The seed's server as its code runs it: the middle third of the beams, centroids in
+        # its "robot frame", the laser's.
+        proc = mission("detector_mode:=seed_code", "result_frame:=base_laser_link")
+        self.assertEqual(proc.returncode, 0, proc.stderr[-2000:])
+        out = json_line(proc.stdout)
+        self.assertEqual((out["state"], out["frame"]), ("SUCCEEDED", "base_laser_link"), out["text"])
+        self.assertGreaterEqual(len(out["obstacles"]), 3)
+        # Where the world's tables are seen from the laser at Pose_B (11, 0, -45 deg), give or
+        # take where the robot stopped (0.1 m, a few degrees) and the centroid's bias (the
+        # visible arc's, 0.1-0.2 m towards the laser). The seed's rule also keeps the cluster of
+        # the smallest variance, table or not: at least two of the tables in view, in this frame.
+        yaw = math.radians(-45.0)
+        lx, ly = 11.0 + 0.202 * math.cos(yaw), 0.202 * math.sin(yaw)
+        seen = [((x - lx) * math.cos(yaw) + (y - ly) * math.sin(yaw),
+                 -(x - lx) * math.sin(yaw) + (y - ly) * math.cos(yaw)) for x, y in world_tables()]
+        near = [o for o in out["obstacles"] if min(math.hypot(o["x"] - x, o["y"] - y) for x, y in seen) < 0.35]
+        self.assertGreaterEqual(len(near), 2, (out["obstacles"], seen))
+
     def test_run_mission_prints_the_mission_and_nothing_else(self):
         proc = quiet()  # mission.launch's defaults: Pose_B (11, 0, -45 deg), tables in base_link
         self.assertEqual(proc.returncode, 0, proc.stdout[-2000:] + proc.stderr[-2000:])

@@ -14,6 +14,8 @@ from sensor_msgs.msg import LaserScan
 
 GEOMETRY = ("angle_min", "angle_max", "angle_increment", "time_increment", "scan_time", "range_min", "range_max")
 
+CHASSIS_RETURNS = 38  # beams 0-18 and 647-665 (laser_model gazebo, config/simulator.yaml)
+
 
 def same(a, b):
     return a == b or (math.isnan(a) and math.isnan(b))
@@ -90,8 +92,8 @@ class ScanSelfFilterTest(unittest.TestCase):
 
     def test_1_no_return_within_the_radius_and_the_rest_unchanged(self):
         for raw, filtered in self.pairs(10):
-            # The simulated laser's 20 outermost beams at each end see the chassis: all of them go.
-            self.assertEqual(self.check(raw, filtered), 40)
+            # TIAGo's base meets the laser's 19 outermost beams at each end: all of them go.
+            self.assertEqual(self.check(raw, filtered), CHASSIS_RETURNS)
 
     def test_2_also_while_the_robot_turns(self):
         cmd = rospy.Publisher("/cmd_vel", Twist, queue_size=1)
@@ -108,7 +110,7 @@ class ScanSelfFilterTest(unittest.TestCase):
         driver.start()
         try:
             for raw, filtered in self.pairs(10):
-                self.assertEqual(self.check(raw, filtered), 40)
+                self.assertEqual(self.check(raw, filtered), CHASSIS_RETURNS)
         finally:
             stop.set()
             driver.join()
@@ -138,7 +140,7 @@ class ScanSelfFilterTest(unittest.TestCase):
             self.assertIn("dropping a scan on /scan: 10 ranges for 666 angles", self.warnings[-1])
             self.assertFalse([f for f in self.filtered if len(f.ranges) != 666], "a malformed scan went through")
         for raw, filtered in self.pairs(5):  # still filtering
-            self.assertEqual(self.check(raw, filtered), 40)
+            self.assertEqual(self.check(raw, filtered), CHASSIS_RETURNS)
 
 
 if __name__ == "__main__":

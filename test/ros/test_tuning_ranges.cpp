@@ -73,7 +73,7 @@ TEST(TuningRanges, EveryBoundIsReadServerConfigs) {
       ++checked;
     }
   }
-  EXPECT_EQ(checked, 2 * 26);  // the 28 but the two modes
+  EXPECT_EQ(checked, 2 * 27);  // the 29 but the two modes
   for (const auto& [name, good] : std::map<std::string, std::vector<std::string>>{
            {"control_law_mode", {"centering", "report"}}, {"detector_mode", {"circle_fit", "report"}}}) {
     for (const std::string& v : good) EXPECT_FALSE(names(problemsWith({{name, v}}), name)) << name << " " << v;
