@@ -4,5 +4,6 @@
 
 radius: 0.32                  # m from the origin of base_frame: move_base_lite's rule inside its
                               #   costmap (robot_radius 0.27 plus one 0.05 m map cell); the
-                              #   simulated chassis returns end 0.27 m from the centre
+                              #   simulated chassis returns lie within 0.21 m of the centre
+                              #   (laser_model gazebo) or 0.27 m (realistic)
 base_frame: base_footprint    # the robot's centre (move_base_lite's robot_base_frame)

@@ -23,8 +23,8 @@ def main():
     # Sim time from the server's own stamps (its first feedback, at the goal, and its result):
     # this node's /clock may lag (in lockstep /clock goes out only at the participants' turns).
     stamps = {}
-    rospy.Subscriber("assignment1/feedback", InfoActionFeedback, lambda m: stamps.setdefault("first", m.header.stamp))
-    rospy.Subscriber("assignment1/result", InfoActionResult, lambda m: stamps.__setitem__("result", m.header.stamp))
+    rospy.Subscriber("info/feedback", InfoActionFeedback, lambda m: stamps.setdefault("first", m.header.stamp))
+    rospy.Subscriber("info/result", InfoActionResult, lambda m: stamps.__setitem__("result", m.header.stamp))
     time.sleep(0.5)  # those subscriptions connect
     wall0 = time.time()
     client.send_goal(goal)

@@ -181,8 +181,6 @@ SimulatorNode::SimulatorNode(SimulatorConfig config, std::unique_ptr<sim::Simula
     report_sub_ = nh_.subscribe("lockstep/report", 0, &SimulatorNode::onLockstepReport, this,
                                 ros::TransportHints().tcpNoDelay());
   }
-  // Before the first /clock: participants whose ~lockstep is auto read it once time is valid.
-  nh_.setParam(sim::kLockstepEnabledParam, cfg_.lockstep);
   reset_srv_ = pnh_.advertiseService("reset", &SimulatorNode::onReset, this);
   set_pose_srv_ = pnh_.advertiseService("set_pose", &SimulatorNode::onSetPose, this);
   odom_every_ = std::max<int64_t>(1, std::llround(1.0 / (cfg_.odom_rate * sim_->config().step)));
@@ -191,12 +189,16 @@ SimulatorNode::SimulatorNode(SimulatorConfig config, std::unique_ptr<sim::Simula
 void SimulatorNode::requestStop() { g_stop = 1; }
 
 int SimulatorNode::run() {
+  // Before the first /clock: participants whose ~lockstep is auto read it once time is valid.
+  // Deleted on the way out (a simulator killed outright leaves it: the next one sets it again).
+  nh_.setParam(sim::kLockstepEnabledParam, cfg_.lockstep);
   publishClock();
   publishStatic();
   try {
     publishMap();  // ~map_resolution and ~start_* can still ask for a map too large to allocate
   } catch (const sim::WorldError& e) {
     ROS_FATAL("%s", e.what());
+    nh_.deleteParam(sim::kLockstepEnabledParam);
     ros::shutdown();
     return 1;
   }
@@ -243,8 +245,10 @@ int SimulatorNode::run() {
       // waits for: its wake-up overlaps their transfer.
       std::set<std::string> coming;
       if (!ev.collision.empty()) coming.insert(collisions_pub_.getTopic());
-      if (step % odom_every_ == 0)
+      if (step % odom_every_ == 0) {
         coming.insert({odom_pub_.getTopic(), truth_pub_.getTopic(), "/tf", robot_pose_pub_.getTopic()});
+        if (amclDue()) coming.insert(amcl_pose_pub_.getTopic());
+      }
       if (ev.scan_ready) coming.insert({scan_pub_.getTopic(), scan_raw_pub_.getTopic()});
       if (const std::string turn = lockstep_->nextTurn(sim_->time(), coming); !turn.empty()) publishTick(turn, coming);
     }
@@ -529,6 +533,12 @@ void SimulatorNode::publishOdometry() {
   publishLocalisation();
 }
 
+bool SimulatorNode::amclDue() const {
+  const Pose2D pose = sim_->pose();
+  return !amcl_sent_once_ || std::hypot(pose.x - amcl_sent_.x, pose.y - amcl_sent_.y) >= 0.2 ||
+         std::abs(normalizeAngle(pose.yaw - amcl_sent_.yaw)) >= 10.0 * kPi / 180.0;
+}
+
 void SimulatorNode::publishLocalisation() {
   const Pose2D pose = sim_->pose();
   geometry_msgs::PoseWithCovarianceStamped m;
@@ -541,9 +551,7 @@ void SimulatorNode::publishLocalisation() {
   // amcl updates its estimate once the robot moved update_min_d (0.2 m) or turned
   // update_min_a (10 deg) since the last one (TIAGo's amcl.yaml); the truth has no error, so
   // only a small covariance.
-  const double moved = std::hypot(pose.x - amcl_sent_.x, pose.y - amcl_sent_.y);
-  if (amcl_sent_once_ && moved < 0.2 && std::abs(normalizeAngle(pose.yaw - amcl_sent_.yaw)) < 10.0 * kPi / 180.0)
-    return;
+  if (!amclDue()) return;
   amcl_sent_ = pose;
   amcl_sent_once_ = true;
   m.pose.covariance[0] = m.pose.covariance[7] = cfg_.variance_xy;

@@ -108,6 +108,7 @@ class SimulatorNode {
   /// robot_pose at every odometry; amcl_pose (latched) when the robot moved as far as amcl's
   /// update_min_d / update_min_a since the last one, as TIAGo's localisation publishes them.
   void publishLocalisation();
+  bool amclDue() const;  // the next odometry instant also sends amcl_pose
   void publishScan();
 
   SimulatorConfig cfg_;

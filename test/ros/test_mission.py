@@ -107,7 +107,7 @@ class MissionTest(unittest.TestCase):
             self.assertTrue(self.set_pose(x, y, math.radians(deg)).success)
             settle(0.5)
             before = self.collisions()
-            state, text, result, feedback = self.run_mission(10.8, -0.2, -0.4, law=True)
+            state, text, result, feedback = self.run_mission(10.8, -0.2, math.degrees(-0.4), law=True)
             self.assertEqual(state, GoalStatus.SUCCEEDED, "start (%g, %g, %g deg): %s" % (x, y, deg, text))
             self.assertIn(FIXED[1], feedback)
             self.assert_tables_match(result)

@@ -25,8 +25,6 @@ class TwistMux {
   /// A message came on input `i` at time `now` (s): whether it goes to the base. An input of
   /// equal priority does not hold another back (the latest of them goes through).
   bool accept(size_t i, double now);
-  /// Forget every input's last message (the simulation went back in time, or was reset).
-  void reset() { last_.assign(inputs_.size(), -1e300); }
 
  private:
   std::vector<TwistMuxInput> inputs_;
