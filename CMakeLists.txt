@@ -38,7 +38,7 @@ catkin_package(
 # ---- ROS-free core: no ros:: below this line until the nodes ----
 add_library(assignment1_sim
   src/sim/world.cpp src/sim/scene.cpp src/sim/laser.cpp src/sim/unicycle.cpp
-  src/sim/simulation.cpp src/sim/occupancy_grid.cpp src/sim/lockstep.cpp src/sim/twist_mux.cpp)
+  src/sim/simulation.cpp src/sim/occupancy_grid.cpp src/sim/lockstep.cpp src/sim/twist_mux.cpp src/sim/map_file.cpp)
 target_include_directories(assignment1_sim PUBLIC include PRIVATE ${BULLET_INCLUDE_DIRS})
 target_link_libraries(assignment1_sim PUBLIC ${BULLET_LIBRARIES} yaml-cpp)
 
@@ -138,7 +138,7 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/test_world.cpp test/unit/test_world_fuzz.cpp test/unit/test_scene.cpp test/unit/test_kinematics.cpp
     test/unit/test_simulation.cpp test/unit/test_nav.cpp test/unit/test_mission.cpp test/unit/test_cluster_plot.cpp
     test/unit/test_mission_stages.cpp test/unit/test_live_tuning.cpp test/unit/test_scan_check.cpp test/unit/test_lockstep.cpp
-    test/unit/test_twist_mux.cpp test/unit/test_seed_detector.cpp test/unit/main.cpp)
+    test/unit/test_twist_mux.cpp test/unit/test_map_file.cpp test/unit/test_seed_detector.cpp test/unit/main.cpp)
   target_include_directories(test_sim_core PRIVATE test)
   if(NOT TARGET test_sim_core)
     message(FATAL_ERROR "gtest not found: install libgtest-dev (tests would be skipped silently)")
@@ -178,6 +178,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/nav_real.test)
   add_rostest(test/ros/reconfigure.test)
   add_rostest(test/ros/tiago_code.test)
+  add_rostest(test/ros/map_file.test)
   # The .cfg's ranges are readServerConfig's: each bound accepted, just past it refused.
   add_rostest_gtest(test_tuning_ranges test/ros/tuning_ranges.test test/ros/test_tuning_ranges.cpp)
   target_include_directories(test_tuning_ranges PRIVATE src/nodes)

@@ -59,6 +59,8 @@ chassis_occluded_beams: 20  # realistic: how many beams at each end see the disc
 # map
 map_resolution: 0.05        # m per cell of /map
 map_margin: 0.5             # m of free space around the world's extent
+map_file: ""                # a map_server map file (YAML + PGM, e.g. one made with SLAM) to publish
+                            #   on /map instead of the world's in_map entries; "": the world's
 
 # frames
 map_frame: map

@@ -21,19 +21,20 @@ walls:  # centre lines of 0.15 m thick, 2.5 m high boxes
   - {from: [5.64, 0.65], to: [0.71, 0.59]}      # 16 corridor, left side
   - {from: [9.69, 0.00], to: [9.69, -3.50]}     # 17 partition
 
-boxes:
-  - {center: [9.66, 0.61], size: [0.9, 0.4], height: 0.8}     # low bookshelf
-  # the desk (1.4 x 0.7 at (9.16, -1.58)): the laser plane passes under its top and sees
-  # only its four legs
-  - {center: [8.485, -1.255], size: [0.05, 0.05], height: 0.75}
-  - {center: [9.835, -1.255], size: [0.05, 0.05], height: 0.75}
-  - {center: [8.485, -1.905], size: [0.05, 0.05], height: 0.75}
-  - {center: [9.835, -1.905], size: [0.05, 0.05], height: 0.75}
-  - {center: [7.82, -4.67], size: [1.8, 0.4], height: 2.0}    # tall bookshelf A
-  - {center: [10.50, -4.67], size: [1.8, 0.4], height: 2.0}   # tall bookshelf B
-  - {center: [13.73, -3.50], size: [0.4, 1.8], height: 2.0}   # tall bookshelf C
-  - {center: [11.70, 1.93], size: [1.8, 0.4], height: 2.0}    # tall bookshelf D
-
+boxes:  # the furniture as the laser plane (0.095 m) meets it, from the course's world file with
+        # its <state> applied and the AWS meshes cut at that plane; not on /map: the course's map
+        # (made by SLAM) holds the walls only, and move_base sees the furniture by laser
+  - {center: [9.658, 0.609], size: [0.856, 0.867], yaw: 0.0, height: 0.758, in_map: false}      # low bookshelf
+  - {center: [7.819, -4.666], size: [2.668, 0.333], yaw: -0.0052, height: 2.041, in_map: false} # tall bookshelf A
+  - {center: [10.499, -4.666], size: [2.668, 0.333], yaw: -0.0052, height: 2.041, in_map: false} # tall bookshelf B
+  - {center: [13.729, -3.497], size: [2.668, 0.333], yaw: 1.5861, height: 2.041, in_map: false} # tall bookshelf C
+  - {center: [11.700, 1.933], size: [2.668, 0.333], yaw: -3.1383, height: 2.041, in_map: false} # tall bookshelf D
+  # the desk (DeskA_01 at scale 0.8), its long side along map y, west of the partition: at the
+  # laser plane two end panels and two thin long panels
+  - {center: [9.166, -0.231], size: [0.062, 0.606], yaw: -1.5769, height: 0.832, in_map: false} # end panel
+  - {center: [8.974, -1.590], size: [2.696, 0.010], yaw: -1.5769, height: 0.832, in_map: false} # long panel
+  - {center: [9.350, -1.593], size: [2.696, 0.010], yaw: -1.5769, height: 0.832, in_map: false} # long panel
+  - {center: [9.149, -2.957], size: [0.062, 0.606], yaw: -1.5769, height: 0.832, in_map: false} # end panel
 cylinders:  # the tables to detect; not on /map, as in the original map
   - {center: [11.455, -3.794], radius: 0.1831}
   - {center: [12.740, -2.717], radius: 0.1831}

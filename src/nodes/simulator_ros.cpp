@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "assignment1/ros/conversions.h"
+#include "assignment1/sim/map_file.h"
 #include "assignment1/sim/occupancy_grid.h"
 
 namespace assignment1 {
@@ -73,6 +74,7 @@ SimulatorConfig readSimulatorConfig(ParamReader& p) {
   c.base_link_height = p.number("base_link_height", c.base_link_height, 0.0, 10.0);
   c.map_resolution = p.number("map_resolution", c.map_resolution, 1e-3, 10.0);
   c.map_margin = p.number("map_margin", c.map_margin, 0.0, 100.0);
+  c.map_file = p.text("map_file", c.map_file);
   c.variance_xy = p.number("odom_variance_xy", c.variance_xy, 0.0, 1e6);
   c.variance_yaw = p.number("odom_variance_yaw", c.variance_yaw, 0.0, 1e6);
   SimulatorFrames& f = c.frames;
@@ -135,6 +137,7 @@ std::unique_ptr<sim::Simulation> loadSimulation(const SimulatorConfig& c) {
       world.source += " (start overridden by ~start_x/~start_y/~start_yaw)";
     }
     sim = std::make_unique<sim::Simulation>(std::move(world), c.sim);
+    if (!c.map_file.empty()) sim::loadMapFile(c.map_file);  // refused here, before anything is published
   } catch (const sim::WorldError& e) {
     ROS_FATAL("%s", e.what());
     return nullptr;
@@ -475,8 +478,11 @@ void SimulatorNode::publishStatic() {
 }
 
 void SimulatorNode::publishMap() {
-  nav_msgs::OccupancyGrid m =
-      ros_conversions::toOccupancyGridMsg(sim::rasterise(sim_->world(), cfg_.map_resolution, cfg_.map_margin));
+  // The world's in_map entries, or a map of the user's (made with SLAM, say): the world file
+  // still gives the physics and the laser.
+  nav_msgs::OccupancyGrid m = ros_conversions::toOccupancyGridMsg(
+      cfg_.map_file.empty() ? sim::rasterise(sim_->world(), cfg_.map_resolution, cfg_.map_margin)
+                            : sim::loadMapFile(cfg_.map_file));
   m.header.stamp = now();
   m.header.frame_id = cfg_.frames.map;
   m.info.map_load_time = now();

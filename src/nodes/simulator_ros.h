@@ -49,6 +49,7 @@ struct SimulatorConfig {
   double odom_rate = 50.0;                 // Hz of sim time
   double base_link_height = 0.0985;
   double map_resolution = 0.05, map_margin = 0.5;
+  std::string map_file;  // a map_server map file to publish on /map instead of the world's walls
   double variance_xy = 1e-4, variance_yaw = 1e-3;
   SimulatorFrames frames;
   // ~start_x, ~start_y, ~start_yaw: each one given replaces that part of the world's start (NaN: not given)

@@ -215,10 +215,11 @@ TEST(Planner, DefaultWorldThroughTheCorridor) {
     }
     min_y = std::min(min_y, p.y);
   }
-  // The gaps on either side of the low bookshelf (0.41 m and 0.50 m) are narrower than the
-  // 0.54 m robot: the way into the east half is round the partition's south end (y = -3.5).
-  EXPECT_LT(min_y, -3.5);
-  EXPECT_LT(length(r.path), 19.0);
+  // On the walls-only map (the course's) the way into the east half is the gap north of the
+  // partition (y 0 to 1.38), which the low bookshelf blocks: only the laser shows it, and
+  // move_base then goes round the partition's south end (y = -3.5).
+  EXPECT_GT(min_y, -0.7);
+  EXPECT_LT(length(r.path), 14.0);
 }
 
 namespace {

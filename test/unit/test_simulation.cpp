@@ -167,7 +167,8 @@ TEST(OccupancyGrid, MapHoldsInMapEntriesOnly) {
   EXPECT_EQ(g.atPoint({0.79, 1.0}), 100) << "wall 1";
   EXPECT_EQ(g.atPoint({0.0, 0.0}), 0) << "start";
   EXPECT_EQ(g.atPoint({3.0, 0.0}), 0) << "corridor";
-  EXPECT_EQ(g.atPoint({8.485, -1.255}), 100) << "a desk leg";
+  EXPECT_EQ(g.atPoint({9.69, -1.5}), 100) << "the partition";
+  EXPECT_EQ(g.atPoint({9.658, 0.609}), 0) << "the furniture is not on the map (the course's holds the walls only)";
   EXPECT_EQ(g.atPoint({11.455, -3.794}), 0) << "tables are not on the map";
   EXPECT_EQ(g.atPoint({-50, 0}), -1);
   // The corridor stays open: cells between the walls at x = 3.

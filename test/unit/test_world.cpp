@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iterator>
+#include <vector>
 
 #include "assignment1/sim/occupancy_grid.h"
 #include "assignment1/sim/simulation.h"
@@ -30,10 +32,44 @@ TEST(World, DefaultWorldHasTheReferenceGeometry) {
     }
   }
   EXPECT_EQ(walls, 17);
-  EXPECT_EQ(boxes, 9);  // low bookshelf, 4 desk legs, 4 tall bookshelves
+  EXPECT_EQ(boxes, 9);  // low bookshelf, 4 tall bookshelves, the desk's 4 panels
   EXPECT_EQ(cylinders, 4);
   EXPECT_DOUBLE_EQ(w.start.x, 0.0);
   EXPECT_DOUBLE_EQ(w.start.y, 0.0);
+}
+
+TEST(World, DefaultWorldHasTheCoursesFurnitureAtTheLaserPlane) {
+  // The course's world (robotics_library.world with its <state>, the AWS meshes cut at 0.095 m),
+  // in map: centre, size along the item's axes, yaw, height. To 1 cm, and none of it on /map.
+  struct Item { double x, y, sx, sy, yaw, height; };
+  const Item course[] = {{9.658, 0.609, 0.856, 0.867, 0.0, 0.758},      {7.819, -4.666, 2.668, 0.333, -0.0052, 2.041},
+                         {10.499, -4.666, 2.668, 0.333, -0.0052, 2.041}, {13.729, -3.497, 2.668, 0.333, 1.5861, 2.041},
+                         {11.700, 1.933, 2.668, 0.333, -3.1383, 2.041},  {9.166, -0.231, 0.062, 0.606, -1.5769, 0.832},
+                         {8.974, -1.590, 2.696, 0.010, -1.5769, 0.832},  {9.350, -1.593, 2.696, 0.010, -1.5769, 0.832},
+                         {9.149, -2.957, 0.062, 0.606, -1.5769, 0.832}};
+  const World w = loadWorldFile(WORLDS_DIR "/robotics_library.yaml");
+  std::vector<const Obstacle*> boxes;
+  for (const Obstacle& o : w.obstacles)
+    if (o.label.rfind("boxes", 0) == 0) boxes.push_back(&o);
+  ASSERT_EQ(boxes.size(), std::size(course));
+  for (const Item& c : course) {
+    const Obstacle* match = nullptr;
+    for (const Obstacle* o : boxes)
+      if (std::hypot(o->footprint.center.x - c.x, o->footprint.center.y - c.y) < 0.01) match = o;
+    ASSERT_NE(match, nullptr) << "no box at (" << c.x << ", " << c.y << ")";
+    const Footprint& f = match->footprint;
+    // The same rectangle: both half extents, the yaw modulo a half turn.
+    EXPECT_NEAR(2.0 * f.half_x, c.sx, 0.01) << match->label;
+    EXPECT_NEAR(2.0 * f.half_y, c.sy, 0.01) << match->label;
+    EXPECT_NEAR(std::abs(std::sin(f.yaw - c.yaw)), 0.0, 0.01) << match->label;
+    EXPECT_NEAR(match->height, c.height, 0.01) << match->label;
+    EXPECT_FALSE(match->in_map) << match->label << ": the course's map holds the walls only";
+  }
+  // On the map: the walls, nothing of the furniture or the tables.
+  const Grid g = rasterise(w, 0.05, 0.5);
+  for (const Item& c : course) EXPECT_EQ(g.atPoint({c.x, c.y}), 0) << "(" << c.x << ", " << c.y << ")";
+  for (const Obstacle& o : w.obstacles)
+    if (o.label.rfind("walls", 0) == 0) EXPECT_EQ(g.atPoint(o.footprint.center), 100) << o.label;
 }
 
 TEST(World, WallDefaultsAndGeometry) {
