@@ -15,6 +15,7 @@
   <arg name="one_process" default="$(arg lockstep)" doc="with nav:=lite, move_base_lite runs in the simulator's process (sim_stack): the same nodes and topics, handed over in memory, several times faster in lockstep (README &quot;One process&quot;); on by default with lockstep"/>
   <arg name="host_server" default="false" doc="with one_process, the mission server runs in that process too (server.launch hosted:=true sets its parameters)"/>
   <arg name="laser_model" default="gazebo" doc="gazebo (the course's Gazebo laser: no noise) or realistic (5 mm noise, a rotating mirror)"/>
+  <arg name="map_file" default="" doc="a map_server map file (YAML + PGM) to publish on /map instead of the world's walls"/>
   <arg name="chassis" default="true" doc="the laser sees the robot's own body in its outermost beams, as TIAGo's does"/>
   <arg name="lockstep_idle_rtf" default="1.0" doc="in lockstep, while no participant asks for time, sim time runs at this real-time factor for nodes that take no part (a server of your own); 0: it stands still"/>
   <arg name="hosting" value="$(eval arg('one_process') and arg('nav') == 'lite')"/>
@@ -30,6 +31,7 @@
     <arg name="output" value="$(arg output)"/>
     <arg name="laser_model" value="$(arg laser_model)"/>
     <arg name="chassis" value="$(arg chassis)"/>
+    <arg name="map_file" value="$(arg map_file)"/>
     <arg name="lockstep_idle_rtf" value="$(arg lockstep_idle_rtf)"/>
     <arg name="host_move_base" value="$(eval 'move_base' if arg('hosting') else '')"/>
     <arg name="host_server" value="$(eval 'server' if arg('hosting') and arg('host_server') else '')"/>

@@ -10,6 +10,7 @@
   <arg name="start_yaw_deg" default="world" doc="the robot's start yaw in map (degrees); world: the world file's"/>
   <arg name="output" default="screen" doc="where the node's log lines go: screen or log"/>
   <arg name="laser_model" default="gazebo" doc="gazebo: the laser as the course's Gazebo publishes TIAGo's (no noise, all beams at once); realistic: the real TiM571's 5 mm noise and rotating mirror"/>
+  <arg name="map_file" default="" doc="a map_server map file (YAML + PGM) to publish on /map instead of the world's walls"/>
   <arg name="chassis" default="true" doc="the laser sees the robot's own body in its outermost beams, as TIAGo's does"/>
   <arg name="lockstep_idle_rtf" default="1.0" doc="in lockstep, while no participant asks for time, sim time runs at this real-time factor for the nodes that take no part; 0: it stands still"/>
   <arg name="host_move_base" default="" doc="run move_base_lite, named so (e.g. move_base), in the simulator's process (sim_stack, README &quot;One process&quot;); its parameters must be set in that namespace"/>
@@ -28,6 +29,7 @@
     <param name="lockstep_idle_rtf" value="$(arg lockstep_idle_rtf)" type="double"/>
     <param name="laser_model" value="$(arg laser_model)"/>
     <param name="chassis_occlusion" value="$(arg chassis)" type="bool"/>
+    <param name="map_file" value="$(arg map_file)"/>
     <param name="start_x" value="$(arg start_x)" type="double" if="$(eval arg('start_x') != 'world')"/>
     <param name="start_y" value="$(arg start_y)" type="double" if="$(eval arg('start_y') != 'world')"/>
     <!-- the node's ~start_yaw is in radians, as every ROS angle -->

@@ -74,6 +74,10 @@ class LockstepProtocolTest(unittest.TestCase):
         self.assertEqual(rounded(a.wait_tick(2)), [0.5, 1.0])
         # a now keeps silent: after the guard (1 s here) it is dropped, and b gets its turn at 3.0
         self.assertEqual(rounded(b.wait_tick(1)), [3.0])
+        # The warning travels on /rosout, whose connection a loaded machine may make late.
+        deadline = time.time() + 10
+        while not any("dropped /user_node_a" in w for w in self.warnings) and time.time() < deadline:
+            time.sleep(0.05)
         self.assertTrue(any("dropped /user_node_a" in w for w in self.warnings), self.warnings)
         b.report(3.0, 0.0)  # done and idle: time stands still again
         time.sleep(0.5)
