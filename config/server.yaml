@@ -107,10 +107,11 @@ action_name: info            # where the Info action is served (the seed's clien
                              #   `info`); its goal's pose_B_yaw is in degrees, motion_control_law
                              #   0 or 1; result_frame, cluster_image, tables_topic are set beside it
 move_base_action: move_base
-plan_topic: move_base/plan   # move_base's global plan (nav_msgs/Path), for "Distance to Pose_B"
-                             #   along it: move_base_lite's ~plan; the real move_base's is
-                             #   move_base/NavfnROS/plan (navfn) or move_base/GlobalPlanner/plan;
-                             #   "": none (the straight line)
+plan_topic: move_base/plan move_base/NavfnROS/plan move_base/GlobalPlanner/plan
+                             # move_base's global plan (nav_msgs/Path), for "Distance to Pose_B"
+                             #   along it, on whichever of these topics (space-separated) the
+                             #   running move_base publishes: move_base_lite's ~plan, the real
+                             #   one's navfn or global_planner plan; "": none (the straight line)
 lockstep: auto               # take part in the simulator's lockstep (README "Lockstep"): true,
                              #   false, or auto: when the simulator runs in lockstep
 lockstep_period: 0.25        # sim s between its turns while a goal runs, besides one per scan in

@@ -17,6 +17,15 @@ DWAPlannerROS:
   acc_lim_trans: 1.0          # m/s^2, move_base_lite's acc_lim_x
   acc_lim_theta: 2.0          # rad/s^2, move_base_lite's
 
+  # trajectory sampling and scoring: with DWA's defaults (vx_samples 3, vth_samples 20, biases
+  # 32/24, occdist_scale 0.01) the robot turned in place at the partition's south end until the
+  # server's limit; these made the default mission succeed against move_base 1.17.3
+  vx_samples: 10              # DWA's default 3
+  vth_samples: 20
+  path_distance_bias: 32.0
+  goal_distance_bias: 20.0    # DWA's default 24
+  occdist_scale: 0.02         # DWA's default 0.01
+
   # goal tolerances: base_local_planner's defaults, as move_base_lite's
   xy_goal_tolerance: 0.10     # m
   yaw_goal_tolerance: 0.05    # rad

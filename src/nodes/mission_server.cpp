@@ -122,7 +122,11 @@ ServerConfig readServerConfig(ParamReader& p) {
   c.action_name = p.text("action_name", c.action_name);
   if (c.action_name.empty()) p.problem("action_name", "must not be empty");
   c.move_base_action = p.text("move_base_action", c.move_base_action);
-  c.plan_topic = p.text("plan_topic", c.move_base_action + "/plan");
+  // The plan of whichever move_base runs: move_base_lite's ~plan, the real one's navfn or
+  // global_planner plan (only one of them has a publisher).
+  const std::string mb = c.move_base_action;
+  std::istringstream plans(p.text("plan_topic", mb + "/plan " + mb + "/NavfnROS/plan " + mb + "/GlobalPlanner/plan"));
+  for (std::string topic; plans >> topic;) c.plan_topics.push_back(topic);
   c.lockstep_mode = readLockstepMode(p);
   c.lockstep_period = p.number("lockstep_period", c.lockstep_period, 0.01, 1e3);
   return c;
@@ -159,12 +163,15 @@ MissionServer::MissionServer(const ServerConfig& config, const ros::NodeHandle& 
   lockstep_.countReceived<tf2_msgs::TFMessage>(nh_, "/tf");
   lockstep_.countReceived<tf2_msgs::TFMessage>(nh_, "/tf_static");
   lockstep_.countReceived<move_base_msgs::MoveBaseActionFeedback>(move_base_nh_, mb + "/feedback");
-  if (!cfg_.plan_topic.empty()) {
+  for (const std::string& topic : cfg_.plan_topics) {
     // On move_base's queue: the plan is move_base's news too (and counted like it).
     // Lockstep counts each plan received: a queue that drops none.
-    plan_sub_ = move_base_nh_.subscribe(cfg_.plan_topic, cfg_.lockstep ? 0 : 10, &MissionServer::onPlan, this,
-                                        ros::TransportHints().tcpNoDelay());
-    lockstep_.countReceived<nav_msgs::Path>(move_base_nh_, cfg_.plan_topic);
+    const boost::function<void(const nav_msgs::Path::ConstPtr&)> cb = [this, topic](const nav_msgs::Path::ConstPtr& m) {
+      onPlan(topic, m);
+    };
+    plan_subs_.push_back(move_base_nh_.subscribe<nav_msgs::Path>(topic, cfg_.lockstep ? 0 : 10, cb, ros::VoidConstPtr(),
+                                                                ros::TransportHints().tcpNoDelay()));
+    lockstep_.countReceived<nav_msgs::Path>(move_base_nh_, topic);
   }
   lockstep_.countReceived<move_base_msgs::MoveBaseActionResult>(move_base_nh_, mb + "/result", [this] {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -248,18 +255,18 @@ void MissionServer::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   push(std::move(e));
 }
 
-void MissionServer::onPlan(const nav_msgs::Path::ConstPtr& msg) {
+void MissionServer::onPlan(const std::string& topic, const nav_msgs::Path::ConstPtr& msg) {
   Event e(Event::Kind::kPlan, 0);
   if (!msg->poses.empty() && msg->header.frame_id != cfg_.global_frame) {
     // The robot's position in move_base's feedback is in the global frame: another frame's
     // plan cannot be measured against it (the distance lines fall back to the straight line).
-    ROS_WARN_THROTTLE(10.0, "ignoring the plan on %s: it is in '%s', not in '%s'", plan_sub_.getTopic().c_str(),
+    ROS_WARN_THROTTLE(10.0, "ignoring the plan on %s: it is in '%s', not in '%s'", topic.c_str(),
                       msg->header.frame_id.c_str(), cfg_.global_frame.c_str());
   } else {
     for (const geometry_msgs::PoseStamped& p : msg->poses) {
       const Vec2 v{p.pose.position.x, p.pose.position.y};
       if (!std::isfinite(v.x) || !std::isfinite(v.y)) {
-        ROS_WARN_THROTTLE(10.0, "ignoring a plan on %s with a non-finite position", plan_sub_.getTopic().c_str());
+        ROS_WARN_THROTTLE(10.0, "ignoring a plan on %s with a non-finite position", topic.c_str());
         e.plan.clear();
         break;
       }

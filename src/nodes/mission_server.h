@@ -44,7 +44,7 @@ struct ServerConfig {
   double plot_path_spacing = 0.05;    // m between the path's poses kept for the picture
   std::string action_name = "info";  // where Info.action is served (the seed's client's name)
   std::string move_base_action = "move_base";
-  std::string plan_topic = "move_base/plan";  // move_base's global plan (nav_msgs/Path); "": none
+  std::vector<std::string> plan_topics;  // move_base's global plan (nav_msgs/Path) on any of these; none: none
   LockstepMode lockstep_mode = LockstepMode::kFollow;  // ~lockstep: true, false, auto (README "Lockstep")
   bool lockstep = false;          // taking part (lockstep_mode resolved when the node starts)
   double lockstep_period = 0.25;  // sim s between turns while a goal runs, besides one per scan
@@ -93,7 +93,7 @@ class MissionServer {
   void watchClock();
   void execute(ActionServer* server, const InfoGoalConstPtr& goal);
   void onScan(const sensor_msgs::LaserScan::ConstPtr& msg);
-  void onPlan(const nav_msgs::Path::ConstPtr& msg);
+  void onPlan(const std::string& topic, const nav_msgs::Path::ConstPtr& msg);
   /// dynamic_reconfigure's callback, on a thread of its own: it only hands the change over.
   void onTuning(ServerTuningConfig& config, uint32_t level);
   void push(Event event);
@@ -138,7 +138,8 @@ class MissionServer {
   ros::Time clock_seen_;     // sim time at the last look of watchClock
   bool jumped_back_ = false;  // it went back since; the action server is to be restarted
   ros::Publisher cmd_pub_, image_pub_, markers_pub_;
-  ros::Subscriber scan_sub_, plan_sub_;
+  ros::Subscriber scan_sub_;
+  std::vector<ros::Subscriber> plan_subs_;
   // Live tuning (README "Live tuning"): dynamic_reconfigure on a queue and thread of its own, so
   // that a call never runs between the lockstep-counted callbacks of nh_'s queue. live_ is
   // the configuration the next goal starts with (under mutex_); a running goal gets each change
