@@ -21,8 +21,8 @@ DWAPlannerROS:
   # 32/24, occdist_scale 0.01) the robot turned in place at the partition's south end until the
   # server's limit; these made the default mission succeed against move_base 1.17.3
   vx_samples: 10              # DWA's default 3
-  vth_samples: 20
-  path_distance_bias: 32.0
+  vth_samples: 20             # DWA's default, written out
+  path_distance_bias: 32.0    # DWA's default, written out
   goal_distance_bias: 20.0    # DWA's default 24
   occdist_scale: 0.02         # DWA's default 0.01
 

@@ -8,6 +8,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -126,7 +127,8 @@ ServerConfig readServerConfig(ParamReader& p) {
   // global_planner plan (only one of them has a publisher).
   const std::string mb = c.move_base_action;
   std::istringstream plans(p.text("plan_topic", mb + "/plan " + mb + "/NavfnROS/plan " + mb + "/GlobalPlanner/plan"));
-  for (std::string topic; plans >> topic;) c.plan_topics.push_back(topic);
+  for (std::string topic; plans >> topic;)  // each once: a topic listed twice would be counted twice
+    if (std::find(c.plan_topics.begin(), c.plan_topics.end(), topic) == c.plan_topics.end()) c.plan_topics.push_back(topic);
   c.lockstep_mode = readLockstepMode(p);
   c.lockstep_period = p.number("lockstep_period", c.lockstep_period, 0.01, 1e3);
   return c;

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cctype>
+#include <cstdlib>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -26,6 +27,14 @@ double number(const YAML::Node& root, const std::string& key, const std::string&
   } catch (const YAML::Exception&) {
     fail(source, key + ": expected a finite number");
   }
+}
+
+std::string text(const YAML::Node& root, const std::string& key, const std::string& source) {
+  try {
+    if (root[key].IsScalar()) return root[key].as<std::string>();
+  } catch (const YAML::Exception&) {
+  }
+  fail(source, key + ": expected a string");
 }
 
 struct Pgm {
@@ -73,9 +82,14 @@ Pgm readPgm(const std::string& b, const std::string& name) {
     for (size_t i = 0; i < n; ++i) {
       const std::string t = token(b, &pos);
       if (t.empty()) fail(name, "truncated: " + std::to_string(n) + " pixels expected");
-      p.pixels[i] = std::atoi(t.c_str());
+      char* end = nullptr;
+      const long v = std::strtol(t.c_str(), &end, 10);
+      if (*end != '\0' || v < 0 || v > p.maxval) fail(name, "pixel " + std::to_string(i) + " is '" + t + "', not 0 to maxval");
+      p.pixels[i] = int(v);
     }
   }
+  for (size_t i = 0; i < n; ++i)  // 16-bit P5 values above maxval
+    if (p.pixels[i] > p.maxval) fail(name, "pixel " + std::to_string(i) + " above maxval");
   return p;
 }
 
@@ -119,9 +133,10 @@ Grid parseMapFile(const std::string& yaml_text, const std::string& source, const
     }
     if (negate != 0 && negate != 1) fail(source, "negate: expected 0 or 1");
   }
-  const std::string mode = root["mode"] ? root["mode"].as<std::string>() : "trinary";
+  const std::string mode = root["mode"] ? text(root, "mode", source) : "trinary";
   if (mode != "trinary" && mode != "scale" && mode != "raw")
     fail(source, "mode: expected trinary, scale or raw, got '" + mode + "'");
+  if (mode == "scale" && !(free < occupied)) fail(source, "mode scale: free_thresh must be below occupied_thresh");
 
   const Pgm img = readPgm(image_bytes, image_name);
   Grid g;
@@ -144,7 +159,7 @@ Grid parseMapFile(const std::string& yaml_text, const std::string& source, const
         if (occ > occupied) v = 100;
         else if (occ < free) v = 0;
         else if (mode == "trinary") v = -1;
-        else v = int8_t(1 + std::lround(98.0 * (occ - free) / (occupied - free)));
+        else v = int8_t(1 + int(98.0 * (occ - free) / (occupied - free)));  // truncated, as map_server
       }
       g.cells[size_t(img.height - 1 - row) * size_t(img.width) + size_t(col)] = v;
     }
@@ -164,7 +179,7 @@ Grid loadMapFile(const std::string& yaml_path) {
     fail(yaml_path, std::string("not YAML: ") + e.what());
   }
   if (!root.IsMap() || !root["image"]) fail(yaml_path, "missing key 'image'");
-  std::string image = root["image"].as<std::string>();
+  std::string image = text(root, "image", yaml_path);
   if (image.empty()) fail(yaml_path, "image: empty");
   if (image[0] != '/') {
     const size_t slash = yaml_path.rfind('/');

@@ -55,7 +55,19 @@ TEST(MapFile, NegateScaleRawAndAsciiPgm) {
   EXPECT_EQ(ascii.cells, n.cells);
 }
 
+TEST(MapFile, SixteenBitImagesAndCommentsInTheHeader) {
+  // maxval 65535: two bytes a pixel, most significant first; comments between the numbers.
+  const std::string pgm = std::string("P5\n3 # width\n2\n# maxval next\n65535\n") +
+                          std::string("\x00\x00\x80\x00\xff\xff\xff\xff\x00\x00\x40\x00", 12);
+  EXPECT_EQ(parseMapFile(kYaml, "m.yaml", pgm, "m.pgm").cells, parseMapFile(kYaml, "m.yaml", kPgm, "m.pgm").cells);
+}
+
 TEST(MapFile, BadFilesAreRefusedWithOneLineSayingWhy) {
+  EXPECT_NE(error(kYaml, "P2\n3 2\n255\n0 128 abc\n255 0 64\n").find("pixel 2 is 'abc'"), std::string::npos);
+  EXPECT_NE(error(kYaml, "P2\n3 2\n255\n0 128 300\n255 0 64\n").find("not 0 to maxval"), std::string::npos);
+  EXPECT_NE(error(kYaml + "mode: [a]\n").find("mode: expected a string"), std::string::npos);
+  EXPECT_NE(error("image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nfree_thresh: 0.5\noccupied_thresh: 0.5\nmode: scale\n")
+                .find("free_thresh must be below"), std::string::npos);
   EXPECT_NE(error("resolution: 0.05\norigin: [0, 0, 0]\n").find("m.yaml: missing key"), std::string::npos);
   EXPECT_NE(error(kYaml, "P6\n3 2\n255\n").find("not a PGM"), std::string::npos);
   EXPECT_NE(error(kYaml, "P5\n3 2\n255\n\x01").find("truncated"), std::string::npos);
