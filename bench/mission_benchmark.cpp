@@ -3,10 +3,10 @@
 // law's time per scan.
 #include <benchmark/benchmark.h>
 
+#include "assignment1/eval/closed_loop.h"
 #include "assignment1/mission/corridor_law.h"
 #include "assignment1/mission/mission.h"
 #include "assignment1/mission/table_detector.h"
-#include "assignment1/eval/closed_loop.h"
 
 using namespace assignment1;
 using namespace assignment1::mission;
@@ -16,7 +16,8 @@ const sim::World& defaultWorld() {
   static const sim::World w = sim::loadWorldFile(WORLDS_DIR "/robotics_library.yaml");
   return w;
 }
-const std::vector<Pose2D> kPoseB = {{11, 0, -kPi / 4}, {12, -2, 0}, {11, 1, -kPi / 2}, {10.5, 1, 0.5}, {10.8, -0.2, -0.4}};
+const std::vector<Pose2D> kPoseB = {
+    {11, 0, -kPi / 4}, {12, -2, 0}, {11, 1, -kPi / 2}, {10.5, 1, 0.5}, {10.8, -0.2, -0.4}};
 
 std::vector<Scan> scansAt(const Pose2D& pose, int count, unsigned seed) {
   return closed_loop::laserScans(defaultWorld(), pose, count, seed);
@@ -101,7 +102,9 @@ void corridorSweep(benchmark::State& state, CorridorLawConfig::Mode mode) {
   state.counters["end_x_max"] = x_max;
 }
 void BM_CorridorSweepReportLaw(benchmark::State& state) { corridorSweep(state, CorridorLawConfig::Mode::kReport); }
-void BM_CorridorSweepCenteringLaw(benchmark::State& state) { corridorSweep(state, CorridorLawConfig::Mode::kCentering); }
+void BM_CorridorSweepCenteringLaw(benchmark::State& state) {
+  corridorSweep(state, CorridorLawConfig::Mode::kCentering);
+}
 BENCHMARK(BM_CorridorSweepReportLaw)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_CorridorSweepCenteringLaw)->Unit(benchmark::kMillisecond)->Iterations(1);
 

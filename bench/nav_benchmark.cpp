@@ -2,8 +2,8 @@
 // map, and how long the robot takes from the start to Pose_B (11, 0, -45 deg) in sim time.
 #include <benchmark/benchmark.h>
 
-#include "assignment1/nav/planner.h"
 #include "assignment1/eval/closed_loop.h"
+#include "assignment1/nav/planner.h"
 
 using namespace assignment1;
 

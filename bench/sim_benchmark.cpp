@@ -16,7 +16,7 @@ const World& defaultWorld() {
 }
 
 // Where the mission's robot stands: the start, in the corridor, and at the Pose_B examples.
-const std::vector<Pose2D> kPoses = {{0, 0, 0},      {3, 0, 0},        {11, 0, -0.785}, {12, -2, 0},
+const std::vector<Pose2D> kPoses = {{0, 0, 0},       {3, 0, 0},      {11, 0, -0.785},   {12, -2, 0},
                                     {11, 1, -1.571}, {10.5, 1, 0.5}, {10.8, -0.2, -0.4}};
 
 void BM_Scan666(benchmark::State& state) {

@@ -13,8 +13,8 @@ namespace assignment1::mission {
 namespace {
 
 // Strong colours told apart from each other and from the other marks (BGR).
-const cv::Scalar kTablePalette[] = {{30, 30, 210},  {40, 150, 20},  {20, 90, 160},  {140, 130, 0},
-                                    {0, 130, 130},  {120, 40, 0},   {110, 70, 230}, {60, 60, 60}};
+const cv::Scalar kTablePalette[] = {{30, 30, 210}, {40, 150, 20}, {20, 90, 160},  {140, 130, 0},
+                                    {0, 130, 130}, {120, 40, 0},  {110, 70, 230}, {60, 60, 60}};
 constexpr size_t kTableColours = sizeof kTablePalette / sizeof kTablePalette[0];
 const cv::Scalar kPathColour(200, 110, 0);     // blue
 const cv::Scalar kPoseBColour(200, 0, 220);    // magenta
@@ -61,7 +61,7 @@ cv::Mat plotClusters(const Detection& d, const PlotConfig& cfg) {
   auto pixel = [&](Vec2 p) {  // x forward = up, y left = left
     return round({laser_px.x - p.y * px_per_m, laser_px.y - p.x * px_per_m});
   };
-  static const cv::Scalar kPalette[] = {{0, 200, 255}, {255, 0, 255}, {0, 0, 139}, {0, 160, 0},  {255, 128, 0},
+  static const cv::Scalar kPalette[] = {{0, 200, 255}, {255, 0, 255}, {0, 0, 139},   {0, 160, 0},   {255, 128, 0},
                                         {128, 0, 128}, {0, 128, 255}, {128, 128, 0}, {60, 20, 220}, {200, 160, 0}};
   const size_t colours = sizeof kPalette / sizeof kPalette[0];
   int table_index = 0;
@@ -317,25 +317,32 @@ namespace {
 void drawLegendMark(cv::Mat& img, LegendMark mark, cv::Rect r) {
   const cv::Point mid(r.x + 13, r.y + r.height / 2);
   switch (mark) {
-    case LegendMark::kPath: cv::line(img, mid - cv::Point(12, 0), mid + cv::Point(12, 0), kPathColour, 2, cv::LINE_AA); break;
+    case LegendMark::kPath:
+      cv::line(img, mid - cv::Point(12, 0), mid + cv::Point(12, 0), kPathColour, 2, cv::LINE_AA);
+      break;
     case LegendMark::kRobot:
       cv::circle(img, mid, 8, kRobotFill, cv::FILLED, cv::LINE_AA);
       cv::circle(img, mid, 8, kBlack, 1, cv::LINE_AA);
       cv::line(img, mid, mid + cv::Point(12, 0), kBlack, 2, cv::LINE_AA);
       break;
-    case LegendMark::kLaser: cv::rectangle(img, mid - cv::Point(3, 3), mid + cv::Point(3, 3), kBlack, cv::FILLED); break;
+    case LegendMark::kLaser:
+      cv::rectangle(img, mid - cv::Point(3, 3), mid + cv::Point(3, 3), kBlack, cv::FILLED);
+      break;
     case LegendMark::kPoseB:
       cv::circle(img, mid - cv::Point(6, 0), 5, kPoseBColour, 2, cv::LINE_AA);
       cv::arrowedLine(img, mid - cv::Point(6, 0), mid + cv::Point(12, 0), kPoseBColour, 2, cv::LINE_AA, 0, 0.35);
       break;
     case LegendMark::kReturns:
-      for (int k = -2; k <= 2; ++k) cv::circle(img, mid + cv::Point(5 * k, k % 2 ? 2 : -2), 2, kReturnsColour, cv::FILLED);
+      for (int k = -2; k <= 2; ++k)
+        cv::circle(img, mid + cv::Point(5 * k, k % 2 ? 2 : -2), 2, kReturnsColour, cv::FILLED);
       break;
     case LegendMark::kTable:
       cv::circle(img, mid, 8, kTablePalette[0], 2, cv::LINE_AA);
       cv::drawMarker(img, mid, kTablePalette[0], cv::MARKER_CROSS, 7, 1);
       break;
-    case LegendMark::kOccupied: cv::rectangle(img, cv::Rect(mid.x - 10, mid.y - 6, 20, 12), kOccupied, cv::FILLED); break;
+    case LegendMark::kOccupied:
+      cv::rectangle(img, cv::Rect(mid.x - 10, mid.y - 6, 20, 12), kOccupied, cv::FILLED);
+      break;
     case LegendMark::kFree:
     case LegendMark::kUnknown:
     case LegendMark::kNoMap:
@@ -418,7 +425,8 @@ cv::Mat drawMapPlot(const MapPlotInput& in, const MapPlotLayout& L, const MapPlo
     const cv::Rect box = l.box - cv::Point(area.x, area.y);
     // A label set apart from its table gets a leader from the circle to the box's nearest point.
     const cv::Point2d c = L.to_pixel(l.center) + shift;
-    const cv::Point2d near(std::clamp(c.x, double(box.x), double(box.br().x)), std::clamp(c.y, double(box.y), double(box.br().y)));
+    const cv::Point2d near(std::clamp(c.x, double(box.x), double(box.br().x)),
+                           std::clamp(c.y, double(box.y), double(box.br().y)));
     const double gap = std::hypot(near.x - c.x, near.y - c.y), r = l.radius * s;
     if (gap > r + 12) cv::line(clip, round(c + (near - c) * (r / gap)), round(near), l.colour, 1, cv::LINE_AA);
     cv::rectangle(clip, box, kWhite, cv::FILLED);
@@ -459,7 +467,8 @@ cv::Mat drawMapPlot(const MapPlotInput& in, const MapPlotLayout& L, const MapPlo
   for (const LegendEntry& e : L.legend) {
     drawLegendMark(img, e.mark, e.box);
     const cv::Size ts = textSize(e.text, f);
-    cv::putText(img, e.text, {e.box.x + 32, e.box.y + (e.box.height + ts.height) / 2}, kFont, f, kBlack, 1, cv::LINE_AA);
+    cv::putText(img, e.text, {e.box.x + 32, e.box.y + (e.box.height + ts.height) / 2}, kFont, f, kBlack, 1,
+                cv::LINE_AA);
   }
   return img;
 }

@@ -36,7 +36,8 @@ void reportTerms(const Scan& scan, const CorridorLawConfig& c, CorridorCommand* 
   closest(lo, median, &right_range, &right_point);
   closest(median, hi, &left_range, &left_point);
   auto on_path = [&](const Vec2& p) { return std::abs(p.x) < c.collision_x && std::abs(p.y) < c.collision_y; };
-  out->z_rot_counterclockwise = std::isfinite(right_range) && on_path(right_point) ? c.avoidance_gain / right_range : 0.0;
+  out->z_rot_counterclockwise =
+      std::isfinite(right_range) && on_path(right_point) ? c.avoidance_gain / right_range : 0.0;
   out->z_rot_clockwise = std::isfinite(left_range) && on_path(left_point) ? -c.avoidance_gain / left_range : 0.0;
 }
 }  // namespace
@@ -118,7 +119,7 @@ CorridorCommand CorridorLaw::report(const Scan& scan) {
 double clearGoalAngle(const Scan& scan, const CorridorLawConfig& c, double farthest, bool* clear) {
   const int n = int(scan.ranges.size());
   const int lo = std::min(c.ignored_beams, n), hi = std::max(lo, n - c.ignored_beams);
-  std::vector<Vec2> points;  // the returns, in the robot's frame (the laser is laser_offset ahead)
+  std::vector<Vec2> points;     // the returns, in the robot's frame (the laser is laser_offset ahead)
   std::vector<int> candidates;  // beams that reach at least path_length
   for (int i = lo; i < hi; ++i) {
     if (!scan.valid(size_t(i))) continue;
@@ -162,7 +163,8 @@ CorridorCommand CorridorLaw::centering(const Scan& scan) {
   out.heading = config_.heading_gain * std::clamp(out.goal_angle, -config_.max_goal_angle, config_.max_goal_angle);
   // Between two walls, steer to the middle: the offset from it as a share of the half-width
   // (-1 at the right wall, +1 at the left), so the gain means the same in any corridor.
-  const bool between_walls = std::isfinite(out.left) && std::isfinite(out.right) && out.left + out.right < config_.centering_max_width;
+  const bool between_walls =
+      std::isfinite(out.left) && std::isfinite(out.right) && out.left + out.right < config_.centering_max_width;
   out.centering = between_walls ? config_.centering_gain * (out.left - out.right) / (out.left + out.right) : 0.0;
   out.error = out.heading + out.centering + out.z_rot_clockwise + out.z_rot_counterclockwise;
   return out;

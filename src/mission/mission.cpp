@@ -126,7 +126,8 @@ std::optional<Mission::Step> Mission::checkTime(double now) {
         return abort("The detection did not finish within " + fixed(config_.detection_time_limit) +
                      " s (detection_time_limit)" + rejections());
       break;
-    default: break;
+    default:
+      break;
   }
   if ((stage_ == Stage::kCorridor || stage_ == Stage::kDetection) && now - last_scan_ > config_.scan_timeout)
     return abort("No laser scan on " + config_.scan_topic + " for " + fixed(config_.scan_timeout) + " s" +
@@ -189,8 +190,7 @@ Mission::Step Mission::detect() {
   for (const Cluster& c : s.detection.clusters)
     if (c.is_table) s.tables.push_back({s.laser.transform(c.center), c.radius});
   s.feedback.push_back(kFinishedDetection);
-  const std::string text =
-      "Found " + std::to_string(s.tables.size()) + " tables (" + config_.result_frame + " frame)";
+  const std::string text = "Found " + std::to_string(s.tables.size()) + " tables (" + config_.result_frame + " frame)";
   return finish(std::move(s), Outcome::kSucceeded, text, /*move_base_done=*/true);
 }
 
@@ -202,8 +202,10 @@ Mission::Step Mission::onMoveBaseFeedback(Vec2 robot, double now) {
     // Along the plan when move_base gave one (the way the robot goes round the partition);
     // the straight line otherwise, which grows while the robot drives round an obstacle.
     std::string line = kDistancePrefix;
-    if (!plan_.empty()) line += fixed(remainingLength(plan_, robot), 2) + " m along move_base's plan";
-    else line += fixed(norm(robot - Vec2{goal_.x, goal_.y}), 2) + " m (straight line, no plan)";
+    if (!plan_.empty())
+      line += fixed(remainingLength(plan_, robot), 2) + " m along move_base's plan";
+    else
+      line += fixed(norm(robot - Vec2{goal_.x, goal_.y}), 2) + " m (straight line, no plan)";
     last_progress_ = now;
     progress_sent_ = true;
     if (line != last_progress_line_) s.feedback.push_back(line);  // a line the user has read is not news
@@ -216,8 +218,7 @@ void Mission::onPlan(std::vector<Vec2> plan) {
   if (stage_ == Stage::kNavigation) plan_ = std::move(plan);
 }
 
-Mission::Step Mission::onMoveBaseDone(bool succeeded, const std::string& state, const std::string& text,
-                                      double now) {
+Mission::Step Mission::onMoveBaseDone(bool succeeded, const std::string& state, const std::string& text, double now) {
   if (stage_ != Stage::kNavigation) return {};
   if (std::optional<Step> stop = checkTime(now)) return *stop;
   if (!succeeded)
@@ -239,8 +240,10 @@ Mission::Step Mission::tick(double now, bool move_base_connected) {
     if (std::optional<Step> stop = checkTime(now)) return *stop;
     if (stage_ == Stage::kNavigation) {
       // A move_base that died leaves the robot with its last command: stop it, say who left.
-      if (move_base_connected) move_base_lost_since_ = -1.0;
-      else if (move_base_lost_since_ < 0.0) move_base_lost_since_ = now;
+      if (move_base_connected)
+        move_base_lost_since_ = -1.0;
+      else if (move_base_lost_since_ < 0.0)
+        move_base_lost_since_ = now;
       else if (now - move_base_lost_since_ > config_.move_base_lost_patience)
         return abort("The move_base action server at " + config_.move_base_name +
                      " went away while the robot drove to Pose_B (no server for " +

@@ -52,7 +52,8 @@ std::vector<Cluster> singleLinkage(const std::vector<Vec2>& pts, double eps) {
   for (size_t a = 0; a < runs.size(); ++a)
     for (size_t b = a + 1; b < runs.size(); ++b) {
       const Run &ra = runs[a], &rb = runs[b];
-      if (ra.lo.x - eps > rb.hi.x || rb.lo.x - eps > ra.hi.x || ra.lo.y - eps > rb.hi.y || rb.lo.y - eps > ra.hi.y) continue;
+      if (ra.lo.x - eps > rb.hi.x || rb.lo.x - eps > ra.hi.x || ra.lo.y - eps > rb.hi.y || rb.lo.y - eps > ra.hi.y)
+        continue;
       if (root(a) == root(b)) continue;
       bool linked = false;
       for (size_t i = ra.begin; i < ra.end && !linked; ++i)
@@ -78,7 +79,8 @@ std::vector<Cluster> gridDbscan(const std::vector<Vec2>& pts, double eps, int mi
   std::vector<Cluster> clusters;
   if (n == 0) return clusters;
   Vec2 lo = pts[0], hi = pts[0];
-  for (const Vec2& p : pts) lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)}, hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+  for (const Vec2& p : pts)
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)}, hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
   const int w = int((hi.x - lo.x) / eps) + 1, h = int((hi.y - lo.y) / eps) + 1;
   std::vector<int> cell_of(n), start(size_t(w) * size_t(h) + 1, 0), order(n);
   for (size_t i = 0; i < n; ++i) {
@@ -173,7 +175,7 @@ std::vector<Vec2> seedWindowPoints(const Scan& scan, const DetectorConfig& cfg) 
   // loop never reads past `size`, nor does this one read past the ranges.
   if (!(beams >= 1.0f) || !std::isfinite(beams)) return pts;
   const long size = beams >= float(n) ? long(n) : long(beams);
-  const long first = size * cfg.seed_window_begin / cfg.seed_window_parts;  // exclusive
+  const long first = size * cfg.seed_window_begin / cfg.seed_window_parts;               // exclusive
   const long last = std::min(size * cfg.seed_window_end / cfg.seed_window_parts, size);  // exclusive
   for (long i = std::max(first + 1, 0L); i < last; ++i) {
     const float r = scan.ranges[size_t(i)];
@@ -253,7 +255,8 @@ std::vector<Cluster> segment(const Scan& scan, const DetectorConfig& cfg) {
   const int first = cfg.ignored_beams;
   Vec2 dir{std::cos(scan.bearing(size_t(std::max(first, 0)))), std::sin(scan.bearing(size_t(std::max(first, 0))))};
   const Vec2 turn{std::cos(scan.angle_increment), std::sin(scan.angle_increment)};
-  for (int i = first; i < n - cfg.ignored_beams; ++i, dir = {dir.x * turn.x - dir.y * turn.y, dir.x * turn.y + dir.y * turn.x}) {
+  for (int i = first; i < n - cfg.ignored_beams;
+       ++i, dir = {dir.x * turn.x - dir.y * turn.y, dir.x * turn.y + dir.y * turn.x}) {
     if (!scan.valid(size_t(i))) {
       flush();
       continue;
@@ -282,7 +285,8 @@ bool fitCandidate(Cluster* c, const DetectorConfig& cfg) {
   c->residual = residual;
   // A table's arc bulges towards the laser: its centre lies beyond its points.
   if (!(norm(c->center) > norm(c->centroid))) return false;
-  const double lo = known ? cfg.table_radius : cfg.min_table_radius, hi = known ? cfg.table_radius : cfg.max_table_radius;
+  const double lo = known ? cfg.table_radius : cfg.min_table_radius,
+               hi = known ? cfg.table_radius : cfg.max_table_radius;
   const bool size_ok = c->radius >= lo - cfg.radius_tolerance && c->radius <= hi + cfg.radius_tolerance;
   return size_ok && residual <= cfg.max_residual;
 }
@@ -372,15 +376,19 @@ Detection circleFitMode(const Scan& scan, const DetectorConfig& cfg) {
 
 const char* modeName(DetectorConfig::Mode mode) {
   switch (mode) {
-    case DetectorConfig::Mode::kReport: return "report";
-    case DetectorConfig::Mode::kSeedCode: return "seed_code";
-    case DetectorConfig::Mode::kCircleFit: break;
+    case DetectorConfig::Mode::kReport:
+      return "report";
+    case DetectorConfig::Mode::kSeedCode:
+      return "seed_code";
+    case DetectorConfig::Mode::kCircleFit:
+      break;
   }
   return "circle_fit";
 }
 
 bool parseMode(const std::string& name, DetectorConfig::Mode* mode) {
-  for (const auto m : {DetectorConfig::Mode::kCircleFit, DetectorConfig::Mode::kReport, DetectorConfig::Mode::kSeedCode})
+  for (const auto m :
+       {DetectorConfig::Mode::kCircleFit, DetectorConfig::Mode::kReport, DetectorConfig::Mode::kSeedCode})
     if (name == modeName(m)) return *mode = m, true;
   return false;
 }
@@ -399,7 +407,8 @@ double fitPolyline(const std::vector<Vec2>& pts) {
   std::vector<std::array<double, 5>> sum(n + 1, {0, 0, 0, 0, 0});
   for (size_t i = 0; i < n; ++i) {
     const Vec2 q = pts[i] - mean;
-    sum[i + 1] = {sum[i][0] + q.x, sum[i][1] + q.y, sum[i][2] + q.x * q.x, sum[i][3] + q.x * q.y, sum[i][4] + q.y * q.y};
+    sum[i + 1] = {sum[i][0] + q.x, sum[i][1] + q.y, sum[i][2] + q.x * q.x, sum[i][3] + q.x * q.y,
+                  sum[i][4] + q.y * q.y};
   }
   // Sum of squared distances of points [a, b] (inclusive) from their total-least-squares line.
   auto sse = [&](size_t a, size_t b) {
@@ -473,9 +482,12 @@ double fitCircle(const std::vector<Vec2>& pts, double fixed_radius, Vec2* center
 
 Detection detectTables(const Scan& scan, const DetectorConfig& config) {
   switch (config.mode) {
-    case DetectorConfig::Mode::kReport: return reportMode(scan, config);
-    case DetectorConfig::Mode::kSeedCode: return seedCodeMode(scan, config);
-    case DetectorConfig::Mode::kCircleFit: break;
+    case DetectorConfig::Mode::kReport:
+      return reportMode(scan, config);
+    case DetectorConfig::Mode::kSeedCode:
+      return seedCodeMode(scan, config);
+    case DetectorConfig::Mode::kCircleFit:
+      break;
   }
   return circleFitMode(scan, config);
 }

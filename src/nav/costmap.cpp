@@ -77,7 +77,8 @@ Costmap::Costmap(const Grid& map, const CostmapConfig& config) : map_(map), conf
 }
 
 bool Costmap::toCell(Vec2 p, Cell* c) const {
-  *c = {int(std::floor((p.x - map_.origin.x) / map_.resolution)), int(std::floor((p.y - map_.origin.y) / map_.resolution))};
+  *c = {int(std::floor((p.x - map_.origin.x) / map_.resolution)),
+        int(std::floor((p.y - map_.origin.y) / map_.resolution))};
   return contains(*c);
 }
 
@@ -120,15 +121,18 @@ void Costmap::updateFromScan(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& e
       const Vec2 dir = (1.0 / len) * d;
       int cx = s.x, cy = s.y;
       const int step_x = dir.x > 0 ? 1 : -1, step_y = dir.y > 0 ? 1 : -1;
-      const double delta_x = dir.x != 0 ? res / std::abs(dir.x) : inf, delta_y = dir.y != 0 ? res / std::abs(dir.y) : inf;
+      const double delta_x = dir.x != 0 ? res / std::abs(dir.x) : inf,
+                   delta_y = dir.y != 0 ? res / std::abs(dir.y) : inf;
       double next_x = dir.x != 0 ? (step_x > 0 ? 1.0 - fx : fx) * delta_x : inf;
       double next_y = dir.y != 0 ? (step_y > 0 ? 1.0 - fy : fy) * delta_y : inf;
       for (double t = 0.0; t < clear_len;) {
         uint8_t& m = marked_[index({cx, cy})];
         changed |= m != 0;
         m = 0;
-        if (next_x < next_y) t = next_x, next_x += delta_x, cx += step_x;
-        else t = next_y, next_y += delta_y, cy += step_y;
+        if (next_x < next_y)
+          t = next_x, next_x += delta_x, cx += step_x;
+        else
+          t = next_y, next_y += delta_y, cy += step_y;
         if (!contains({cx, cy})) break;
       }
     }
@@ -148,7 +152,8 @@ void Costmap::updateFromScan(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& e
   for (int dy = -reach; dy <= reach; ++dy)
     for (int dx = -reach; dx <= reach; ++dx) {
       const Cell c{rc.x + dx, rc.y + dy};
-      if (contains(c) && norm(toWorld(c) - robot) <= footprint && marked_[index(c)]) marked_[index(c)] = 0, changed = true;
+      if (contains(c) && norm(toWorld(c) - robot) <= footprint && marked_[index(c)])
+        marked_[index(c)] = 0, changed = true;
     }
   if (changed) recomputeClearance();
 }

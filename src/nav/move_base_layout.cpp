@@ -116,11 +116,12 @@ std::vector<Mapping> mappings(const ParamSource& p) {
 
 bool isMoveBaseName(const std::string& name, const ParamSource& p) {
   static const std::vector<std::string> kFlat = {
-      "base_global_planner", "base_local_planner", "recovery_behaviors", "recovery_behavior_enabled",
-      "clearing_rotation_allowed", "shutdown_costmaps", "oscillation_timeout", "oscillation_distance",
-      "max_planning_retries", "conservative_reset_dist", "make_plan_clear_costmap",
-      "make_plan_add_unreachable_goal", "restore_defaults", "controller_frequency", "planner_frequency",
-      "controller_patience", "planner_patience"};
+      "base_global_planner",       "base_local_planner",        "recovery_behaviors",
+      "recovery_behavior_enabled", "clearing_rotation_allowed", "shutdown_costmaps",
+      "oscillation_timeout",       "oscillation_distance",      "max_planning_retries",
+      "conservative_reset_dist",   "make_plan_clear_costmap",   "make_plan_add_unreachable_goal",
+      "restore_defaults",          "controller_frequency",      "planner_frequency",
+      "controller_patience",       "planner_patience"};
   if (std::find(kFlat.begin(), kFlat.end(), name) != kFlat.end()) return true;
   std::vector<std::string> spaces = {"global_costmap", "local_costmap",
                                      // the planners a Tiago or navigation-tutorial set configures

@@ -52,9 +52,9 @@ Twist PathTracker::propose(const Pose2D& pose, const Twist& measured, double dt,
     }
     phase_ = Phase::kTurning;
     // The fastest turn that can still stop at the goal heading, never slower than the minimum.
-    const double speed = std::max(c.min_in_place_vel_theta,
-                                  std::min({c.max_vel_theta, std::sqrt(2.0 * c.acc_lim_theta * std::abs(err)) * 0.8,
-                                            2.0 * std::abs(err)}));
+    const double speed = std::max(
+        c.min_in_place_vel_theta,
+        std::min({c.max_vel_theta, std::sqrt(2.0 * c.acc_lim_theta * std::abs(err)) * 0.8, 2.0 * std::abs(err)}));
     return limit({0.0, std::copysign(speed, err)}, dt);
   }
 

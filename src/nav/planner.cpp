@@ -40,7 +40,8 @@ Cell escape(const Costmap& m, Cell c, double radius) {
 
 PlanResult checkGoal(const Costmap& m, Vec2 goal) {
   Cell g;
-  if (!m.toCell(goal, &g)) return failure(PlanResult::Status::kGoalOutsideMap, describe("the goal (%.2f, %.2f) is outside the map", goal));
+  if (!m.toCell(goal, &g))
+    return failure(PlanResult::Status::kGoalOutsideMap, describe("the goal (%.2f, %.2f) is outside the map", goal));
   if (m.clearance(g) < 0.5 * m.resolution())
     return failure(PlanResult::Status::kGoalBlocked, describe("the goal (%.2f, %.2f) is in an occupied cell", goal));
   if (m.lethal(g))
@@ -56,9 +57,11 @@ PlanResult plan(const Costmap& m, Vec2 start, Vec2 goal, const PlannerConfig& co
   if (check.status != PlanResult::Status::kOk) return check;
   Cell s0, g;
   m.toCell(goal, &g);
-  if (!m.toCell(start, &s0)) return failure(PlanResult::Status::kStartOutsideMap, describe("the robot (%.2f, %.2f) is outside the map", start));
+  if (!m.toCell(start, &s0))
+    return failure(PlanResult::Status::kStartOutsideMap, describe("the robot (%.2f, %.2f) is outside the map", start));
   const Cell s = escape(m, s0, config.start_escape_radius);
-  if (m.lethal(s)) return failure(PlanResult::Status::kNoPath, describe("the robot (%.2f, %.2f) is boxed in by obstacles", start));
+  if (m.lethal(s))
+    return failure(PlanResult::Status::kNoPath, describe("the robot (%.2f, %.2f) is boxed in by obstacles", start));
 
   const int w = m.width(), h = m.height();
   const size_t n = size_t(w) * size_t(h);
@@ -110,8 +113,10 @@ PlanResult plan(const Costmap& m, Vec2 start, Vec2 goal, const PlannerConfig& co
   for (int c = target; c != -1; c = parent[size_t(c)]) r.path.push_back(m.toWorld({c % w, c / w}));
   std::reverse(r.path.begin(), r.path.end());
   // Begin at the robot's own position, not its cell's centre (before the escape step, if any).
-  if (s0 == s) r.path.front() = start;
-  else r.path.insert(r.path.begin(), start);
+  if (s0 == s)
+    r.path.front() = start;
+  else
+    r.path.insert(r.path.begin(), start);
   r.path.back() = goal;
   return r;
 }

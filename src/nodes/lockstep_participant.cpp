@@ -6,7 +6,6 @@
 
 #include <chrono>
 
-
 namespace assignment1 {
 
 namespace {
@@ -57,8 +56,10 @@ LockstepParticipant::LockstepParticipant(bool enabled, const ros::NodeHandle& nh
   // fresh one, from which the simulator, standing still, learns exactly what reached it.
   heartbeat_ = heartbeat_nh.createWallTimer(ros::WallDuration(0.5), [this](const ros::WallTimerEvent&) {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (next_ <= 0.0 && wake_.empty() && !turn_) report();
-    else if (last_report_) report_pub_.publish(last_report_);
+    if (next_ <= 0.0 && wake_.empty() && !turn_)
+      report();
+    else if (last_report_)
+      report_pub_.publish(last_report_);
   });
   heartbeat_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &heartbeat_queue_);
   heartbeat_spinner_->start();
@@ -123,8 +124,7 @@ void LockstepParticipant::onTick(const ros::MessageEvent<LockstepTick const>& ev
   if (tick->stamp.isZero()) return;
   // A turn given just before this node said it needs none, or one of an instant it is past,
   // is taken by no one: sim time has moved on.
-  if (tick->stamp < ros::Time::now() || tick->stamp.toSec() <= done_ + 1e-6 || (next_ <= 0.0 && wake_.empty()))
-    return;
+  if (tick->stamp < ros::Time::now() || tick->stamp.toSec() <= done_ + 1e-6 || (next_ <= 0.0 && wake_.empty())) return;
   turn_ = tick;
   cv_.notify_all();
 }
@@ -226,7 +226,8 @@ void LockstepParticipant::report() {
   // a moment later: wait a little for one that may have gone out.
   const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(0.05);
   for (auto it = expected_own_.begin(); it != expected_own_.end();) {
-    while (sent_[it->first] < it->second && ros::WallTime::now() < until) own_queue_.callAvailable(ros::WallDuration(0.002));
+    while (sent_[it->first] < it->second && ros::WallTime::now() < until)
+      own_queue_.callAvailable(ros::WallDuration(0.002));
     it = expected_own_.erase(it);
   }
   auto report = boost::make_shared<LockstepReport>();

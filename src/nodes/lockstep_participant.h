@@ -138,12 +138,12 @@ class LockstepParticipant {
 
   std::mutex mutex_;
   std::condition_variable cv_;
-  std::string simulator_;  // the node that sends the ticks
+  std::string simulator_;                   // the node that sends the ticks
   std::set<std::string> simulator_topics_;  // what it publishes (from its ticks)
-  LockstepTick::ConstPtr turn_;  // a turn given and not yet taken
-  bool soon_ = false;            // turnSoon since the last turn began
-  ros::WallTime turn_wait_complaint_;  // when a wait is worth a(nother) warning
-  ros::WallTime no_turn_since_;        // waitTurn has seen no turn since
+  LockstepTick::ConstPtr turn_;             // a turn given and not yet taken
+  bool soon_ = false;                       // turnSoon since the last turn began
+  ros::WallTime turn_wait_complaint_;       // when a wait is worth a(nother) warning
+  ros::WallTime no_turn_since_;             // waitTurn has seen no turn since
   double done_ = -1.0, next_ = 0.0;
   std::vector<std::string> wake_;
   std::map<std::string, uint64_t> sent_;

@@ -1,10 +1,10 @@
 #include "mission_server.h"
 
-#include <boost/make_shared.hpp>
 #include <geometry_msgs/Twist.h>
-#include <tf2_msgs/TFMessage.h>
 #include <sensor_msgs/Image.h>
+#include <tf2_msgs/TFMessage.h>
 #include <visualization_msgs/MarkerArray.h>
+#include <boost/make_shared.hpp>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -45,7 +45,8 @@ ServerConfig readServerConfig(ParamReader& p) {
   mission::MissionConfig& m = c.mission;
   mission::CorridorLawConfig& l = m.law;
   const std::string law_mode = p.text("control_law_mode", mission::modeName(l.mode));
-  if (!mission::parseMode(law_mode, &l.mode)) p.problem("control_law_mode", "must be 'centering' or 'report', got '" + law_mode + "'");
+  if (!mission::parseMode(law_mode, &l.mode))
+    p.problem("control_law_mode", "must be 'centering' or 'report', got '" + law_mode + "'");
   l.linear_velocity = p.number("linear_velocity", l.linear_velocity, 0.0, 2.0);
   l.kp = p.number("kp", l.kp, -100.0, 100.0);
   l.kd = p.number("kd", l.kd, -100.0, 100.0);
@@ -73,7 +74,8 @@ ServerConfig readServerConfig(ParamReader& p) {
   e.side_sector_max = l.side_sector_max;
   mission::DetectorConfig& d = m.detector;
   const std::string det_mode = p.text("detector_mode", mission::modeName(d.mode));
-  if (!mission::parseMode(det_mode, &d.mode)) p.problem("detector_mode", "must be 'circle_fit', 'report' or 'seed_code', got '" + det_mode + "'");
+  if (!mission::parseMode(det_mode, &d.mode))
+    p.problem("detector_mode", "must be 'circle_fit', 'report' or 'seed_code', got '" + det_mode + "'");
   d.ignored_beams = l.ignored_beams;
   d.eps = p.number("eps", d.eps, 1e-3, 100.0);
   d.min_points = p.integer("min_points", d.min_points, 1, 10000);
@@ -128,7 +130,8 @@ ServerConfig readServerConfig(ParamReader& p) {
   const std::string mb = c.move_base_action;
   std::istringstream plans(p.text("plan_topic", mb + "/plan " + mb + "/NavfnROS/plan " + mb + "/GlobalPlanner/plan"));
   for (std::string topic; plans >> topic;)  // each once: a topic listed twice would be counted twice
-    if (std::find(c.plan_topics.begin(), c.plan_topics.end(), topic) == c.plan_topics.end()) c.plan_topics.push_back(topic);
+    if (std::find(c.plan_topics.begin(), c.plan_topics.end(), topic) == c.plan_topics.end())
+      c.plan_topics.push_back(topic);
   c.lockstep_mode = readLockstepMode(p);
   c.lockstep_period = p.number("lockstep_period", c.lockstep_period, 0.01, 1e3);
   return c;
@@ -172,7 +175,7 @@ MissionServer::MissionServer(const ServerConfig& config, const ros::NodeHandle& 
       onPlan(topic, m);
     };
     plan_subs_.push_back(move_base_nh_.subscribe<nav_msgs::Path>(topic, cfg_.lockstep ? 0 : 10, cb, ros::VoidConstPtr(),
-                                                                ros::TransportHints().tcpNoDelay()));
+                                                                 ros::TransportHints().tcpNoDelay()));
     lockstep_.countReceived<nav_msgs::Path>(move_base_nh_, topic);
   }
   lockstep_.countReceived<move_base_msgs::MoveBaseActionResult>(move_base_nh_, mb + "/result", [this] {
@@ -205,9 +208,8 @@ MissionServer::MissionServer(const ServerConfig& config, const ros::NodeHandle& 
   // new goal as older than the last one (actionlib's goal-stamp rule): watch it in wall time.
   clock_watch_ = nh_.createWallTimer(ros::WallDuration(0.25), [this](const ros::WallTimerEvent&) { watchClock(); });
   ROS_INFO("mission server ready at %s (control law: %s, detector: %s, results in %s)",
-           nh_.resolveName(cfg_.action_name).c_str(),
-           mission::modeName(cfg_.mission.law.mode), mission::modeName(cfg_.mission.detector.mode),
-           cfg_.mission.result_frame.c_str());
+           nh_.resolveName(cfg_.action_name).c_str(), mission::modeName(cfg_.mission.law.mode),
+           mission::modeName(cfg_.mission.detector.mode), cfg_.mission.result_frame.c_str());
   if (cfg_.lockstep) ROS_INFO("taking part in the simulator's lockstep");
 }
 
@@ -240,8 +242,9 @@ void MissionServer::watchClock() {
   server_.reset();
   server_ = makeActionServer();
   server_->start();
-  ROS_WARN("sim time went back (did the simulator restart?): the action server was restarted, so that new "
-           "goals are not refused as older than the last one");
+  ROS_WARN(
+      "sim time went back (did the simulator restart?): the action server was restarted, so that new "
+      "goals are not refused as older than the last one");
 }
 
 void MissionServer::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
@@ -284,7 +287,8 @@ void MissionServer::onTuning(ServerTuningConfig& config, uint32_t level) {
   const std::string changes = tuningChanges(tuning_, config);
   tuning_ = config;
   if (level == ~0u) {  // the first call, from setCallback: the parameters as read at start
-    if (!changes.empty()) ROS_WARN("live tuning starts from other values than the parameters read: %s", changes.c_str());
+    if (!changes.empty())
+      ROS_WARN("live tuning starts from other values than the parameters read: %s", changes.c_str());
   } else if (!changes.empty()) {
     ROS_INFO("live tuning: %s", changes.c_str());
   }
@@ -336,7 +340,8 @@ bool MissionServer::locateLaser(const std::string& frame, double stamp, Pose2D* 
   try {
     const geometry_msgs::TransformStamped t =
         // In lockstep the data is in before the turn, and sim time stands still: no wait.
-        tf_.lookupTransform(cfg_.mission.result_frame, frame, ros::Time(stamp), ros::Duration(cfg_.lockstep ? 0.0 : 1.0));
+        tf_.lookupTransform(cfg_.mission.result_frame, frame, ros::Time(stamp),
+                            ros::Duration(cfg_.lockstep ? 0.0 : 1.0));
     *laser = ros_conversions::toPose2D(t.transform);
     return true;
   } catch (const tf2::TransformException& e) {
@@ -406,8 +411,10 @@ bool MissionServer::apply(const mission::Mission::Step& step) {
 
 void MissionServer::endTurn(double next) {
   if (next <= 0.0) lockstep_.wakeOn({});
-  if (in_turn_) lockstep_.finishTurn(turn_time_, next);
-  else lockstep_.schedule(next);
+  if (in_turn_)
+    lockstep_.finishTurn(turn_time_, next);
+  else
+    lockstep_.schedule(next);
   in_turn_ = false;
 }
 
@@ -462,8 +469,9 @@ void MissionServer::execute(ActionServer* server, const InfoGoalConstPtr& goal) 
   }
   law_mode_ = config.law.mode;
   detector_mode_ = config.detector.mode;
-  mission::Mission mission(config, [this](const std::string& frame, double stamp, Pose2D* laser,
-                                          std::string* why) { return locateLaser(frame, stamp, laser, why); });
+  mission::Mission mission(config, [this](const std::string& frame, double stamp, Pose2D* laser, std::string* why) {
+    return locateLaser(frame, stamp, laser, why);
+  });
   // Lockstep: a turn at each scan while scans steer the mission, at move_base's result, and
   // every lockstep_period; the mission sees only what came before the turn, and sim time
   // stands still until the turn is done.
@@ -505,10 +513,17 @@ void MissionServer::execute(ActionServer* server, const InfoGoalConstPtr& goal) 
           if (cfg_.plot_in_map) recordPath(e.scan->header.stamp.toSec());
           over = apply(mission.onScan(ros_conversions::toScan(*e.scan), e.scan->header.frame_id, now()));
           break;
-        case Event::Kind::kRejectedScan: over = apply(mission.onRejectedScan(e.text, now())); break;
-        case Event::Kind::kMoveBaseFeedback: over = apply(mission.onMoveBaseFeedback(e.robot, now())); break;
-        case Event::Kind::kMoveBaseDone: over = apply(mission.onMoveBaseDone(e.succeeded, e.state, e.text, now())); break;
-        case Event::Kind::kPlan: break;  // applied above
+        case Event::Kind::kRejectedScan:
+          over = apply(mission.onRejectedScan(e.text, now()));
+          break;
+        case Event::Kind::kMoveBaseFeedback:
+          over = apply(mission.onMoveBaseFeedback(e.robot, now()));
+          break;
+        case Event::Kind::kMoveBaseDone:
+          over = apply(mission.onMoveBaseDone(e.succeeded, e.state, e.text, now()));
+          break;
+        case Event::Kind::kPlan:
+          break;  // applied above
         case Event::Kind::kTuning:
           mission.setLawConfig(e.tuning->law);
           mission.setDetectorConfig(e.tuning->detector);
@@ -526,9 +541,12 @@ void MissionServer::execute(ActionServer* server, const InfoGoalConstPtr& goal) 
     }
     const bool stalled = cfg_.clock_stall_timeout > 0.0 && ros::Time::isSimTime() &&
                          (wall - last_time_change).toSec() > cfg_.clock_stall_timeout;
-    if (goal_server_->isPreemptRequested() || !ros::ok()) over = apply(mission.cancel());
-    else if (stalled) over = apply(mission.onClockStalled(cfg_.clock_stall_timeout));
-    else if (in_turn_ || !lockstep_.enabled()) over = apply(mission.tick(now(), move_base_.isServerConnected()));
+    if (goal_server_->isPreemptRequested() || !ros::ok())
+      over = apply(mission.cancel());
+    else if (stalled)
+      over = apply(mission.onClockStalled(cfg_.clock_stall_timeout));
+    else if (in_turn_ || !lockstep_.enabled())
+      over = apply(mission.tick(now(), move_base_.isServerConnected()));
     if (!over && in_turn_) {
       wake();
       endTurn(turn_time_ + cfg_.lockstep_period);
@@ -545,8 +563,8 @@ bool MissionServer::mapPicture(const mission::Mission::Step& step, mission::MapP
   const ros::Time stamp(step.scan_stamp);
   try {
     // The tables and the laser come in result_frame; the picture is in the global frame.
-    const Pose2D to_map = ros_conversions::toPose2D(
-        tf_.lookupTransform(cfg_.global_frame, cfg_.mission.result_frame, stamp).transform);
+    const Pose2D to_map =
+        ros_conversions::toPose2D(tf_.lookupTransform(cfg_.global_frame, cfg_.mission.result_frame, stamp).transform);
     in->laser = to_map.compose(step.laser);
     for (const mission::Table& t : step.tables) in->tables.push_back({to_map.transform(t.position), t.radius});
     in->robot = ros_conversions::toPose2D(tf_.lookupTransform(cfg_.global_frame, cfg_.base_frame, stamp).transform);
@@ -559,10 +577,13 @@ bool MissionServer::mapPicture(const mission::Mission::Step& step, mission::MapP
     std::lock_guard<std::mutex> lock(mutex_);
     map = map_;
   }
-  if (map && map->header.frame_id == cfg_.global_frame) in->map = ros_conversions::toGrid(*map);
-  else if (map) ROS_WARN("the map is in %s, not %s: the picture is drawn without it", map->header.frame_id.c_str(),
-                         cfg_.global_frame.c_str());
-  else ROS_WARN("no map on %s: the picture is drawn without one", map_sub_.getTopic().c_str());
+  if (map && map->header.frame_id == cfg_.global_frame)
+    in->map = ros_conversions::toGrid(*map);
+  else if (map)
+    ROS_WARN("the map is in %s, not %s: the picture is drawn without it", map->header.frame_id.c_str(),
+             cfg_.global_frame.c_str());
+  else
+    ROS_WARN("no map on %s: the picture is drawn without one", map_sub_.getTopic().c_str());
   in->path = path_.poses();
   in->pose_b = pose_b_;
   in->detection = step.detection;
@@ -597,8 +618,10 @@ void MissionServer::publishPictures(const mission::Mission::Step& step) {
     header.frame_id = step.scan_frame;
   }
   try {
-    if (cv::imwrite(cfg_.plot_path, img)) ROS_INFO("cluster image written to %s", cfg_.plot_path.c_str());
-    else ROS_WARN("could not write the cluster image to %s", cfg_.plot_path.c_str());
+    if (cv::imwrite(cfg_.plot_path, img))
+      ROS_INFO("cluster image written to %s", cfg_.plot_path.c_str());
+    else
+      ROS_WARN("could not write the cluster image to %s", cfg_.plot_path.c_str());
   } catch (const cv::Exception& e) {
     ROS_WARN("could not write the cluster image to %s: %s", cfg_.plot_path.c_str(), e.what());
   }

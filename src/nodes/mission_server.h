@@ -7,10 +7,10 @@
 #include <actionlib/client/simple_action_client.h>
 #include <actionlib/server/simple_action_server.h>
 #include <dynamic_reconfigure/server.h>
-#include <ros/callback_queue.h>
 #include <move_base_msgs/MoveBaseAction.h>
-#include <nav_msgs/Path.h>
 #include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Path.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 #include <tf2_ros/buffer.h>
@@ -26,28 +26,28 @@
 #include "assignment1/mission/cluster_plot.h"
 #include "assignment1/mission/mission.h"
 #include "lockstep_participant.h"
-#include "tf_feed.h"
 #include "param_reader.h"
+#include "tf_feed.h"
 
 namespace assignment1 {
 
 struct ServerConfig {
   mission::MissionConfig mission;
-  std::string global_frame = "map";  // Pose_B's frame
-  double feedback_grace = 0.2;       // wall s between the last feedback line and the result
-  double clock_stall_timeout = 5.0;  // wall s of sim time standing still during a goal: abort; 0: never
-  std::string plot_path;             // default: $ROS_HOME/assignment1_clusters.png
-  mission::PlotConfig plot;           // the robot view
-  mission::MapPlotConfig map_plot;    // the map view
-  bool plot_in_map = true;            // plot_view: map (over the occupancy map) or robot
+  std::string global_frame = "map";      // Pose_B's frame
+  double feedback_grace = 0.2;           // wall s between the last feedback line and the result
+  double clock_stall_timeout = 5.0;      // wall s of sim time standing still during a goal: abort; 0: never
+  std::string plot_path;                 // default: $ROS_HOME/assignment1_clusters.png
+  mission::PlotConfig plot;              // the robot view
+  mission::MapPlotConfig map_plot;       // the map view
+  bool plot_in_map = true;               // plot_view: map (over the occupancy map) or robot
   std::string base_frame = "base_link";  // the robot's frame: its path and disc in the picture
-  double plot_path_spacing = 0.05;    // m between the path's poses kept for the picture
-  std::string action_name = "info";  // where Info.action is served (the seed's client's name)
+  double plot_path_spacing = 0.05;       // m between the path's poses kept for the picture
+  std::string action_name = "info";      // where Info.action is served (the seed's client's name)
   std::string move_base_action = "move_base";
   std::vector<std::string> plan_topics;  // move_base's global plan (nav_msgs/Path) on any of these; none: none
   LockstepMode lockstep_mode = LockstepMode::kFollow;  // ~lockstep: true, false, auto (README "Lockstep")
-  bool lockstep = false;          // taking part (lockstep_mode resolved when the node starts)
-  double lockstep_period = 0.25;  // sim s between turns while a goal runs, besides one per scan
+  bool lockstep = false;                               // taking part (lockstep_mode resolved when the node starts)
+  double lockstep_period = 0.25;                       // sim s between turns while a goal runs, besides one per scan
 };
 
 /// Every private parameter of the server, with its default (config/server.yaml lists them).
@@ -82,7 +82,7 @@ class MissionServer {
     Vec2 robot;
     std::vector<Vec2> plan;
     bool succeeded = false;
-    std::string state, text;  // move_base's state and text; why a scan was rejected
+    std::string state, text;                               // move_base's state and text; why a scan was rejected
     std::shared_ptr<const mission::MissionConfig> tuning;  // live tuning: the law and detector to use
   };
 
@@ -123,8 +123,8 @@ class MissionServer {
   ros::NodeHandle nh_, pnh_;
   ros::CallbackQueue move_base_queue_;  // move_base's news on a queue and thread of their own
   LockstepParticipant lockstep_;        //   (declared first: lockstep_ subscribes on it)
-  bool no_delay_;  // noDelayInputs() ran, before the tf listener and move_base client subscribe
-  bool in_turn_ = false;  // the goal thread is in a lockstep turn, at turn_time_
+  bool no_delay_;                       // noDelayInputs() ran, before the tf listener and move_base client subscribe
+  bool in_turn_ = false;                // the goal thread is in a lockstep turn, at turn_time_
   double turn_time_ = 0.0;
   tf2_ros::Buffer tf_;
   TfFeed listener_;  // on nh_'s queue, served by one thread (lockstep counts)
@@ -135,7 +135,7 @@ class MissionServer {
   ActionServer* goal_server_ = nullptr;  // the one whose goal thread runs execute(); only that thread uses it
   ros::WallTime last_feedback_;          // when the goal thread last sent a feedback line
   ros::WallTimer clock_watch_;
-  ros::Time clock_seen_;     // sim time at the last look of watchClock
+  ros::Time clock_seen_;      // sim time at the last look of watchClock
   bool jumped_back_ = false;  // it went back since; the action server is to be restarted
   ros::Publisher cmd_pub_, image_pub_, markers_pub_;
   ros::Subscriber scan_sub_;
@@ -145,10 +145,10 @@ class MissionServer {
   // the configuration the next goal starts with (under mutex_); a running goal gets each change
   // through the event queue, at its next turn.
   mission::MissionConfig live_;
-  ServerTuningConfig tuning_;  // as last reported (the callback's thread only)
-  mission::CorridorLawConfig::Mode law_mode_{};  // the running goal's (its thread only)
+  ServerTuningConfig tuning_;                      // as last reported (the callback's thread only)
+  mission::CorridorLawConfig::Mode law_mode_{};    // the running goal's (its thread only)
   mission::DetectorConfig::Mode detector_mode_{};  // likewise, for the picture's title
-  ros::Publisher terms_pub_;   // ~corridor_law_terms: not a lockstep input of anyone
+  ros::Publisher terms_pub_;                       // ~corridor_law_terms: not a lockstep input of anyone
   ros::CallbackQueue tuning_queue_;
   boost::recursive_mutex tuning_mutex_;
   std::unique_ptr<dynamic_reconfigure::Server<ServerTuningConfig>> tuning_server_;

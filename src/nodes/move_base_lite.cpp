@@ -1,14 +1,14 @@
 #include "move_base_lite.h"
 
-#include <boost/make_shared.hpp>
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Path.h>
-#include <tf2_msgs/TFMessage.h>
 #include <ros/network.h>
-#include <xmlrpcpp/XmlRpcClient.h>
 #include <tf2/LinearMath/Matrix3x3.h>
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
+#include <tf2_msgs/TFMessage.h>
+#include <xmlrpcpp/XmlRpcClient.h>
+#include <boost/make_shared.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -35,7 +35,6 @@ bool isPlanarQuaternion(const geometry_msgs::Quaternion& q) {
   return std::abs(up.z() - 1.0) < 1e-3;
 }
 
-
 // ---- move_base's parameter layout (README "move_base_lite", "Two parameter layouts") ----
 namespace layout = nav::move_base_layout;
 
@@ -59,7 +58,8 @@ layout::ParamSource paramSource(const ros::NodeHandle& nh) {
     for (int i = 0; i < list.size(); ++i) {
       XmlRpc::XmlRpcValue& e = list[i];
       if (e.getType() != XmlRpc::XmlRpcValue::TypeStruct || !e.hasMember("name") || !e.hasMember("type")) continue;
-      if (e["name"].getType() != XmlRpc::XmlRpcValue::TypeString || e["type"].getType() != XmlRpc::XmlRpcValue::TypeString)
+      if (e["name"].getType() != XmlRpc::XmlRpcValue::TypeString ||
+          e["type"].getType() != XmlRpc::XmlRpcValue::TypeString)
         continue;
       out.push_back({std::string(e["name"]), std::string(e["type"])});
     }
@@ -171,7 +171,8 @@ void listIgnoredMoveBaseParams(ParamReader& p) {
     ignored.push_back("~" + name);
     p.known(name);
   }
-  if (!ignored.empty()) ROS_WARN("ignoring move_base parameters this node does not implement: %s", join(ignored).c_str());
+  if (!ignored.empty())
+    ROS_WARN("ignoring move_base parameters this node does not implement: %s", join(ignored).c_str());
 }
 
 }  // namespace
@@ -229,7 +230,8 @@ MoveBaseLite::MoveBaseLite(MoveBaseLiteConfig config, const ros::NodeHandle& nh,
       lockstep_(cfg_.lockstep, nh_, pnh_.getNamespace()),
       no_delay_(noDelayTf(lockstep_, nh_)),
       listener_(tf_, nh_, cfg_.lockstep ? 0 : 100),  // lockstep: drop none (tf_feed.h)
-      server_(nh_, "move_base", [this](const MoveBaseGoalConstPtr& goal) { execute(goal); }, false) {
+      server_(
+          nh_, "move_base", [this](const MoveBaseGoalConstPtr& goal) { execute(goal); }, false) {
   // The listener's queue is nh_'s, which one thread serves (ros::spin, or sim_stack's spinner): lookups may wait.
   tf_.setUsingDedicatedThread(true);
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
@@ -241,9 +243,11 @@ MoveBaseLite::MoveBaseLite(MoveBaseLiteConfig config, const ros::NodeHandle& nh,
   map_sub_ = nh_.subscribe("map", 1, &MoveBaseLite::onMap, this, ros::TransportHints().tcpNoDelay());
   scan_sub_ = nh_.subscribe("scan", 1, &MoveBaseLite::onScan, this, ros::TransportHints().tcpNoDelay());
   odom_sub_ = nh_.subscribe("odom", 1, &MoveBaseLite::onOdom, this, ros::TransportHints().tcpNoDelay());
-  collisions_sub_ = nh_.subscribe("collisions", 1, &MoveBaseLite::onCollisions, this, ros::TransportHints().tcpNoDelay());
+  collisions_sub_ =
+      nh_.subscribe("collisions", 1, &MoveBaseLite::onCollisions, this, ros::TransportHints().tcpNoDelay());
   simple_goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &MoveBaseLite::onSimpleGoal, this);
-  goal_sender_sub_ = nh_.subscribe("move_base/goal", 10, &MoveBaseLite::onGoalSent, this, ros::TransportHints().tcpNoDelay());
+  goal_sender_sub_ =
+      nh_.subscribe("move_base/goal", 10, &MoveBaseLite::onGoalSent, this, ros::TransportHints().tcpNoDelay());
   if (cfg_.sender_check_period > 0.0) {
     ros::NodeHandle sender_nh(nh_);
     sender_nh.setCallbackQueue(&sender_queue_);
@@ -300,8 +304,8 @@ MoveBaseLite::~MoveBaseLite() {
 void MoveBaseLite::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
   const Grid m = ros_conversions::toGrid(*msg);
   if (m.width <= 0 || m.height <= 0 || !(m.resolution > 0) || m.cells.size() != size_t(m.width) * size_t(m.height)) {
-    ROS_ERROR("ignoring a malformed map (%d x %d cells, %zu values, resolution %g)", m.width, m.height,
-              m.cells.size(), m.resolution);
+    ROS_ERROR("ignoring a malformed map (%d x %d cells, %zu values, resolution %g)", m.width, m.height, m.cells.size(),
+              m.resolution);
     return;
   }
   if (std::abs(ros_conversions::yawOf(msg->info.origin.orientation)) > 1e-6)
@@ -364,7 +368,8 @@ void MoveBaseLite::updateCostmap(const Pose2D& robot) {
 
 bool MoveBaseLite::robotPose(Pose2D* pose, std::string* why) {
   try {
-    const geometry_msgs::TransformStamped t = tf_.lookupTransform(cfg_.global_frame, cfg_.robot_base_frame, ros::Time(0));
+    const geometry_msgs::TransformStamped t =
+        tf_.lookupTransform(cfg_.global_frame, cfg_.robot_base_frame, ros::Time(0));
     *pose = ros_conversions::toPose2D(t.transform);
     return true;
   } catch (const tf2::TransformException& e) {
@@ -549,7 +554,8 @@ void MoveBaseLite::execute(const MoveBaseGoalConstPtr& first) {
         std::lock_guard<std::mutex> lock(mutex_);
         if (gone_sender_ == latest_goal_sender_) gone = gone_sender_;  // not a newer goal's sender
       }
-      if (!gone.empty()) return abort("The node that sent this goal (" + gone + ") left the ROS graph: the goal was dropped");
+      if (!gone.empty())
+        return abort("The node that sent this goal (" + gone + ") left the ROS graph: the goal was dropped");
     }
     const ros::Time now = ros::Time::now();
     nav::Navigator::Step step;
@@ -564,7 +570,8 @@ void MoveBaseLite::execute(const MoveBaseGoalConstPtr& first) {
     }
     if (collisionCount() > collisions_at_start) return abort("The robot base reported a collision");
     const bool stale = last_scan.isZero() || (now - last_scan).toSec() > cfg_.scan_timeout;
-    if (stale && !warned_stale) ROS_WARN("no fresh scan on %s: stopped until one arrives", scan_sub_.getTopic().c_str());
+    if (stale && !warned_stale)
+      ROS_WARN("no fresh scan on %s: stopped until one arrives", scan_sub_.getTopic().c_str());
     warned_stale = stale;
     const bool have_pose = robotPose(&pose, &why);
     if (!have_pose) {

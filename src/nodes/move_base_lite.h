@@ -24,19 +24,19 @@
 #include "assignment1/nav/costmap.h"
 #include "assignment1/nav/navigator.h"
 #include "lockstep_participant.h"
-#include "tf_feed.h"
 #include "param_reader.h"
+#include "tf_feed.h"
 
 namespace assignment1 {
 
 struct MoveBaseLiteConfig {
   double controller_frequency = 20.0;
-  double scan_timeout = 1.0;  // s: an older scan is stale, the robot stops
+  double scan_timeout = 1.0;         // s: an older scan is stale, the robot stops
   double sender_check_period = 1.0;  // wall s between checks that the goal's sender is still in the graph; 0: never
-  double map_timeout = 10.0;  // s: how long a goal waits for the first map
+  double map_timeout = 10.0;         // s: how long a goal waits for the first map
   std::string global_frame = "map", robot_base_frame = "base_footprint";
   LockstepMode lockstep_mode = LockstepMode::kFollow;  // ~lockstep: true, false, auto (README "Lockstep")
-  bool lockstep = false;  // taking part (lockstep_mode resolved when the node starts)
+  bool lockstep = false;                               // taking part (lockstep_mode resolved when the node starts)
   nav::CostmapConfig costmap;
   nav::NavigatorConfig navigator;
 };
@@ -95,7 +95,7 @@ class MoveBaseLite {
   MoveBaseLiteConfig cfg_;
   ros::NodeHandle nh_, pnh_;
   LockstepParticipant lockstep_;
-  bool no_delay_;  // noDelayTf ran, before the tf listener subscribes
+  bool no_delay_;         // noDelayTf ran, before the tf listener subscribes
   bool in_turn_ = false;  // the goal's thread is in a lockstep turn, at turn_time_
   double turn_time_ = 0.0;
   tf2_ros::Buffer tf_;

@@ -51,7 +51,8 @@ class ParamReader {
   int integer(const std::string& name, int fallback, int lo, int hi) {
     int v = fallback;
     if (!read(name, fallback, &v)) return problem(name, "expected an integer"), fallback;
-    if (v < lo || v > hi) problem(name, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(v));
+    if (v < lo || v > hi)
+      problem(name, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(v));
     return v;
   }
 
@@ -89,8 +90,7 @@ class ParamReader {
     const std::string ns = nh_.getNamespace();
     const std::string prefix = ns == "/" ? ns : ns + "/";
     for (const std::string& key : std::set<std::string>(all.begin(), all.end()))
-      if (key.size() > prefix.size() && key.compare(0, prefix.size(), prefix) == 0 && !isKnown(key))
-        out.push_back(key);
+      if (key.size() > prefix.size() && key.compare(0, prefix.size(), prefix) == 0 && !isKnown(key)) out.push_back(key);
     return out;
   }
 
@@ -138,8 +138,8 @@ class ParamReader {
   ros::NodeHandle nh_;
   std::vector<std::string> problems_;
   std::map<std::string, std::string> from_;  // resolved name -> the parameter its value came from
-  std::set<std::string> read_;                // resolved names asked for
-  mutable std::set<std::string> warned_;      // unknown names already warned about
+  std::set<std::string> read_;               // resolved names asked for
+  mutable std::set<std::string> warned_;     // unknown names already warned about
 };
 
 }  // namespace assignment1

@@ -46,7 +46,8 @@ class ScanSelfFilter {
     Pose2D laser;
     try {
       // The laser is fixed to the base: the latest transform is the one at the scan's stamp.
-      laser = ros_conversions::toPose2D(tf_.lookupTransform(cfg_.base_frame, msg->header.frame_id, ros::Time(0)).transform);
+      laser =
+          ros_conversions::toPose2D(tf_.lookupTransform(cfg_.base_frame, msg->header.frame_id, ros::Time(0)).transform);
     } catch (const tf2::TransformException& e) {
       ROS_WARN_THROTTLE(5.0, "dropping a scan on %s: %s", sub_.getTopic().c_str(), e.what());
       return;

@@ -13,10 +13,14 @@ using DetectorMode = mission::DetectorConfig::Mode;
 std::string text(const boost::any& v) {
   std::ostringstream s;
   s.precision(12);
-  if (const double* d = boost::any_cast<double>(&v)) s << *d;
-  else if (const int* i = boost::any_cast<int>(&v)) s << *i;
-  else if (const std::string* t = boost::any_cast<std::string>(&v)) s << *t;
-  else if (const bool* b = boost::any_cast<bool>(&v)) s << (*b ? "true" : "false");
+  if (const double* d = boost::any_cast<double>(&v))
+    s << *d;
+  else if (const int* i = boost::any_cast<int>(&v))
+    s << *i;
+  else if (const std::string* t = boost::any_cast<std::string>(&v))
+    s << *t;
+  else if (const bool* b = boost::any_cast<bool>(&v))
+    s << (*b ? "true" : "false");
   return s.str();
 }
 }  // namespace

@@ -33,7 +33,8 @@ namespace {
 bool masterEndsWithOurLaunch() {
   XmlRpc::XmlRpcValue args, result, payload;
   args[0] = ros::this_node::getName();
-  if (!ros::master::execute("getPid", args, result, payload, false) || payload.getType() != XmlRpc::XmlRpcValue::TypeInt)
+  if (!ros::master::execute("getPid", args, result, payload, false) ||
+      payload.getType() != XmlRpc::XmlRpcValue::TypeInt)
     return false;
   const auto read = [](const std::string& path) {
     std::ifstream f(path);
@@ -107,9 +108,9 @@ int main(int argc, char** argv) {
     return true;
   };
   std::thread starter([&] {
-    if (!move_base_name.empty() &&
-        !host(&move_base, &move_base_host, move_base_name, {{"collisions", private_nh.resolveName("collisions")}, {"cmd_vel", "nav_vel"}},
-              assignment1::readMoveBaseLiteConfig))
+    if (!move_base_name.empty() && !host(&move_base, &move_base_host, move_base_name,
+                                         {{"collisions", private_nh.resolveName("collisions")}, {"cmd_vel", "nav_vel"}},
+                                         assignment1::readMoveBaseLiteConfig))
       return;
     if (!server_name.empty()) host(&server, &server_host, server_name, {}, assignment1::readServerConfig);
   });

@@ -1,6 +1,5 @@
 #include "simulator_ros.h"
 
-#include <boost/make_shared.hpp>
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/callback_queue.h>
@@ -8,6 +7,7 @@
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/LaserScan.h>
 #include <std_msgs/UInt32.h>
+#include <boost/make_shared.hpp>
 
 #include <algorithm>
 #include <csignal>
@@ -36,8 +36,8 @@ std::string resolveWorld(const std::string& world) {
   return ros::package::getPath("assignment1") + "/worlds/" + world + ".yaml";
 }
 
-geometry_msgs::TransformStamped transform(const std::string& parent, const std::string& child,
-                                          const Pose2D& p, double z, const ros::Time& stamp) {
+geometry_msgs::TransformStamped transform(const std::string& parent, const std::string& child, const Pose2D& p,
+                                          double z, const ros::Time& stamp) {
   geometry_msgs::TransformStamped t;
   t.header.stamp = stamp;
   t.header.frame_id = parent;
@@ -115,8 +115,10 @@ SimulatorConfig readSimulatorConfig(ParamReader& p) {
   // gazebo: the laser as the course's Gazebo publishes TIAGo's (no noise, every beam cast at
   // once); realistic: the real TiM571's range noise and rotating mirror (README "Laser").
   const std::string model = p.text("laser_model", "gazebo");
-  if (model == "gazebo") z.noise_stddev = 0.0, z.sweep = false, z.chassis_segments = sim::tiagoChassis();
-  else if (model != "realistic") p.problem("laser_model", "must be 'gazebo' or 'realistic', got '" + model + "'");
+  if (model == "gazebo")
+    z.noise_stddev = 0.0, z.sweep = false, z.chassis_segments = sim::tiagoChassis();
+  else if (model != "realistic")
+    p.problem("laser_model", "must be 'gazebo' or 'realistic', got '" + model + "'");
   // Unset: the model's (NaN: not written back, since it depends on laser_model).
   const double noise = p.number("laser_noise_stddev", NAN, 0.0, 10.0);
   if (!std::isnan(noise)) z.noise_stddev = noise;
@@ -143,10 +145,9 @@ std::unique_ptr<sim::Simulation> loadSimulation(const SimulatorConfig& c) {
     return nullptr;
   }
   const sim::World& w = sim->world();
-  ROS_INFO("world '%s' from %s: %zu obstacles, start (%.3f, %.3f, %.3f rad), real-time factor %g%s%s",
-           w.name.c_str(), c.world_path.c_str(), w.obstacles.size(), w.start.x, w.start.y, w.start.yaw,
-           c.real_time_factor, c.real_time_factor == 0.0 ? " (as fast as possible)" : "",
-           c.lockstep ? ", lockstep" : "");
+  ROS_INFO("world '%s' from %s: %zu obstacles, start (%.3f, %.3f, %.3f rad), real-time factor %g%s%s", w.name.c_str(),
+           c.world_path.c_str(), w.obstacles.size(), w.start.x, w.start.y, w.start.yaw, c.real_time_factor,
+           c.real_time_factor == 0.0 ? " (as fast as possible)" : "", c.lockstep ? ", lockstep" : "");
   return sim;
 }
 
@@ -170,7 +171,8 @@ SimulatorNode::SimulatorNode(SimulatorConfig config, std::unique_ptr<sim::Simula
   truth_pub_ = nh_.advertise<nav_msgs::Odometry>("base_pose_ground_truth", queue);
   tf_pub_ = nh_.advertise<tf2_msgs::TFMessage>("/tf", cfg_.lockstep ? sim::kLockstepPublisherQueue : 100);
   map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, /*latch=*/true);
-  collisions_pub_ = pnh_.advertise<std_msgs::UInt32>("collisions", cfg_.lockstep ? sim::kLockstepPublisherQueue : 1, /*latch=*/true);
+  collisions_pub_ =
+      pnh_.advertise<std_msgs::UInt32>("collisions", cfg_.lockstep ? sim::kLockstepPublisherQueue : 1, /*latch=*/true);
   std::set<std::string> cmd_topics;
   for (size_t i = 0; i < twist_mux_.inputs().size(); ++i) {
     const boost::function<void(const ros::MessageEvent<geometry_msgs::Twist const>&)> cb =
@@ -181,8 +183,8 @@ SimulatorNode::SimulatorNode(SimulatorConfig config, std::unique_ptr<sim::Simula
   }
   if (cfg_.lockstep) {
     lockstep_ = std::make_unique<sim::LockstepScheduler>(ros::this_node::getName(), cmd_topics);
-    report_sub_ = nh_.subscribe("lockstep/report", 0, &SimulatorNode::onLockstepReport, this,
-                                ros::TransportHints().tcpNoDelay());
+    report_sub_ =
+        nh_.subscribe("lockstep/report", 0, &SimulatorNode::onLockstepReport, this, ros::TransportHints().tcpNoDelay());
   }
   reset_srv_ = pnh_.advertiseService("reset", &SimulatorNode::onReset, this);
   set_pose_srv_ = pnh_.advertiseService("set_pose", &SimulatorNode::onSetPose, this);
@@ -241,8 +243,10 @@ int SimulatorNode::run() {
     ++step;
     // In lockstep every node would receive 100 ticks per sim second that nothing waits for:
     // there /clock goes out at each turn's instant, and 0.1 s of sim time after the last.
-    if (!lockstep_ || idle_paced || (now() - clock_sent_).toSec() > 0.1 - 1e-6) publishClock();
-    else setOwnTime();
+    if (!lockstep_ || idle_paced || (now() - clock_sent_).toSec() > 0.1 - 1e-6)
+      publishClock();
+    else
+      setOwnTime();
     if (lockstep_) {
       // The first turn due at this instant hears of it before the instant's data, which it
       // waits for: its wake-up overlaps their transfer.
@@ -256,8 +260,8 @@ int SimulatorNode::run() {
       if (const std::string turn = lockstep_->nextTurn(sim_->time(), coming); !turn.empty()) publishTick(turn, coming);
     }
     if (!ev.collision.empty()) {
-      ROS_WARN("collision with %s at (%.3f, %.3f): the robot stopped at contact (%u so far)",
-               ev.collision.c_str(), sim_->pose().x, sim_->pose().y, sim_->collisions());
+      ROS_WARN("collision with %s at (%.3f, %.3f): the robot stopped at contact (%u so far)", ev.collision.c_str(),
+               sim_->pose().x, sim_->pose().y, sim_->collisions());
       publishCollisions();
     }
     if (step % odom_every_ == 0) publishOdometry();
@@ -272,7 +276,8 @@ int SimulatorNode::run() {
       // Pace against the wall clock; after a stall, re-anchor instead of racing to catch up.
       const ros::WallTime due = anchor + ros::WallDuration((sim_->time() - sim0) / rtf);
       const ros::WallTime now = ros::WallTime::now();
-      if (due > now) (due - now).sleep();
+      if (due > now)
+        (due - now).sleep();
       else if ((now - due).toSec() > 1.0) {
         anchor = now;
         sim0 = sim_->time();
@@ -297,9 +302,10 @@ bool SimulatorNode::settleInstant() {
     const std::string why = lockstep_->blocker(now, wall, &who);
     if (!who.empty()) {
       if (lockstep_->waitedFor(who, wall) > cfg_.lockstep_timeout) {
-        ROS_WARN("lockstep: dropped %s, which kept sim time waiting for %.1f s of wall time (%s); the simulation "
-                 "goes on without waiting for it",
-                 who.c_str(), cfg_.lockstep_timeout, why.c_str());
+        ROS_WARN(
+            "lockstep: dropped %s, which kept sim time waiting for %.1f s of wall time (%s); the simulation "
+            "goes on without waiting for it",
+            who.c_str(), cfg_.lockstep_timeout, why.c_str());
         lockstep_->drop(who);
         continue;
       }
@@ -380,7 +386,8 @@ void SimulatorNode::onLockstepReport(const LockstepReport::ConstPtr& m) {
   r.done = m->done.isZero() ? -1.0 : m->done.toSec();
   r.next = m->next.toSec();
   r.wake_topics = m->wake_topics;
-  for (size_t i = 0; i < m->sent_topics.size() && i < m->sent_counts.size(); ++i) r.sent[m->sent_topics[i]] = m->sent_counts[i];
+  for (size_t i = 0; i < m->sent_topics.size() && i < m->sent_counts.size(); ++i)
+    r.sent[m->sent_topics[i]] = m->sent_counts[i];
   r.inputs.insert(m->input_topics.begin(), m->input_topics.end());
   const size_t n = std::min({m->received_topics.size(), m->received_publishers.size(), m->received_counts.size()});
   for (size_t i = 0; i < n; ++i) r.received[{m->received_topics[i], m->received_publishers[i]}] = m->received_counts[i];
@@ -400,9 +407,9 @@ void SimulatorNode::onLockstepReport(const LockstepReport::ConstPtr& m) {
         sim::lockstepTickTopic(node), 10, [this, node](const ros::SingleSubscriberPublisher& pub) {
           LockstepTick hello;
           hello.node = node;
-          for (const std::string& topic : {scan_pub_.getTopic(), odom_pub_.getTopic(), truth_pub_.getTopic(),
-                                           tf_pub_.getTopic(), map_pub_.getTopic(), collisions_pub_.getTopic(),
-                                           std::string("/tf_static")}) {
+          for (const std::string& topic :
+               {scan_pub_.getTopic(), odom_pub_.getTopic(), truth_pub_.getTopic(), tf_pub_.getTopic(),
+                map_pub_.getTopic(), collisions_pub_.getTopic(), std::string("/tf_static")}) {
             const auto it = published_.find(topic);
             hello.topics.push_back(topic);
             hello.counts.push_back(it == published_.end() ? 0 : it->second);

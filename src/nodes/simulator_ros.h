@@ -7,8 +7,8 @@
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <std_srvs/Empty.h>
-#include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_msgs/TFMessage.h>
+#include <tf2_ros/static_transform_broadcaster.h>
 
 #include <cmath>
 #include <cstdint>
@@ -46,7 +46,7 @@ struct SimulatorConfig {
                                            //   this real-time factor for the nodes that take no part; 0: stands still
   double lockstep_timeout = 2.0;           // wall s a participant may keep sim time waiting before it is dropped
   std::vector<std::string> lockstep_wait_for;  // sim time stands still until these nodes have joined
-  double odom_rate = 50.0;                 // Hz of sim time
+  double odom_rate = 50.0;                     // Hz of sim time
   double base_link_height = 0.0985;
   double map_resolution = 0.05, map_margin = 0.5;
   std::string map_file;  // a map_server map file to publish on /map instead of the world's walls
@@ -121,7 +121,7 @@ class SimulatorNode {
   bool amcl_sent_once_ = false;
   sim::TwistMux twist_mux_;
   std::map<std::string, ros::Publisher> tick_pubs_;  // per participant
-  std::vector<ros::Subscriber> cmd_subs_;  // one per velocity input, in twist_mux_'s order
+  std::vector<ros::Subscriber> cmd_subs_;            // one per velocity input, in twist_mux_'s order
   ros::Subscriber report_sub_;
   ros::ServiceServer reset_srv_, set_pose_srv_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
@@ -134,11 +134,12 @@ class SimulatorNode {
   std::map<std::string, uint64_t> published_;
   std::function<void()> on_stopped_;
   std::set<std::string> published_now_;
-  std::map<std::string, std::map<std::string, int64_t>> missed_;  // participant -> topic -> messages it joined too late for
+  std::map<std::string, std::map<std::string, int64_t>>
+      missed_;  // participant -> topic -> messages it joined too late for
   bool said_standing_ = false;
-  bool all_joined_ = false;  // everyone of ~lockstep_wait_for joined once
+  bool all_joined_ = false;       // everyone of ~lockstep_wait_for joined once
   ros::WallTime standing_since_;  // sim time has stood still since (zero: it runs)
-  ros::Time clock_sent_;  // the last /clock published
+  ros::Time clock_sent_;          // the last /clock published
 };
 
 }  // namespace assignment1

@@ -58,7 +58,8 @@ Laser::Laser(const LaserConfig& config) : config_(config) {
     double max_range = c.range_max;
     if (c.chassis_occlusion && !c.chassis_segments.empty()) {
       for (size_t k = 0; k + 1 < c.chassis_segments.size(); k += 2)
-        max_range = std::min(max_range, distanceToSegment(mount, dir, c.chassis_segments[k], c.chassis_segments[k + 1]));
+        max_range =
+            std::min(max_range, distanceToSegment(mount, dir, c.chassis_segments[k], c.chassis_segments[k + 1]));
     } else if (c.chassis_occlusion && (i < c.chassis_beams || i >= c.beams - c.chassis_beams)) {
       max_range = std::min(c.range_max, distanceToRim(mount, dir, c.chassis_radius));
     }

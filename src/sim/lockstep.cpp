@@ -70,7 +70,8 @@ std::vector<std::string> LockstepScheduler::readersOf(const std::string& topic) 
   return readers;
 }
 
-void LockstepScheduler::resetBaseline(const std::string& receiver, const std::string& topic, const std::string& caller) {
+void LockstepScheduler::resetBaseline(const std::string& receiver, const std::string& topic,
+                                      const std::string& caller) {
   baseline_[{receiver, topic, caller}] =
       int64_t(sentBy(caller, topic, receiver)) - int64_t(receivedBy(receiver, topic, caller));
 }
@@ -147,8 +148,10 @@ bool LockstepScheduler::drop(const std::string& node) {
   reports_.erase(it);
   turn_given_.erase(node);
   for (auto it = baseline_.begin(); it != baseline_.end();) {
-    if (std::get<0>(it->first) == node || std::get<2>(it->first) == node) it = baseline_.erase(it);
-    else ++it;
+    if (std::get<0>(it->first) == node || std::get<2>(it->first) == node)
+      it = baseline_.erase(it);
+    else
+      ++it;
   }
   // Those that publish as it did count on from here: what it sent may never arrive.
   for (const auto& [name, r] : reports_)
@@ -161,7 +164,7 @@ bool LockstepScheduler::drop(const std::string& node) {
 }
 
 std::string LockstepScheduler::nextTurn(double now, const std::set<std::string>& published_now) {
-  for (const auto& [name, r] : reports_) {  // in name order: the same order on every run
+  for (const auto& [name, r] : reports_) {         // in name order: the same order on every run
     if (std::abs(r.done - now) <= kEps) continue;  // (a later `done` is from before a restart)
     const auto given = turn_given_.find(name);
     if (given != turn_given_.end() && std::abs(given->second - now) <= kEps) continue;

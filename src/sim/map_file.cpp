@@ -3,8 +3,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cctype>
-#include <cstdlib>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -45,9 +45,12 @@ struct Pgm {
 // A PGM's header token, skipping white space and # comments.
 std::string token(const std::string& b, size_t* pos) {
   while (*pos < b.size()) {
-    if (std::isspace(static_cast<unsigned char>(b[*pos]))) ++*pos;
-    else if (b[*pos] == '#') while (*pos < b.size() && b[*pos] != '\n') ++*pos;
-    else break;
+    if (std::isspace(static_cast<unsigned char>(b[*pos])))
+      ++*pos;
+    else if (b[*pos] == '#')
+      while (*pos < b.size() && b[*pos] != '\n') ++*pos;
+    else
+      break;
   }
   const size_t start = *pos;
   while (*pos < b.size() && !std::isspace(static_cast<unsigned char>(b[*pos]))) ++*pos;
@@ -84,7 +87,8 @@ Pgm readPgm(const std::string& b, const std::string& name) {
       if (t.empty()) fail(name, "truncated: " + std::to_string(n) + " pixels expected");
       char* end = nullptr;
       const long v = std::strtol(t.c_str(), &end, 10);
-      if (*end != '\0' || v < 0 || v > p.maxval) fail(name, "pixel " + std::to_string(i) + " is '" + t + "', not 0 to maxval");
+      if (*end != '\0' || v < 0 || v > p.maxval)
+        fail(name, "pixel " + std::to_string(i) + " is '" + t + "', not 0 to maxval");
       p.pixels[i] = int(v);
     }
   }
@@ -156,10 +160,14 @@ Grid parseMapFile(const std::string& yaml_text, const std::string& source, const
         v = int8_t(std::lround(color));
       } else {
         const double occ = (255.0 - color) / 255.0;
-        if (occ > occupied) v = 100;
-        else if (occ < free) v = 0;
-        else if (mode == "trinary") v = -1;
-        else v = int8_t(1 + int(98.0 * (occ - free) / (occupied - free)));  // truncated, as map_server
+        if (occ > occupied)
+          v = 100;
+        else if (occ < free)
+          v = 0;
+        else if (mode == "trinary")
+          v = -1;
+        else
+          v = int8_t(1 + int(98.0 * (occ - free) / (occupied - free)));  // truncated, as map_server
       }
       g.cells[size_t(img.height - 1 - row) * size_t(img.width) + size_t(col)] = v;
     }

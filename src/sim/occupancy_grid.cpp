@@ -35,7 +35,8 @@ Grid rasterise(const World& world, double resolution, double margin) {
     hi = {std::max(hi.x, b.x), std::max(hi.y, b.y)};
   }
   // Snap the origin to the resolution so cells line up with round coordinates.
-  g.origin = {std::floor((lo.x - margin) / resolution) * resolution, std::floor((lo.y - margin) / resolution) * resolution};
+  g.origin = {std::floor((lo.x - margin) / resolution) * resolution,
+              std::floor((lo.y - margin) / resolution) * resolution};
   // Sized in doubles first: a world built without parseWorld's limits (or a fine resolution)
   // must not overflow the int sizes or ask for gigabytes.
   const double width = std::ceil((hi.x + margin - g.origin.x) / resolution);

@@ -135,8 +135,8 @@ Scene::Scene(const World& world) : impl_(std::make_unique<Impl>()) {
     else
       shape = std::make_unique<btCylinderShapeZ>(btVector3(btScalar(f.radius), btScalar(f.radius), half_z));
     // The margin must fit inside the shape: thin desk legs and low boxes get a smaller one.
-    const double thinnest = std::min(f.kind == Footprint::Kind::kRectangle ? std::min(f.half_x, f.half_y) : f.radius,
-                                     0.5 * o.height);
+    const double thinnest =
+        std::min(f.kind == Footprint::Kind::kRectangle ? std::min(f.half_x, f.half_y) : f.radius, 0.5 * o.height);
     shape->setMargin(std::min(kShapeMargin, btScalar(0.5 * thinnest)));
     btTransform pose(btQuaternion(btVector3(0, 0, 1), btScalar(f.yaw)), at(f.center, 0.5 * o.height));
     auto obj = std::make_unique<btCollisionObject>();
@@ -166,7 +166,8 @@ void Scene::castFan(const Beam* beams, size_t count, double height, double* rang
   // One broadphase query for the whole fan: the obstacles any beam can reach.
   const Vec2 ref = beams[0].origin;
   double spread = 0.0;  // how far any beam's origin is from ref
-  btVector3 lo(BT_LARGE_FLOAT, BT_LARGE_FLOAT, btScalar(height)), hi(-BT_LARGE_FLOAT, -BT_LARGE_FLOAT, btScalar(height));
+  btVector3 lo(BT_LARGE_FLOAT, BT_LARGE_FLOAT, btScalar(height)),
+      hi(-BT_LARGE_FLOAT, -BT_LARGE_FLOAT, btScalar(height));
   for (size_t i = 0; i < count; ++i) {
     const Beam& b = beams[i];
     for (const Vec2& p : {b.origin, b.origin + b.max_range * b.direction}) {

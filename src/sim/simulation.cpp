@@ -39,7 +39,8 @@ std::string Simulation::poseProblem(const Pose2D& p) const {
   const std::string hit = scene_->discOverlap(p.position(), config_.robot_radius);
   if (hit.empty()) return "";
   char text[160];
-  std::snprintf(text, sizeof text, "a robot of radius %.2f m at (%.3f, %.3f) overlaps ", config_.robot_radius, p.x, p.y);
+  std::snprintf(text, sizeof text, "a robot of radius %.2f m at (%.3f, %.3f) overlaps ", config_.robot_radius, p.x,
+                p.y);
   return text + hit;
 }
 

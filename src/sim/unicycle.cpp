@@ -32,8 +32,8 @@ Pose2D integrate(const Pose2D& p, const Twist& t, double dt) {
     return {p.x + t.v * dt * std::cos(mid), p.y + t.v * dt * std::sin(mid), normalizeAngle(p.yaw + dth)};
   }
   const double r = t.v / t.w;
-  return {p.x + r * (std::sin(p.yaw + dth) - std::sin(p.yaw)),
-          p.y - r * (std::cos(p.yaw + dth) - std::cos(p.yaw)), normalizeAngle(p.yaw + dth)};
+  return {p.x + r * (std::sin(p.yaw + dth) - std::sin(p.yaw)), p.y - r * (std::cos(p.yaw + dth) - std::cos(p.yaw)),
+          normalizeAngle(p.yaw + dth)};
 }
 
 }  // namespace assignment1::sim

@@ -68,12 +68,14 @@ std::string printable(const std::string& text, size_t max_size = 60) {
   for (const char ch : text) {
     if (out.size() >= max_size) return out + "...";
     const auto u = static_cast<unsigned char>(ch);
-    if (ch == '\n') out += "\\n";
+    if (ch == '\n')
+      out += "\\n";
     else if (u < 0x20 || u == 0x7f) {
       char esc[8];
       std::snprintf(esc, sizeof esc, "\\x%02x", u);
       out += esc;
-    } else out += ch;
+    } else
+      out += ch;
   }
   return out;
 }
@@ -81,8 +83,7 @@ std::string printable(const std::string& text, size_t max_size = 60) {
 // Reads one entry, with the context needed to say exactly where a problem is.
 class EntryReader {
  public:
-  EntryReader(const YAML::Node& node, std::string source, std::string label,
-              std::initializer_list<const char*> allowed)
+  EntryReader(const YAML::Node& node, std::string source, std::string label, std::initializer_list<const char*> allowed)
       : node_(node), source_(std::move(source)), label_(std::move(label)) {
     if (!node_.IsMap()) fail("expected a mapping of keys to values");
     for (const auto& kv : node_) {
@@ -96,9 +97,7 @@ class EntryReader {
     }
   }
 
-  [[noreturn]] void fail(const std::string& what) const {
-    throw WorldError(source_ + ": " + label_ + ": " + what);
-  }
+  [[noreturn]] void fail(const std::string& what) const { throw WorldError(source_ + ": " + label_ + ": " + what); }
 
   double number(const char* key, const double* fallback = nullptr) const {
     const YAML::Node v = node_[key];
@@ -184,8 +183,7 @@ void readSection(const YAML::Node& root, const char* section, const std::string&
   const YAML::Node list = root[section];
   if (!list || list.IsNull()) return;
   if (!list.IsSequence()) throw WorldError(source + ": " + section + ": expected a list of entries");
-  for (size_t i = 0; i < list.size(); ++i)
-    read_entry(list[i], std::string(section) + "[" + std::to_string(i) + "]");
+  for (size_t i = 0; i < list.size(); ++i) read_entry(list[i], std::string(section) + "[" + std::to_string(i) + "]");
 }
 
 }  // namespace
@@ -212,8 +210,8 @@ World parseWorld(const std::string& yaml_text, const std::string& source) {
     if (!(length > 0.0)) e.fail("from and to are the same point");
     const double thickness = e.positive("thickness", kDefaultWallThickness, kMaxObstacleSize);
     // The segment is the centre line of a box of that length: no end caps, as in Gazebo.
-    const Footprint f = Footprint::rectangle(0.5 * (a + b), 0.5 * length, 0.5 * thickness,
-                                             std::atan2(b.y - a.y, b.x - a.x));
+    const Footprint f =
+        Footprint::rectangle(0.5 * (a + b), 0.5 * length, 0.5 * thickness, std::atan2(b.y - a.y, b.x - a.x));
     e.checkExtent(f);
     world.obstacles.push_back(
         {label, f, e.positive("height", kDefaultWallHeight, kMaxObstacleHeight), e.flag("in_map", true)});

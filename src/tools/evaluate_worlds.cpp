@@ -19,9 +19,9 @@
 #include <thread>
 #include <vector>
 
+#include "assignment1/eval/closed_loop.h"
 #include "assignment1/eval/scoring.h"
 #include "assignment1/worldgen/world_generator.h"
-#include "assignment1/eval/closed_loop.h"
 
 using namespace assignment1;
 
@@ -75,15 +75,21 @@ Options parse(int argc, char** argv) {
     }
     if (i + 1 >= argc) usageError(a.rfind("--", 0) == 0 ? a + " wants a value" : "unknown argument '" + a + "'");
     const char* v = argv[++i];
-    if (a == "--out") o.out = v;
-    else if (a == "--first-seed") o.first_seed = std::uint64_t(number(a, v, 0, 1LL << 53));
-    else if (a == "--worlds") o.worlds = int(number(a, v, 1, 100000));
-    else if (a == "--starts") o.starts = int(number(a, v, 1, 1000));
-    else if (a == "--jobs") o.jobs = int(number(a, v, 1, 256));
+    if (a == "--out")
+      o.out = v;
+    else if (a == "--first-seed")
+      o.first_seed = std::uint64_t(number(a, v, 0, 1LL << 53));
+    else if (a == "--worlds")
+      o.worlds = int(number(a, v, 1, 100000));
+    else if (a == "--starts")
+      o.starts = int(number(a, v, 1, 1000));
+    else if (a == "--jobs")
+      o.jobs = int(number(a, v, 1, 256));
     else if (a == "--law") {
       if (!mission::parseMode(v, &o.law)) usageError("--law is centering or report, not '" + std::string(v) + "'");
     } else if (a == "--detector") {
-      if (!mission::parseMode(v, &o.detector)) usageError("--detector is circle_fit, report or seed_code, not '" + std::string(v) + "'");
+      if (!mission::parseMode(v, &o.detector))
+        usageError("--detector is circle_fit, report or seed_code, not '" + std::string(v) + "'");
     } else {
       usageError("unknown argument '" + a + "'");
     }
@@ -104,10 +110,14 @@ Pose2D startOf(const sim::World& world, std::uint64_t seed, int index) {
 
 const char* stateName(mission::Mission::Outcome o) {
   switch (o) {
-    case mission::Mission::Outcome::kSucceeded: return "SUCCEEDED";
-    case mission::Mission::Outcome::kAborted: return "ABORTED";
-    case mission::Mission::Outcome::kPreempted: return "PREEMPTED";
-    default: return "ACTIVE";
+    case mission::Mission::Outcome::kSucceeded:
+      return "SUCCEEDED";
+    case mission::Mission::Outcome::kAborted:
+      return "ABORTED";
+    case mission::Mission::Outcome::kPreempted:
+      return "PREEMPTED";
+    default:
+      return "ACTIVE";
   }
 }
 
@@ -146,8 +156,10 @@ RunRows evaluate(const Options& o, std::uint64_t seed, int start_index) {
     tables << seed << ',' << start_index << ',' << j << ',' << std::setprecision(4) << t.radius << ','
            << (t.in_view ? 1 : 0) << ',' << norm(t.center - g.pose_b.position()) << ',' << t.wall_gap << ','
            << t.table_gap << ',' << (m >= 0 ? 1 : 0) << ',';
-    if (m >= 0) tables << std::setprecision(5) << norm(reported[size_t(m)] - t.center) << ',' << r.tables[size_t(m)].radius;
-    else tables << ',';
+    if (m >= 0)
+      tables << std::setprecision(5) << norm(reported[size_t(m)] - t.center) << ',' << r.tables[size_t(m)].radius;
+    else
+      tables << ',';
     tables << '\n';
   }
   for (size_t i = 0; i < r.tables.size(); ++i) {
@@ -158,10 +170,10 @@ RunRows evaluate(const Options& o, std::uint64_t seed, int start_index) {
   std::string bends;
   for (double b : g.bends) bends += (bends.empty() ? "" : " ") + worldgen::formatFixed(b * 180.0 / kPi, 1);
   run << seed << ',' << start_index << ',' << std::setprecision(3) << world.start.x << ',' << world.start.y << ','
-      << std::setprecision(1) << world.start.yaw * 180.0 / kPi << ',' << std::setprecision(3) << g.corridor_width
-      << ',' << g.corridor_length << ",\"" << bends << "\"," << g.tables.size() << ',' << g.tables_in_view << ','
-      << stateName(r.outcome) << ',' << r.collisions << ',' << (r.corridor_done ? 1 : 0) << ','
-      << std::setprecision(1) << r.corridor_seconds << ',' << r.seconds << ',' << score.found << ',' << score.missed << ','
+      << std::setprecision(1) << world.start.yaw * 180.0 / kPi << ',' << std::setprecision(3) << g.corridor_width << ','
+      << g.corridor_length << ",\"" << bends << "\"," << g.tables.size() << ',' << g.tables_in_view << ','
+      << stateName(r.outcome) << ',' << r.collisions << ',' << (r.corridor_done ? 1 : 0) << ',' << std::setprecision(1)
+      << r.corridor_seconds << ',' << r.seconds << ',' << score.found << ',' << score.missed << ','
       << score.false_tables << ',' << score.found_uncounted << ',' << std::setprecision(4) << score.max_error << ','
       << csvText(r.text) << '\n';
   return {run.str(), tables.str()};

@@ -149,7 +149,7 @@ struct Layout {
   std::vector<Vec2> axis;
   std::vector<int> left_walls, right_walls;  // indices into walls
   Frame room;
-  double depth = 0, side_left = 0, side_right = 0;  // the room's wall centre lines in its frame
+  double depth = 0, side_left = 0, side_right = 0;     // the room's wall centre lines in its frame
   int room_left = -1, room_right = -1, room_far = -1;  // indices into walls (and solids)
   std::vector<int> partition_walls;                    // indices into walls
   int shelves = 0, box_count = 0, desks = 0, partitions = 0;
@@ -217,7 +217,8 @@ void drawStartRoomAndCorridor(Rng& rng, const GeneratorParams& p, Layout* l) {
     }
     const double last = headings.back();
     const Vec2 d{std::cos(last), std::sin(last)};
-    corner.push_back(l->axis.back() + side * offset * Vec2{-d.y, d.x} + kHalfWall * d);  // flush with the room's inner face
+    corner.push_back(l->axis.back() + side * offset * Vec2{-d.y, d.x} +
+                     kHalfWall * d);  // flush with the room's inner face
     for (size_t j = 0; j + 1 < corner.size(); ++j) {
       const Vec2 dir{std::cos(headings[j]), std::sin(headings[j])};
       const double run_in = j == 0 ? 0.0 : kHalfWall * std::tan(0.5 * std::abs(l->bends[j - 1]));
@@ -225,7 +226,8 @@ void drawStartRoomAndCorridor(Rng& rng, const GeneratorParams& p, Layout* l) {
       (side > 0 ? l->left_walls : l->right_walls).push_back(int(l->walls.size()));
       addWall(l, corner[j] - run_in * dir, corner[j + 1] + run_on * dir,
               std::string("corridor, ") + name + " side" +
-                  (corner.size() > 2 ? ", piece " + std::to_string(j + 1) + " of " + std::to_string(corner.size() - 1) : ""));
+                  (corner.size() > 2 ? ", piece " + std::to_string(j + 1) + " of " + std::to_string(corner.size() - 1)
+                                     : ""));
     }
   }
   l->room.origin = l->axis.back();
@@ -266,7 +268,7 @@ std::string checkRoomIsClear(const Layout& l) {
   return "";
 }
 
-struct RoomBox {  // a rectangle in the room's frame
+struct RoomBox {                     // a rectangle in the room's frame
   double u, v, half_u, half_v, yaw;  // yaw relative to the room
 };
 
@@ -315,13 +317,15 @@ class Placer {
   }
 
   void addBox(const Footprint& f, double height, const std::string& comment, bool solid = true) {
-    l_->boxes.push_back({{mm(f.center.x), mm(f.center.y)}, mm(2 * f.half_x), mm(2 * f.half_y), rad4(f.yaw), height, comment});
+    l_->boxes.push_back(
+        {{mm(f.center.x), mm(f.center.y)}, mm(2 * f.half_x), mm(2 * f.half_y), rad4(f.yaw), height, comment});
     if (solid) l_->solids.push_back({f, SolidKind::kFurniture});
   }
 
   // Rounded as the file writes it, so the gaps checked are the file's.
   static Footprint rounded(const Footprint& f) {
-    return Footprint::rectangle({mm(f.center.x), mm(f.center.y)}, 0.5 * mm(2 * f.half_x), 0.5 * mm(2 * f.half_y), rad4(f.yaw));
+    return Footprint::rectangle({mm(f.center.x), mm(f.center.y)}, 0.5 * mm(2 * f.half_x), 0.5 * mm(2 * f.half_y),
+                                rad4(f.yaw));
   }
 
   const GeneratorParams& p_;
@@ -389,9 +393,12 @@ void drawFurniture(Rng& rng, Placer& pl) {
   Layout* l = pl.l_;
   auto fits = [&](const Footprint& f, double wall_gap) {
     return pl.inside(f, wall_gap) && pl.clearOfEntry(f) && pl.gapTo(f, SolidKind::kWall) >= wall_gap &&
-           pl.gapTo(f, SolidKind::kPartition) >= p.furniture_gap && pl.gapTo(f, SolidKind::kFurniture) >= p.furniture_gap;
+           pl.gapTo(f, SolidKind::kPartition) >= p.furniture_gap &&
+           pl.gapTo(f, SolidKind::kFurniture) >= p.furniture_gap;
   };
-  auto fail = [&](const char* what, int k) { l->failure = std::string("no room for ") + what + " " + std::to_string(k + 1); };
+  auto fail = [&](const char* what, int k) {
+    l->failure = std::string("no room for ") + what + " " + std::to_string(k + 1);
+  };
 
   // Tall shelves, standing 2 cm off the far or a side wall, their long side along it.
   const int shelves = rng.integer(p.min_shelves, p.max_shelves);
@@ -402,13 +409,19 @@ void drawFurniture(Rng& rng, Placer& pl) {
       const int wall = rng.integer(0, 2);  // far, left, right
       RoomBox b{};
       if (wall == 0)
-        b = {pl.u1() - 0.02 - 0.5 * dep, rng.uniform(pl.v0() + 0.5 * len, pl.v1() - 0.5 * len), 0.5 * dep, 0.5 * len, 0};
+        b = {pl.u1() - 0.02 - 0.5 * dep, rng.uniform(pl.v0() + 0.5 * len, pl.v1() - 0.5 * len), 0.5 * dep, 0.5 * len,
+             0};
       else
-        b = {rng.uniform(pl.u0() + 0.5 * len, pl.u1() - 0.5 * len), wall == 1 ? pl.v1() - 0.02 - 0.5 * dep : pl.v0() + 0.02 + 0.5 * dep,
-             0.5 * len, 0.5 * dep, 0};
+        b = {rng.uniform(pl.u0() + 0.5 * len, pl.u1() - 0.5 * len),
+             wall == 1 ? pl.v1() - 0.02 - 0.5 * dep : pl.v0() + 0.02 + 0.5 * dep, 0.5 * len, 0.5 * dep, 0};
       const Footprint fp = Placer::rounded(toMap(l->room, b));
       if (!fits(fp, 0.01)) continue;
-      pl.addBox(fp, 2.0, std::string("tall shelf against the ") + (wall == 0 ? "far" : wall == 1 ? "left" : "right") + " wall");
+      pl.addBox(fp, 2.0,
+                std::string("tall shelf against the ") +
+                    (wall == 0   ? "far"
+                     : wall == 1 ? "left"
+                                 : "right") +
+                    " wall");
       ++l->shelves;
       placed = true;
     }
@@ -442,13 +455,16 @@ void drawFurniture(Rng& rng, Placer& pl) {
       const Footprint top = Placer::rounded(toMap(l->room, b));
       if (!fits(top, p.furniture_gap)) continue;
       l->solids.push_back({top, SolidKind::kFurniture});  // tables keep off the whole desk
-      const std::string name = "desk " + num(len) + " x " + num(wid) + " at (" + num(top.center.x) + ", " + num(top.center.y) + ")";
+      const std::string name =
+          "desk " + num(len) + " x " + num(wid) + " at (" + num(top.center.x) + ", " + num(top.center.y) + ")";
       const double c = std::cos(top.yaw), s = std::sin(top.yaw);
       for (int leg = 0; leg < 4; ++leg) {
         const Vec2 local{(leg & 1 ? 1 : -1) * (top.half_x - 0.025), (leg & 2 ? 1 : -1) * (top.half_y - 0.025)};
         const Vec2 at{top.center.x + c * local.x - s * local.y, top.center.y + s * local.x + c * local.y};
-        pl.addBox(Footprint::rectangle(at, 0.025, 0.025, top.yaw), 0.75,
-                  name + ": leg " + std::to_string(leg + 1) + " of 4" + (leg == 0 ? " (the laser passes under its top)" : ""), false);
+        pl.addBox(
+            Footprint::rectangle(at, 0.025, 0.025, top.yaw), 0.75,
+            name + ": leg " + std::to_string(leg + 1) + " of 4" + (leg == 0 ? " (the laser passes under its top)" : ""),
+            false);
       }
       ++l->desks;
       placed = true;
@@ -480,8 +496,10 @@ void drawTables(Rng& rng, Placer& pl) {
         }
         if (!nearest || best <= 1e-3) continue;
         const double h = 1e-4;  // the distance's gradient is the outward normal
-        const Vec2 n = (1.0 / (2 * h)) * Vec2{nearest->footprint.signedDistance(q + Vec2{h, 0}) - nearest->footprint.signedDistance(q - Vec2{h, 0}),
-                                              nearest->footprint.signedDistance(q + Vec2{0, h}) - nearest->footprint.signedDistance(q - Vec2{0, h})};
+        const Vec2 n =
+            (1.0 / (2 * h)) *
+            Vec2{nearest->footprint.signedDistance(q + Vec2{h, 0}) - nearest->footprint.signedDistance(q - Vec2{h, 0}),
+                 nearest->footprint.signedDistance(q + Vec2{0, h}) - nearest->footprint.signedDistance(q - Vec2{0, h})};
         if (!(norm(n) > 0.5)) continue;
         const Vec2 u = (1.0 / norm(n)) * n;
         const Vec2 face = q - best * u;
@@ -490,7 +508,8 @@ void drawTables(Rng& rng, Placer& pl) {
         const int j = rng.integer(0, int(l->table_centers.size()) - 1);
         const double a = rng.uniform(-kPi, kPi);
         c = l->table_centers[size_t(j)] +
-            (l->table_radii[size_t(j)] + r + p.table_table_gap + 0.002 + rng.uniform(0.0, p.near_band)) * Vec2{std::cos(a), std::sin(a)};
+            (l->table_radii[size_t(j)] + r + p.table_table_gap + 0.002 + rng.uniform(0.0, p.near_band)) *
+                Vec2{std::cos(a), std::sin(a)};
       } else {
         c = l->room.toMap(rng.uniform(pl.u0(), pl.u1()), rng.uniform(pl.v0(), pl.v1()));
       }
@@ -533,10 +552,12 @@ std::string header(std::uint64_t seed, const Layout& l) {
     << "# rosrun assignment1 generate_world --seed " << seed << "). Map frame: the robot starts at the\n"
     << "# origin facing +x in a start room; a corridor " << num(l.width) << " m wide (clear, face to face) and "
     << num(l.length) << " m\n# long";
-  if (l.bends.empty()) o << ", straight,";
+  if (l.bends.empty())
+    o << ", straight,";
   else {
     o << " with " << l.bends.size() << (l.bends.size() == 1 ? " bend" : " bends") << " (";
-    for (size_t i = 0; i < l.bends.size(); ++i) o << (i ? ", " : "") << (l.bends[i] > 0 ? "+" : "") << deg(l.bends[i]) << " deg";
+    for (size_t i = 0; i < l.bends.size(); ++i)
+      o << (i ? ", " : "") << (l.bends[i] > 0 ? "+" : "") << deg(l.bends[i]) << " deg";
     o << "),";
   }
   o << " leads to a main room " << num(l.depth) << " x " << num(l.side_left + l.side_right)
@@ -554,8 +575,8 @@ std::string body(const Layout& l) {
   for (const WallEntry& w : l.walls) line("{from: " + point(w.from) + ", to: " + point(w.to) + "}", w.comment);
   o << "\nboxes:\n";
   for (const BoxEntry& b : l.boxes)
-    line("{center: " + point(b.center) + ", size: [" + num(b.size_x) + ", " + num(b.size_y) + "], yaw: " + formatFixed(b.yaw, 4) +
-             ", height: " + num(b.height) + "}",
+    line("{center: " + point(b.center) + ", size: [" + num(b.size_x) + ", " + num(b.size_y) +
+             "], yaw: " + formatFixed(b.yaw, 4) + ", height: " + num(b.height) + "}",
          b.comment);
   o << "\ncylinders:  # the tables to detect; not on /map, as in the reference world\n";
   for (size_t i = 0; i < l.table_centers.size(); ++i)
@@ -584,9 +605,10 @@ std::string validate(const GeneratorParams& p) {
   if (p.max_bends < 0 || !(p.min_bend >= 0 && p.max_bend >= p.min_bend && p.max_bend < 0.5 * kPi))
     return "bends: need max_bends >= 0 and 0 <= min_bend <= max_bend < pi/2";
   if (!(p.min_segment_length > 0)) return "min_segment_length must be > 0";
-  if (p.min_tables < p.min_tables_in_view || p.max_tables < p.min_tables) return "need min_tables_in_view <= min_tables <= max_tables";
-  if (p.min_shelves < 0 || p.max_shelves < p.min_shelves || p.min_boxes < 0 || p.max_boxes < p.min_boxes || p.min_desks < 0 ||
-      p.max_desks < p.min_desks || p.min_partitions < 0 || p.max_partitions < p.min_partitions)
+  if (p.min_tables < p.min_tables_in_view || p.max_tables < p.min_tables)
+    return "need min_tables_in_view <= min_tables <= max_tables";
+  if (p.min_shelves < 0 || p.max_shelves < p.min_shelves || p.min_boxes < 0 || p.max_boxes < p.min_boxes ||
+      p.min_desks < 0 || p.max_desks < p.min_desks || p.min_partitions < 0 || p.max_partitions < p.min_partitions)
     return "furniture counts must be 0 <= min <= max";
   if (!(p.robot_radius > 0) || !(p.map_resolution > 0) || p.max_attempts < 1 || p.pose_b_tries < 1)
     return "robot_radius, map_resolution, max_attempts and pose_b_tries must be > 0";
@@ -600,7 +622,8 @@ std::string validate(const GeneratorParams& p) {
 
 }  // namespace
 
-std::vector<Table> tablesInView(const sim::World& world, const sim::Scene& scene, const Pose2D& base, const GeneratorParams& p) {
+std::vector<Table> tablesInView(const sim::World& world, const sim::Scene& scene, const Pose2D& base,
+                                const GeneratorParams& p) {
   const sim::Laser laser(p.laser);
   const Scan scan = laser.scanAt(scene, base);  // no rng: no noise
   const Pose2D mount = base.compose({p.laser.mount_x, p.laser.mount_y, 0.0});
@@ -660,7 +683,8 @@ std::string checkStartBox(const sim::World& world, const GeneratorParams& p) {
 std::string GeneratedWorld::summary() const {
   std::ostringstream o;
   o << "seed " << seed << ": corridor " << num(corridor_width) << " m wide, " << num(corridor_length) << " m long, ";
-  if (bends.empty()) o << "straight";
+  if (bends.empty())
+    o << "straight";
   else {
     o << bends.size() << (bends.size() == 1 ? " bend" : " bends") << " (";
     for (size_t i = 0; i < bends.size(); ++i) o << (i ? ", " : "") << (bends[i] > 0 ? "+" : "") << deg(bends[i]);
@@ -668,9 +692,9 @@ std::string GeneratedWorld::summary() const {
   }
   double rmin = 1e9, rmax = 0;
   for (const Table& t : tables) rmin = std::min(rmin, t.radius), rmax = std::max(rmax, t.radius);
-  o << "; main room " << num(room_depth) << " x " << num(room_width) << " m; " << tables.size() << " tables (r " << num(rmin)
-    << "-" << num(rmax) << " m), " << tables_in_view << " in clear view from Pose_B; " << shelves << " shelves, " << boxes
-    << " boxes, " << desks << " desks, " << partitions << " partitions; path " << num([&] {
+  o << "; main room " << num(room_depth) << " x " << num(room_width) << " m; " << tables.size() << " tables (r "
+    << num(rmin) << "-" << num(rmax) << " m), " << tables_in_view << " in clear view from Pose_B; " << shelves
+    << " shelves, " << boxes << " boxes, " << desks << " desks, " << partitions << " partitions; path " << num([&] {
          double len = 0;
          for (size_t i = 1; i < path.size(); ++i) len += norm(path[i] - path[i - 1]);
          return len;
@@ -706,11 +730,13 @@ GeneratedWorld generateWorld(std::uint64_t seed, const GeneratorParams& p) {
     const sim::Scene scene(world);
 
     for (int t = 0; t < p.pose_b_tries; ++t) {
-      const Vec2 at = l.room.toMap(rng.uniform(kHalfWall, l.depth - kHalfWall), rng.uniform(-l.side_right + kHalfWall, l.side_left - kHalfWall));
+      const Vec2 at = l.room.toMap(rng.uniform(kHalfWall, l.depth - kHalfWall),
+                                   rng.uniform(-l.side_right + kHalfWall, l.side_left - kHalfWall));
       const double yaw_jitter = rng.uniform(-0.35, 0.35);
       Pose2D b{mm(at.x), mm(at.y), 0.0};
       double clearance = std::numeric_limits<double>::infinity();
-      for (const sim::Obstacle& o : world.obstacles) clearance = std::min(clearance, o.footprint.signedDistance(b.position()));
+      for (const sim::Obstacle& o : world.obstacles)
+        clearance = std::min(clearance, o.footprint.signedDistance(b.position()));
       if (clearance < p.robot_radius + p.pose_b_clearance) {
         failure = "no free Pose_B";
         continue;
@@ -760,8 +786,10 @@ GeneratedWorld generateWorld(std::uint64_t seed, const GeneratorParams& p) {
         x.wall_gap = x.table_gap = std::numeric_limits<double>::infinity();
         for (const sim::Obstacle& o : g.world.obstacles) {
           const double d = gap(Footprint::circle(x.center, x.radius), o.footprint);
-          if (o.footprint.kind != Footprint::Kind::kCircle) x.wall_gap = std::min(x.wall_gap, d);
-          else if (norm(o.footprint.center - x.center) > 1e-9) x.table_gap = std::min(x.table_gap, d);
+          if (o.footprint.kind != Footprint::Kind::kCircle)
+            x.wall_gap = std::min(x.wall_gap, d);
+          else if (norm(o.footprint.center - x.center) > 1e-9)
+            x.table_gap = std::min(x.table_gap, d);
         }
       }
       g.tables = tables;

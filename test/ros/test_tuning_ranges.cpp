@@ -69,7 +69,8 @@ TEST(TuningRanges, EveryBoundIsReadServerConfigs) {
       }
       const std::string which = p->name + (upper ? " at its max" : " at its min");
       EXPECT_FALSE(names(problemsWith(withPartner(p->name, at)), p->name)) << which << " is refused at start";
-      EXPECT_TRUE(names(problemsWith(withPartner(p->name, past)), p->name)) << which << ": just past it is taken at start";
+      EXPECT_TRUE(names(problemsWith(withPartner(p->name, past)), p->name))
+          << which << ": just past it is taken at start";
       ++checked;
     }
   }

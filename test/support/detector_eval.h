@@ -10,26 +10,26 @@
 #include <string>
 #include <vector>
 
+#include "assignment1/eval/closed_loop.h"
 #include "assignment1/mission/table_detector.h"
 #include "assignment1/worldgen/world_generator.h"
-#include "assignment1/eval/closed_loop.h"
 
 namespace assignment1::detector_eval {
 
 struct TableScore {
-  Vec2 center;               // the world's cylinder
+  Vec2 center;  // the world's cylinder
   double radius = 0.0;
-  double range = 0.0;        // laser to its centre
-  bool in_view = false;      // the generator's flag (8 beams on it, all within 4 m)
-  bool found = false;        // a reported table within match_distance
-  double error = 0.0;        // centre error of that table, m
+  double range = 0.0;    // laser to its centre
+  bool in_view = false;  // the generator's flag (8 beams on it, all within 4 m)
+  bool found = false;    // a reported table within match_distance
+  double error = 0.0;    // centre error of that table, m
   double fitted_radius = 0.0;
 };
 
 struct FalseTable {
-  Vec2 at;                   // in the map frame
+  Vec2 at;  // in the map frame
   double radius = 0.0;
-  double nearest = 0.0;      // distance to the nearest cylinder's centre
+  double nearest = 0.0;                       // distance to the nearest cylinder's centre
   const mission::Cluster* cluster = nullptr;  // in the detection scored (while it lives)
 };
 
@@ -37,13 +37,17 @@ struct SeedScore {
   std::uint64_t seed = 0;
   std::vector<TableScore> tables;
   std::vector<FalseTable> false_tables;  // unmatched reports, and second reports of one cylinder
-  int inViewFound() const { return int(std::count_if(tables.begin(), tables.end(), [](const TableScore& t) { return t.in_view && t.found; })); }
-  int inViewMissed() const { return int(std::count_if(tables.begin(), tables.end(), [](const TableScore& t) { return t.in_view && !t.found; })); }
+  int inViewFound() const {
+    return int(std::count_if(tables.begin(), tables.end(), [](const TableScore& t) { return t.in_view && t.found; }));
+  }
+  int inViewMissed() const {
+    return int(std::count_if(tables.begin(), tables.end(), [](const TableScore& t) { return t.in_view && !t.found; }));
+  }
 };
 
 /// Scores the detection from `laser` (the laser's pose in the map) against the cylinders.
-inline SeedScore score(const std::vector<worldgen::Table>& truth, const Pose2D& laser,
-                       const mission::Detection& d, double match_distance = 0.1) {
+inline SeedScore score(const std::vector<worldgen::Table>& truth, const Pose2D& laser, const mission::Detection& d,
+                       double match_distance = 0.1) {
   SeedScore s;
   for (const worldgen::Table& t : truth)
     s.tables.push_back({t.center, t.radius, norm(t.center - laser.position()), t.in_view});
@@ -74,7 +78,8 @@ inline SeedScore evaluateSeed(std::uint64_t seed, const mission::DetectorConfig&
   const Pose2D laser = g.pose_b.compose({sim_config.laser.mount_x, sim_config.laser.mount_y, 0.0});
   mission::Detection local;
   mission::Detection& d = detection ? *detection : local;
-  d = mission::detectTables(mission::averageScans(closed_loop::laserScans(g.world, g.pose_b, scans, unsigned(seed))), config);
+  d = mission::detectTables(mission::averageScans(closed_loop::laserScans(g.world, g.pose_b, scans, unsigned(seed))),
+                            config);
   SeedScore s = score(g.tables, laser, d);
   s.seed = seed;
   return s;

@@ -124,8 +124,7 @@ TEST(MapPlot, TicksAreRoundMetresCoveringThePathAndTheTables) {
     EXPECT_TRUE(l.x_ticks[i] >= l.view.x_min - 1e-9 && l.x_ticks[i] <= l.view.x_max + 1e-9);
     if (i) EXPECT_NEAR(l.x_ticks[i] - l.x_ticks[i - 1], step, 1e-9);
   }
-  for (size_t i = 0; i < l.y_ticks.size(); ++i)
-    EXPECT_NEAR(std::atof(l.y_tick_labels[i].c_str()), l.y_ticks[i], 1e-9);
+  for (size_t i = 0; i < l.y_ticks.size(); ++i) EXPECT_NEAR(std::atof(l.y_tick_labels[i].c_str()), l.y_ticks[i], 1e-9);
   // Every point of the path and every table lies within one step of a tick on both sides.
   auto covered = [&](Vec2 p) {
     return l.x_ticks.front() - step <= p.x && p.x <= l.x_ticks.back() + step && l.y_ticks.front() - step <= p.y &&
@@ -139,9 +138,9 @@ TEST(MapPlot, TicksAreRoundMetresCoveringThePathAndTheTables) {
 
 TEST(MapPlot, LegendListsEveryKindOfMark) {
   const MapPlotLayout l = layoutMapPlot(defaultMission());
-  for (LegendMark m : {LegendMark::kPath, LegendMark::kRobot, LegendMark::kLaser, LegendMark::kPoseB,
-                       LegendMark::kReturns, LegendMark::kTable, LegendMark::kOccupied, LegendMark::kFree,
-                       LegendMark::kUnknown})
+  for (LegendMark m :
+       {LegendMark::kPath, LegendMark::kRobot, LegendMark::kLaser, LegendMark::kPoseB, LegendMark::kReturns,
+        LegendMark::kTable, LegendMark::kOccupied, LegendMark::kFree, LegendMark::kUnknown})
     EXPECT_TRUE(hasEntry(l, m)) << int(m);
   EXPECT_FALSE(hasEntry(l, LegendMark::kNoMap));
   std::string all;
@@ -171,7 +170,9 @@ TEST(MapPlot, TheViewHoldsWhatMattersMetresTrueWithoutAnEmptyBand) {
   EXPECT_NEAR(br.y, l.plot_area.br().y, 1.0);
   // What matters (path, Pose_B, tables) spans most of the view both ways: no empty band.
   double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
-  auto add = [&](Vec2 p) { x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y); };
+  auto add = [&](Vec2 p) {
+    x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+  };
   for (const Pose2D& p : in.path) add(p.position());
   for (const MapPlotTable& t : in.tables) add(t.center);
   EXPECT_GT((x1 - x0) / (l.view.x_max - l.view.x_min), 0.6);
@@ -270,8 +271,8 @@ TEST(MapPlot, DrawsTheMapTablesAndRobotWhereTheLayoutSays) {
 // ---- the robot view ----
 
 TEST(RobotPlot, DrawsTheReportsSizeWithTheLaserLowAndTheDiscOnBaseLink) {
-  const sim::World w = sim::parseWorld(
-      "cylinders:\n  - {center: [2.402, 0.5], radius: 0.1831}\nrobot: {start: [0, 0, 0]}\n", "test");
+  const sim::World w =
+      sim::parseWorld("cylinders:\n  - {center: [2.402, 0.5], radius: 0.1831}\nrobot: {start: [0, 0, 0]}\n", "test");
   const Detection d = detectTables(averageScans(closed_loop::laserScans(w, {0, 0, 0}, 20, 7)), DetectorConfig{});
   ASSERT_EQ(d.tables.size(), 1u);
   PlotConfig cfg;
@@ -281,7 +282,9 @@ TEST(RobotPlot, DrawsTheReportsSizeWithTheLaserLowAndTheDiscOnBaseLink) {
   EXPECT_EQ(img.type(), CV_8UC3);
   const double px = kRobotViewLaserRow * 500 / cfg.range;
   const cv::Point2d laser(250.0, kRobotViewLaserRow * 500);
-  auto at = [&](Vec2 p) { return img.at<cv::Vec3b>(int(std::lround(laser.y - p.x * px)), int(std::lround(laser.x - p.y * px))); };
+  auto at = [&](Vec2 p) {
+    return img.at<cv::Vec3b>(int(std::lround(laser.y - p.x * px)), int(std::lround(laser.x - p.y * px)));
+  };
   const cv::Vec3b white(255, 255, 255);
   // The table, 2.2 m ahead of the laser and 0.5 m left, at its centre's cross.
   EXPECT_NE(at(d.tables[0]), white);

@@ -58,8 +58,9 @@ TEST(Conversions, LawTermsKeepEveryTermAndTheScansHeader) {
   EXPECT_EQ(m.mode, "centering");
   EXPECT_EQ(toLawTermsMsg(c, mission::CorridorLawConfig::Mode::kReport, h).mode, "report");
   EXPECT_TRUE(m.valid && m.goal_clear && m.saturated);
-  const double got[] = {m.goal_angle, m.heading, m.centering, m.z_rot_clockwise, m.z_rot_counterclockwise, m.error,
-                        m.prev_error, m.proportional, m.derivative, m.left, m.linear, m.angular};
+  const double got[] = {m.goal_angle, m.heading,    m.centering,    m.z_rot_clockwise, m.z_rot_counterclockwise,
+                        m.error,      m.prev_error, m.proportional, m.derivative,      m.left,
+                        m.linear,     m.angular};
   const double want[] = {0.1, 0.2, 0.3, -0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.1, 0.25, -1.0};
   for (size_t i = 0; i < 12; ++i) EXPECT_EQ(got[i], want[i]) << "field " << i;
   EXPECT_EQ(m.right, INFINITY) << "no right wall";

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <string>
 
+#include "assignment1/eval/closed_loop.h"
 #include "assignment1/mission/mission.h"
 #include "assignment1/worldgen/world_generator.h"
-#include "assignment1/eval/closed_loop.h"
 
 using namespace assignment1;
 
@@ -73,8 +73,8 @@ TEST(CorridorFamily, CenteringLawThroughGeneratedCorridorsFromTheBoxCorners) {
       EXPECT_EQ(r.collisions, 0u) << where;
       // Where the end was detected: the robot's centre past the main room's entry wall, soon.
       const Pose2D& room = g.main_room;
-      const double past = std::cos(room.yaw) * (r.corridor_end_pose.x - room.x) +
-                          std::sin(room.yaw) * (r.corridor_end_pose.y - room.y);
+      const double past =
+          std::cos(room.yaw) * (r.corridor_end_pose.x - room.x) + std::sin(room.yaw) * (r.corridor_end_pose.y - room.y);
       EXPECT_GT(past, 0.0) << where << ": detected before the corridor's end";
       EXPECT_LT(past, 1.5) << where << ": detected late";
     }

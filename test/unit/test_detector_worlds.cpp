@@ -29,7 +29,8 @@ TEST(DetectorWorlds, EveryTableInViewWithinTwoCentimetresAndNoFalseOne) {
     }
     for (const FalseTable& f : s.false_tables) {
       ++false_tables;
-      ADD_FAILURE() << "seed " << seed << ": a false table at (" << f.at.x << ", " << f.at.y << "), radius " << f.radius;
+      ADD_FAILURE() << "seed " << seed << ": a false table at (" << f.at.x << ", " << f.at.y << "), radius "
+                    << f.radius;
     }
   }
   EXPECT_GE(in_view, 60) << "about 3.5 tables in view per seed";

@@ -48,10 +48,10 @@ TEST(Kinematics, LimitsClampVelocityAndAcceleration) {
   l.acc_lim_x = 1.0;
   l.acc_lim_theta = 2.0;
   Twist t = applyLimits({5.0, -5.0}, {}, l, 0.1);
-  EXPECT_NEAR(t.v, 0.1, 1e-12);   // acceleration-limited
+  EXPECT_NEAR(t.v, 0.1, 1e-12);  // acceleration-limited
   EXPECT_NEAR(t.w, -0.2, 1e-12);
   for (int i = 0; i < 100; ++i) t = applyLimits({5.0, -5.0}, t, l, 0.1);
-  EXPECT_NEAR(t.v, 1.0, 1e-12);   // velocity-limited
+  EXPECT_NEAR(t.v, 1.0, 1e-12);  // velocity-limited
   EXPECT_NEAR(t.w, -1.5, 1e-12);
   for (int i = 0; i < 100; ++i) t = applyLimits({-5.0, 0.0}, t, l, 0.1);
   EXPECT_NEAR(t.v, -0.5, 1e-12);

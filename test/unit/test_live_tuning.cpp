@@ -121,8 +121,10 @@ TEST(LiveTuning, ARedefinedErrorRestartsTheDerivativeWithoutAKick) {
     CorridorLawConfig cfg;
     CorridorLaw law(cfg);
     law.update(corridor(0.55, 0.35));
-    if (switch_mode) cfg.mode = CorridorLawConfig::Mode::kReport;
-    else cfg.centering_gain = 2.0;
+    if (switch_mode)
+      cfg.mode = CorridorLawConfig::Mode::kReport;
+    else
+      cfg.centering_gain = 2.0;
     law.setConfig(cfg);
     const Scan same = corridor(0.55, 0.35);
     const CorridorCommand b = law.update(same);

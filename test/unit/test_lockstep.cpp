@@ -114,8 +114,9 @@ TEST(Lockstep, ParticipantsInOneProcessAreCountedTogetherByTheNameTheirMessagesC
   s.blocker(0.1, 1.0, &who);
   EXPECT_FALSE(who.empty()) << "two of three";
   s.onReceived(kCmd, kSim);
-  EXPECT_NE(s.blocker(0.1, 1.0, &who).find("/server has received 0 of the 1 messages /simulator sent on /move_base/feedback"),
-            std::string::npos);
+  EXPECT_NE(
+      s.blocker(0.1, 1.0, &who).find("/server has received 0 of the 1 messages /simulator sent on /move_base/feedback"),
+      std::string::npos);
   EXPECT_EQ(who, "/server");
   server.received = {{{"/move_base/feedback", kSim}, 1}};
   s.onReport(server);

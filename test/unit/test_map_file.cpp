@@ -12,8 +12,9 @@ namespace {
 
 // A 3 x 2 binary PGM: top row black, grey, white; bottom row white, black, dark grey.
 const std::string kPgm = std::string("P5\n# map_saver\n3 2\n255\n") + std::string("\x00\x80\xff\xff\x00\x40", 6);
-const std::string kYaml = "image: m.pgm\nresolution: 0.05\norigin: [-1.0, 2.0, 0.0]\nnegate: 0\n"
-                          "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
+const std::string kYaml =
+    "image: m.pgm\nresolution: 0.05\norigin: [-1.0, 2.0, 0.0]\nnegate: 0\n"
+    "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
 
 std::string error(const std::string& yaml, const std::string& image = kPgm) {
   try {
@@ -43,7 +44,8 @@ TEST(MapFile, TrinaryAsMapServerReadsIt) {
 
 TEST(MapFile, NegateScaleRawAndAsciiPgm) {
   const Grid n = parseMapFile(kYaml + "", "m.yaml", kPgm, "m.pgm");
-  const Grid neg = parseMapFile("image: m.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 1\n", "m.yaml", kPgm, "m.pgm");
+  const Grid neg =
+      parseMapFile("image: m.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 1\n", "m.yaml", kPgm, "m.pgm");
   EXPECT_EQ(neg.at(0, 1), 0);    // black negated: free
   EXPECT_EQ(neg.at(2, 1), 100);  // white negated: occupied
   const Grid scale = parseMapFile(kYaml + "mode: scale\n", "m.yaml", kPgm, "m.pgm");
@@ -66,12 +68,15 @@ TEST(MapFile, BadFilesAreRefusedWithOneLineSayingWhy) {
   EXPECT_NE(error(kYaml, "P2\n3 2\n255\n0 128 abc\n255 0 64\n").find("pixel 2 is 'abc'"), std::string::npos);
   EXPECT_NE(error(kYaml, "P2\n3 2\n255\n0 128 300\n255 0 64\n").find("not 0 to maxval"), std::string::npos);
   EXPECT_NE(error(kYaml + "mode: [a]\n").find("mode: expected a string"), std::string::npos);
-  EXPECT_NE(error("image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nfree_thresh: 0.5\noccupied_thresh: 0.5\nmode: scale\n")
-                .find("free_thresh must be below"), std::string::npos);
+  EXPECT_NE(
+      error("image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nfree_thresh: 0.5\noccupied_thresh: 0.5\nmode: scale\n")
+          .find("free_thresh must be below"),
+      std::string::npos);
   EXPECT_NE(error("resolution: 0.05\norigin: [0, 0, 0]\n").find("m.yaml: missing key"), std::string::npos);
   EXPECT_NE(error(kYaml, "P6\n3 2\n255\n").find("not a PGM"), std::string::npos);
   EXPECT_NE(error(kYaml, "P5\n3 2\n255\n\x01").find("truncated"), std::string::npos);
-  EXPECT_NE(error("image: m.pgm\nresolution: -1\norigin: [0, 0, 0]\n").find("resolution must be > 0"), std::string::npos);
+  EXPECT_NE(error("image: m.pgm\nresolution: -1\norigin: [0, 0, 0]\n").find("resolution must be > 0"),
+            std::string::npos);
   EXPECT_NE(error("image: m.pgm\nresolution: 0.05\norigin: [0, 0]\n").find("origin"), std::string::npos);
   EXPECT_NE(error("image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0.5]\n").find("yaw"), std::string::npos);
   EXPECT_NE(error(kYaml + "mode: fancy\n").find("mode"), std::string::npos);

@@ -8,10 +8,10 @@
 #include <random>
 #include <string>
 
+#include "assignment1/eval/closed_loop.h"
 #include "assignment1/mission/corridor_law.h"
 #include "assignment1/mission/mission.h"
 #include "assignment1/mission/table_detector.h"
-#include "assignment1/eval/closed_loop.h"
 
 using namespace assignment1;
 using namespace assignment1::mission;
@@ -67,10 +67,10 @@ TEST(CorridorLaw, ReportFormulaOnHandMadeScans) {
 
 TEST(CorridorLaw, IgnoresTheChassisBeamsAndPointsOffThePath) {
   Scan s = flatScan(201, 3.0f);
-  s.ranges[5] = 20.0f;    // farthest, but among the first 20 beams: ignored
-  s.ranges[195] = 0.2f;   // closest, but among the last 20: ignored
+  s.ranges[5] = 20.0f;   // farthest, but among the first 20 beams: ignored
+  s.ranges[195] = 0.2f;  // closest, but among the last 20: ignored
   s.ranges[150] = 4.0f;
-  s.ranges[60] = 0.5f;    // closest right point, at about -0.9 rad: y = -0.39, off the path
+  s.ranges[60] = 0.5f;  // closest right point, at about -0.9 rad: y = -0.39, off the path
   CorridorLaw law(reportLaw());
   const CorridorCommand c = law.update(s);
   EXPECT_DOUBLE_EQ(c.goal_angle, s.bearing(150));
@@ -145,9 +145,7 @@ namespace {
 Scan simScan(const sim::World& world, const Pose2D& pose, int scans = 1, unsigned seed = 7) {
   return averageScans(closed_loop::laserScans(world, pose, scans, seed));
 }
-Vec2 toMap(const Pose2D& robot, Vec2 in_laser) {
-  return robot.compose({0.202, 0.0, 0.0}).transform(in_laser);
-}
+Vec2 toMap(const Pose2D& robot, Vec2 in_laser) { return robot.compose({0.202, 0.0, 0.0}).transform(in_laser); }
 sim::World worldOf(const std::string& entries) {
   return sim::parseWorld(entries + "robot: {start: [0, 0, 0]}\n", "test");
 }
@@ -159,8 +157,9 @@ DetectorConfig reportDetector() {
 }  // namespace
 
 TEST(Detector, ReportModeFindsAnIsolatedTableAtItsArcsCentroid) {
-  const sim::World w = worldOf("cylinders:\n  - {center: [2.2, 0.5], radius: 0.1831}\n"
-                               "walls:\n  - {from: [5, -3], to: [5, 3]}\n");
+  const sim::World w = worldOf(
+      "cylinders:\n  - {center: [2.2, 0.5], radius: 0.1831}\n"
+      "walls:\n  - {from: [5, -3], to: [5, 3]}\n");
   const Pose2D robot{0, 0, 0};
   const Detection d = detectTables(simScan(w, robot), reportDetector());
   ASSERT_EQ(d.tables.size(), 1u);
@@ -181,8 +180,9 @@ TEST(Detector, ReportModeFindsAnIsolatedTableAtItsArcsCentroid) {
 
 TEST(Detector, ReportModeMergesATableNearAWall) {
   // 0.25 m between the table's surface and the wall: closer than eps = 0.5.
-  const sim::World w = worldOf("cylinders:\n  - {center: [2.5, 0.0], radius: 0.1831}\n"
-                               "walls:\n  - {from: [3.0081, -3], to: [3.0081, 3]}\n");
+  const sim::World w = worldOf(
+      "cylinders:\n  - {center: [2.5, 0.0], radius: 0.1831}\n"
+      "walls:\n  - {from: [3.0081, -3], to: [3.0081, 3]}\n");
   const Detection d = detectTables(simScan(w, {0, 0, 0}), reportDetector());
   EXPECT_TRUE(d.tables.empty()) << "the table joins the wall's cluster, whose variance is a wall's";
 }
@@ -206,8 +206,9 @@ void expectOneTable(const sim::World& w, const Pose2D& robot, Vec2 centre, doubl
 TEST(Detector, CircleFitFindsTablesOfEverySizeWithTheirRadius) {
   for (const double r : {0.10, 0.25, 0.40})
     for (const double range : {1.0, 2.5, 4.0}) {
-      const sim::World w = worldOf("cylinders:\n  - {center: [" + std::to_string(range) + ", 0.3], radius: " +
-                                   std::to_string(r) + "}\nwalls:\n  - {from: [6, -4], to: [6, 4]}\n");
+      const sim::World w =
+          worldOf("cylinders:\n  - {center: [" + std::to_string(range) + ", 0.3], radius: " + std::to_string(r) +
+                  "}\nwalls:\n  - {from: [6, -4], to: [6, 4]}\n");
       const Pose2D robot{-0.202, 0, 0};  // the laser at the origin
       expectOneTable(w, robot, {range, 0.3}, r, "radius " + std::to_string(r) + " at " + std::to_string(range) + " m");
     }
@@ -217,14 +218,15 @@ TEST(Detector, CircleFitFindsATableFifteenCentimetresFromAWall) {
   // The wall along y = -3 (its face at y = -2.925); the table's surface 0.15 m from that face.
   for (const double r : {0.10, 0.1831, 0.40}) {
     const double cy = -2.925 + 0.15 + r;
-    const sim::World w = worldOf("cylinders:\n  - {center: [3.0, " + std::to_string(cy) + "], radius: " + std::to_string(r) +
-                                 "}\nwalls:\n  - {from: [-1, -3], to: [8, -3]}\n");
+    const sim::World w = worldOf("cylinders:\n  - {center: [3.0, " + std::to_string(cy) +
+                                 "], radius: " + std::to_string(r) + "}\nwalls:\n  - {from: [-1, -3], to: [8, -3]}\n");
     // Facing the wall across the table, obliquely, and side-on (looking along the wall from
     // near it, where the range jumps little from the table to the wall behind it).
     for (const Pose2D& robot : {Pose2D{3.0, cy + 1.5, -kPi / 2}, Pose2D{1.0, cy + 1.2, -0.5}, Pose2D{0.0, -2.6, 0.0},
                                 Pose2D{-0.5, cy, 0.0}, Pose2D{6.5, -2.5, kPi}})
-      expectOneTable(w, robot, {3.0, cy}, r, "radius " + std::to_string(r) + " from (" + std::to_string(robot.x) + ", " +
-                                                 std::to_string(robot.y) + ")");
+      expectOneTable(
+          w, robot, {3.0, cy}, r,
+          "radius " + std::to_string(r) + " from (" + std::to_string(robot.x) + ", " + std::to_string(robot.y) + ")");
   }
 }
 
@@ -252,8 +254,10 @@ TEST(Detector, CircleFitIgnoresLegsCornersWallEndsDoorPostsBoxesAndShelves) {
   // A wall end and a corner, desk legs, a shelf against a wall, a box at 45 degrees pointing a
   // corner at the robot, a doorway's two posts, a free-standing partition's end.
   const sim::World w = worldOf(
-      "walls:\n  - {from: [3, -2], to: [3, 2]}\n  - {from: [3, 2], to: [0, 2]}\n  - {from: [1.5, -1], to: [1.5, -0.2]}\n"
-      "  - {from: [-2, -3], to: [-2, -0.45]}\n  - {from: [-2, 0.45], to: [-2, 3]}\n  - {from: [0.5, -3.5], to: [-1, -3.5]}\n"
+      "walls:\n  - {from: [3, -2], to: [3, 2]}\n  - {from: [3, 2], to: [0, 2]}\n  - {from: [1.5, -1], to: [1.5, "
+      "-0.2]}\n"
+      "  - {from: [-2, -3], to: [-2, -0.45]}\n  - {from: [-2, 0.45], to: [-2, 3]}\n  - {from: [0.5, -3.5], to: [-1, "
+      "-3.5]}\n"
       "boxes:\n  - {center: [2, 0.5], size: [0.05, 0.05]}\n  - {center: [2, 1.2], size: [0.05, 0.05]}\n"
       "  - {center: [1.3, 1.2], size: [0.05, 0.05]}\n  - {center: [1.3, 0.5], size: [0.05, 0.05]}\n"
       "  - {center: [2.6, -1.2], size: [0.4, 0.9]}\n  - {center: [-1.0, 1.5], size: [0.4, 0.4], yaw: 0.7854}\n"
@@ -285,7 +289,8 @@ TEST(Detector, CircleFitOnTheDefaultWorldFromEveryPoseB) {
       int hits = 0;
       for (size_t i = size_t(l.chassis_beams); i + size_t(l.chassis_beams) < clean.size(); ++i)
         if (std::isfinite(clean[i]) &&
-            norm(toMap(pose, polarToCartesian(clean[i], l.angle_min + double(i) * l.angleIncrement())) - truth[k]) < 0.2)
+            norm(toMap(pose, polarToCartesian(clean[i], l.angle_min + double(i) * l.angleIncrement())) - truth[k]) <
+                0.2)
           ++hits;
       in_view[k] = hits >= DetectorConfig{}.min_segment_points;
     }
@@ -386,7 +391,8 @@ TEST(Mission, WholeMissionOnTheDefaultWorldWithAndWithoutTheLaw) {
     for (const std::string& line : r.feedback) {
       if (line.rfind("Distance to Pose_B: ", 0) == 0) {
         ++distance_lines;
-        EXPECT_NE(line.find(" m along move_base's plan"), std::string::npos) << "the navigator's plan is there: " << line;
+        EXPECT_NE(line.find(" m along move_base's plan"), std::string::npos)
+            << "the navigator's plan is there: " << line;
       } else if (line.rfind("In the corridor: ", 0) == 0) {
         ++corridor_lines;
       } else {
@@ -395,8 +401,10 @@ TEST(Mission, WholeMissionOnTheDefaultWorldWithAndWithoutTheLaw) {
       EXPECT_EQ(isProgressLine(line), line.rfind("Distance", 0) == 0 || line.rfind("In the corridor", 0) == 0);
     }
     // The corridor takes 60-66 s: one line every 5 s of it.
-    if (law) EXPECT_GE(corridor_lines, 11);
-    else EXPECT_EQ(corridor_lines, 0);
+    if (law)
+      EXPECT_GE(corridor_lines, 11);
+    else
+      EXPECT_EQ(corridor_lines, 0);
     std::vector<std::string> expected = {kStartedMoveBase, kArrived, kStartingDetection, kFinishedDetection};
     if (law) expected.insert(expected.begin(), {kStartedLaw, kCorridorEnd});
     EXPECT_EQ(fixed_lines, expected);

@@ -140,8 +140,9 @@ TEST(Mission, WithoutTheLawItStartsWithMoveBase) {
   Mission m(config(), locateAtOrigin);
   std::vector<Mission::Step> steps;
   toDetection(&m, &steps);
-  EXPECT_EQ(feedbackOf(steps), (std::vector<std::string>{kStartedMoveBase, "Distance to Pose_B: 2.00 m (straight line, no plan)",
-                                                          kArrived, kStartingDetection}));
+  EXPECT_EQ(feedbackOf(steps),
+            (std::vector<std::string>{kStartedMoveBase, "Distance to Pose_B: 2.00 m (straight line, no plan)", kArrived,
+                                      kStartingDetection}));
 }
 
 TEST(Mission, RemainingLengthFollowsThePlanFromItsNearestPoint) {
@@ -209,7 +210,8 @@ TEST(Mission, TheCorridorSaysHowFarItDroveEveryPeriod) {
   c.corridor_progress_period = 0.0;  // none
   Mission quiet(c, locateAtOrigin);
   quiet.start({2.0, 0.0, 0.5, true}, 0.0);
-  for (double t = 0.1; t < 12.0; t += 0.1) EXPECT_TRUE(quiet.onScan(corridorScan(0.45, t), "laser", t).feedback.empty());
+  for (double t = 0.1; t < 12.0; t += 0.1)
+    EXPECT_TRUE(quiet.onScan(corridorScan(0.45, t), "laser", t).feedback.empty());
 }
 
 TEST(Mission, DetectionAveragesComparableScansOnly) {
@@ -257,8 +259,8 @@ TEST(Mission, MoveBaseFailingAbortsWithItsStateAndText) {
 TEST(Mission, EveryStageHasItsLimit) {
   struct Case {
     bool law;
-    double at;            // when the mission is ticked (nothing else happens)
-    bool connected;       // move_base answering
+    double at;       // when the mission is ticked (nothing else happens)
+    bool connected;  // move_base answering
     bool reach_navigation;
     std::string text;
     bool cancels_move_base;
@@ -285,7 +287,8 @@ TEST(Mission, EveryStageHasItsLimit) {
   Mission m(c, locateAtOrigin);
   m.start({2.0, 0.0, 0.5, true}, 0.0);
   Mission::Step s;
-  for (double t = 0.1; t < 201.0 && s.outcome == Outcome::kActive; t += 0.1) s = m.onScan(corridorScan(0.45, t), "laser", t);
+  for (double t = 0.1; t < 201.0 && s.outcome == Outcome::kActive; t += 0.1)
+    s = m.onScan(corridorScan(0.45, t), "laser", t);
   EXPECT_EQ(s.text, "The robot did not reach the end of the corridor within 200.0 s (corridor_time_limit)");
   // Detection: one scan, then scans from another laser only.
   Mission d(c, locateAtOrigin);
@@ -305,7 +308,8 @@ TEST(Mission, AStageShortOfScansSaysHowManyWereRejected) {
   for (double t = 3.25; t < 14.0 && s.outcome == Outcome::kActive; t += 0.25)  // binary fractions: exact
     s = m.onRejectedScan("1998 ranges for 666 angles", t);
   EXPECT_EQ(s.outcome, Outcome::kAborted);
-  EXPECT_EQ(s.text, "No laser scan on /scan for 2.0 s: 8 of the last 9 scans were rejected (1998 ranges for 666 angles)");
+  EXPECT_EQ(s.text,
+            "No laser scan on /scan for 2.0 s: 8 of the last 9 scans were rejected (1998 ranges for 666 angles)");
   EXPECT_TRUE(s.tables.empty()) << "never a result from scans it should not trust";
 }
 
@@ -319,8 +323,9 @@ TEST(Mission, MoveBaseGoingAwayWhileDrivingStopsTheRobot) {
   EXPECT_EQ(m.tick(2.75, false).outcome, Outcome::kActive);
   const Mission::Step s = m.tick(3.25, false);
   EXPECT_EQ(s.outcome, Outcome::kAborted);
-  EXPECT_EQ(s.text, "The move_base action server at /move_base went away while the robot drove to Pose_B (no server "
-                    "for 1.0 s, move_base_lost_patience); the robot was stopped");
+  EXPECT_EQ(s.text,
+            "The move_base action server at /move_base went away while the robot drove to Pose_B (no server "
+            "for 1.0 s, move_base_lost_patience); the robot was stopped");
   ASSERT_TRUE(s.cmd.has_value());
   EXPECT_DOUBLE_EQ(s.cmd->v, 0.0);
 }
@@ -331,7 +336,8 @@ TEST(Mission, AStalledClockEndsTheGoal) {
   ASSERT_TRUE(m.tick(0.0, true).move_base_goal.has_value());
   const Mission::Step s = m.onClockStalled(5.0);
   EXPECT_EQ(s.outcome, Outcome::kAborted);
-  EXPECT_EQ(s.text, "Sim time stood still for 5.0 s of wall time (is the simulator running?); the robot was told to stop");
+  EXPECT_EQ(s.text,
+            "Sim time stood still for 5.0 s of wall time (is the simulator running?); the robot was told to stop");
   EXPECT_TRUE(s.cancel_move_base);
   ASSERT_TRUE(s.cmd.has_value());
 }

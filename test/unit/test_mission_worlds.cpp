@@ -6,9 +6,9 @@
 
 #include <cstdio>
 
+#include "assignment1/eval/closed_loop.h"
 #include "assignment1/eval/scoring.h"
 #include "assignment1/worldgen/world_generator.h"
-#include "assignment1/eval/closed_loop.h"
 
 using namespace assignment1;
 
@@ -37,6 +37,8 @@ TEST(MissionWorlds, TwentyUnseenBuildingsEndToEnd) {
     false_tables += s.false_tables;
     worst = std::max(worst, s.max_error);
   }
-  std::printf("20 unseen worlds: %d succeeded without collision; %d of %d tables in view found, %d false, worst "
-              "centre error %.1f mm\n", succeeded, found, in_view, false_tables, 1000 * worst);
+  std::printf(
+      "20 unseen worlds: %d succeeded without collision; %d of %d tables in view found, %d false, worst "
+      "centre error %.1f mm\n",
+      succeeded, found, in_view, false_tables, 1000 * worst);
 }

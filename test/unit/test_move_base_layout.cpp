@@ -41,8 +41,8 @@ TEST(MoveBaseLayout, FootprintRadiusIsTheCircumscribedOne) {
   const std::vector<Vec2> circle = circleFootprint(0.275);
   ASSERT_EQ(circle.size(), 16u);
   EXPECT_NEAR(circumscribedRadius(circle), 0.275, 1e-12);
-  EXPECT_NEAR(circumscribedRadius(padded(circle, 0.01)), std::hypot(0.275 / std::sqrt(2.0) + 0.01, 0.275 / std::sqrt(2.0) + 0.01),
-              1e-12);
+  EXPECT_NEAR(circumscribedRadius(padded(circle, 0.01)),
+              std::hypot(0.275 / std::sqrt(2.0) + 0.01, 0.275 / std::sqrt(2.0) + 0.01), 1e-12);
   // A zero coordinate is not padded (costmap_2d's sign0).
   EXPECT_NEAR(padded({{0.3, 0.0}}, 0.1)[0].y, 0.0, 0.0);
 }
@@ -54,9 +54,9 @@ TEST(MoveBaseLayout, FootprintStringsParseAsCostmap2dWrites) {
   ASSERT_EQ(f.size(), 4u);
   EXPECT_DOUBLE_EQ(f[1].x, 0.3);
   EXPECT_DOUBLE_EQ(f[1].y, -0.2);
-  for (const char* bad : {"", "[]", "[[0.3, 0.2], [0.3, -0.2]]", "[[0.3, 0.2, 1], [0.3, -0.2], [0, 0]]", "[0.3, 0.2, 0.1]",
-                          "[[0.3, x], [0.3, -0.2], [0, 0]]", "[[0.3, 0.2], [0.3, -0.2], [0, 0]", "[[[0, 0]]]",
-                          "[[0.3, 0.2], [0.3, -0.2], [0, 0]] 1"}) {
+  for (const char* bad : {"", "[]", "[[0.3, 0.2], [0.3, -0.2]]", "[[0.3, 0.2, 1], [0.3, -0.2], [0, 0]]",
+                          "[0.3, 0.2, 0.1]", "[[0.3, x], [0.3, -0.2], [0, 0]]", "[[0.3, 0.2], [0.3, -0.2], [0, 0]",
+                          "[[[0, 0]]]", "[[0.3, 0.2], [0.3, -0.2], [0, 0]] 1"}) {
     EXPECT_FALSE(parseFootprint(bad, &f, &why)) << bad;
     EXPECT_FALSE(why.empty());
   }
@@ -84,8 +84,8 @@ TEST(MoveBaseLayout, CostmapValuesComeFromTheGlobalCostmapFirstAndItsPlugins) {
   EXPECT_EQ(range[2], "global_costmap/obstacle_laser_layer/obstacle_range");
   EXPECT_EQ(range[3], "global_costmap/obstacle_layer/obstacle_range");
   EXPECT_EQ(namesFor(m, "robot_radius"),
-            (std::vector<std::string>{"global_costmap/footprint", "global_costmap/robot_radius", "local_costmap/footprint",
-                                      "local_costmap/robot_radius"}));
+            (std::vector<std::string>{"global_costmap/footprint", "global_costmap/robot_radius",
+                                      "local_costmap/footprint", "local_costmap/robot_radius"}));
   EXPECT_EQ(namesFor(m, "global_frame"), std::vector<std::string>{"global_costmap/global_frame"});
 }
 
@@ -102,8 +102,9 @@ TEST(MoveBaseLayout, OnlyTheConfiguredLocalPlannersNamesAreUsed) {
   std::vector<Mapping> m = mappings(s.source());
   EXPECT_EQ(namesFor(m, "max_vel_x"), std::vector<std::string>{"TrajectoryPlannerROS/max_vel_x"});
   EXPECT_EQ(namesFor(m, "min_vel_x"), std::vector<std::string>{"TrajectoryPlannerROS/min_vel_x"});
-  EXPECT_EQ(namesFor(m, "min_in_place_vel_theta"),
-            (std::vector<std::string>{"TrajectoryPlannerROS/min_in_place_vel_theta", "TrajectoryPlannerROS/min_rot_vel"}));
+  EXPECT_EQ(
+      namesFor(m, "min_in_place_vel_theta"),
+      (std::vector<std::string>{"TrajectoryPlannerROS/min_in_place_vel_theta", "TrajectoryPlannerROS/min_rot_vel"}));
   EXPECT_EQ(namesFor(m, "xy_goal_tolerance"), std::vector<std::string>{"TrajectoryPlannerROS/xy_goal_tolerance"});
 
   s.text["base_local_planner"] = "dwa_local_planner/DWAPlannerROS";
@@ -125,10 +126,11 @@ TEST(MoveBaseLayout, MoveBaseNamesAreToldFromTypos) {
   s.text["base_global_planner"] = "global_planner/GlobalPlanner";
   s.lists["recovery_behaviors"] = {{"super_conservative_reset", "clear_costmap_recovery/ClearCostmapRecovery"}};
   const ParamSource p = s.source();
-  for (const char* name : {"recovery_behaviors", "oscillation_timeout", "shutdown_costmaps", "global_costmap/update_frequency",
-                           "local_costmap/obstacle_laser_layer/base_scan/topic", "DWAPlannerROS/sim_time",
-                           "TrajectoryPlannerROS/sim_time", "GlobalPlanner/use_dijkstra", "NavfnROS/allow_unknown",
-                           "super_conservative_reset/reset_distance", "conservative_reset/reset_distance"})
+  for (const char* name :
+       {"recovery_behaviors", "oscillation_timeout", "shutdown_costmaps", "global_costmap/update_frequency",
+        "local_costmap/obstacle_laser_layer/base_scan/topic", "DWAPlannerROS/sim_time", "TrajectoryPlannerROS/sim_time",
+        "GlobalPlanner/use_dijkstra", "NavfnROS/allow_unknown", "super_conservative_reset/reset_distance",
+        "conservative_reset/reset_distance"})
     EXPECT_TRUE(isMoveBaseName(name, p)) << name;
   for (const char* name : {"max_vel_xx", "global_costmap", "unknown_ns/x", "lookahed", "global_costmapx/robot_radius"})
     EXPECT_FALSE(isMoveBaseName(name, p)) << name;

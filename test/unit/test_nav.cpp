@@ -5,12 +5,12 @@
 #include <limits>
 #include <random>
 
+#include "assignment1/eval/closed_loop.h"
 #include "assignment1/nav/costmap.h"
 #include "assignment1/nav/path_tracker.h"
 #include "assignment1/nav/planner.h"
 #include "assignment1/sim/occupancy_grid.h"
 #include "assignment1/sim/unicycle.h"
-#include "assignment1/eval/closed_loop.h"
 
 using namespace assignment1;
 using namespace assignment1::nav;
@@ -151,7 +151,8 @@ TEST(Planner, NoDiagonalStepPastALethalCorner) {
       for (int x = 0; x < m.width; ++x) {
         const double cx = (x + 0.5) * m.resolution, cy = (y + 0.5) * m.resolution;
         const bool room = (cx < 1.5 && cy < 1.5) || (cx > 4.5 && cy > 4.5);
-        if (!room && std::abs(cx - cy) / std::sqrt(2.0) > half_width) m.cells[size_t(y) * size_t(m.width) + size_t(x)] = 100;
+        if (!room && std::abs(cx - cy) / std::sqrt(2.0) > half_width)
+          m.cells[size_t(y) * size_t(m.width) + size_t(x)] = 100;
       }
     return Costmap(m, CostmapConfig{});
   };
@@ -267,7 +268,6 @@ TEST(PathTracker, ArcCheckSeesObstaclesAhead) {
   EXPECT_TRUE(trajectoryIsFree(cm, {2.8, 2.0, kPi}, {0.3, 0.0}, 1.0, 0.05)) << "backing off a wall is allowed";
 }
 
-
 // The navigator closing the loop on the simulator core, as move_base_lite does on ROS.
 TEST(Navigator, DrivesThroughTheCorridorToPoseBWithoutCollisions) {
   sim::Simulation s(sim::loadWorldFile(WORLDS_DIR "/robotics_library.yaml"), sim::SimulationConfig{});
@@ -287,7 +287,8 @@ TEST(Navigator, GetsThroughABentPassageBarelyWiderThanTheRobot) {
   auto wall = [&](Vec2 a, Vec2 b) {  // 0.1 m thick, from a to b
     const Vec2 d = b - a;
     w.obstacles.push_back({"walls[" + std::to_string(w.obstacles.size()) + "]",
-                           sim::Footprint::rectangle(0.5 * (a + b), 0.5 * norm(d) + 0.05, 0.05, std::atan2(d.y, d.x)), 2.5, true});
+                           sim::Footprint::rectangle(0.5 * (a + b), 0.5 * norm(d) + 0.05, 0.05, std::atan2(d.y, d.x)),
+                           2.5, true});
   };
   wall({0, 0}, {6.4, 0});  // the rooms, 6.4 x 4 m
   wall({0, 4}, {6.4, 4});

@@ -103,8 +103,13 @@ TEST(Laser, NoiseHasTheConfiguredSpread) {
   std::mt19937 rng(7);
   double sum = 0, sum2 = 0;
   const int n = 400;
-  const double truth =
-      Laser([&] { LaserConfig c = cfg; c.noise_stddev = 0; return c; }()).scanAt(scene, {0, 0, 0}).ranges[333];
+  const double truth = Laser([&] {
+                         LaserConfig c = cfg;
+                         c.noise_stddev = 0;
+                         return c;
+                       }())
+                           .scanAt(scene, {0, 0, 0})
+                           .ranges[333];
   for (int i = 0; i < n; ++i) {
     const double e = laser.scanAt(scene, {0, 0, 0}, &rng).ranges[333] - truth;
     sum += e;

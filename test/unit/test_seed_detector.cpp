@@ -128,7 +128,8 @@ LaserFrameWorld laserFrameWorld(const Pose2D& robot, const std::vector<Vec2>& ta
   for (const Vec2& t : tables) yaml += "  - {center: " + xy(t) + ", radius: " + std::to_string(r) + "}\n";
   if (!walls.empty()) yaml += "walls:\n";
   for (const auto& [a, b] : walls) yaml += "  - {from: " + xy(a) + ", to: " + xy(b) + "}\n";
-  yaml += "robot: {start: [" + std::to_string(robot.x) + ", " + std::to_string(robot.y) + ", " + std::to_string(robot.yaw) + "]}\n";
+  yaml += "robot: {start: [" + std::to_string(robot.x) + ", " + std::to_string(robot.y) + ", " +
+          std::to_string(robot.yaw) + "]}\n";
   w.world = sim::parseWorld(yaml, "test");
   return w;
 }
@@ -280,8 +281,10 @@ TEST(SeedDetector, FindsTheTablesInViewOnTiagosScanInTheLaserFrame) {
 }
 
 TEST(SeedDetector, ModeNamesRoundTrip) {
-  for (const auto m : {DetectorConfig::Mode::kCircleFit, DetectorConfig::Mode::kReport, DetectorConfig::Mode::kSeedCode}) {
-    DetectorConfig::Mode back = m == DetectorConfig::Mode::kReport ? DetectorConfig::Mode::kCircleFit : DetectorConfig::Mode::kReport;
+  for (const auto m :
+       {DetectorConfig::Mode::kCircleFit, DetectorConfig::Mode::kReport, DetectorConfig::Mode::kSeedCode}) {
+    DetectorConfig::Mode back =
+        m == DetectorConfig::Mode::kReport ? DetectorConfig::Mode::kCircleFit : DetectorConfig::Mode::kReport;
     ASSERT_TRUE(parseMode(modeName(m), &back)) << modeName(m);
     EXPECT_EQ(back, m);
   }

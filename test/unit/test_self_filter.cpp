@@ -84,8 +84,8 @@ TEST(SelfFilter, TheSimulatedChassisBeamsAndNothingElseOnTheDefaultWorld) {
   std::mt19937 rng(7);
   // The start, the corridor, Pose_B, and facing a table 0.36 m from the robot's centre (just
   // beyond the radius: kept). Noise on, as the simulator publishes.
-  for (const Pose2D& pose : {world.start, Pose2D{5.0, 0.0, 0.0}, Pose2D{11.0, 0.0, -kPi / 4},
-                             Pose2D{10.736 - 0.1831 - 0.36, -1.665, 0.0}}) {
+  for (const Pose2D& pose :
+       {world.start, Pose2D{5.0, 0.0, 0.0}, Pose2D{11.0, 0.0, -kPi / 4}, Pose2D{10.736 - 0.1831 - 0.36, -1.665, 0.0}}) {
     const Scan raw = laser.scanAt(scene, pose, &rng);
     Scan filtered = raw;
     const int n = nav::filterSelfReturns(mount, nav::SelfFilterConfig{}.radius, &filtered);

@@ -11,9 +11,7 @@ using namespace assignment1::sim;
 
 namespace {
 // A wall whose near face is at x = 1.925, the robot at the origin facing it.
-World wallAhead() {
-  return parseWorld("walls:\n  - {from: [2, -5], to: [2, 5]}\nrobot: {start: [0, 0, 0]}\n", "test");
-}
+World wallAhead() { return parseWorld("walls:\n  - {from: [2, -5], to: [2, 5]}\nrobot: {start: [0, 0, 0]}\n", "test"); }
 void run(Simulation& sim, double seconds) {
   const int n = int(std::lround(seconds / sim.config().step));
   for (int i = 0; i < n; ++i) sim.step();
@@ -112,7 +110,8 @@ TEST(Simulation, ScansComeAtTheLaserRateStampedAtTheirStart) {
 
 TEST(Simulation, LastScanCarriesTheLasersGeometry) {
   Simulation sim(wallAhead(), SimulationConfig{});
-  while (!sim.step().scan_ready) {}
+  while (!sim.step().scan_ready) {
+  }
   const Scan& s = sim.lastScan();
   const LaserConfig& l = sim.config().laser;
   EXPECT_EQ(s.angle_min, l.angle_min);

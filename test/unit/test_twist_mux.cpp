@@ -38,7 +38,7 @@ TEST(TwistMux, TheBasesOwnTopicAndCmdVelBypassTheMux) {
   EXPECT_TRUE(mux.accept(joy, 0.0));
   EXPECT_TRUE(mux.accept(base, 0.1));  // the controller takes the latest command, whoever sent it
   EXPECT_TRUE(mux.accept(cmd, 0.1));
-  EXPECT_TRUE(mux.accept(nav, 0.7));   // and they hold no mux input back
+  EXPECT_TRUE(mux.accept(nav, 0.7));  // and they hold no mux input back
 }
 
 TEST(TwistMux, InputsOfEqualPriorityDoNotHoldEachOtherBack) {

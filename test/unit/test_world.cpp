@@ -41,8 +41,10 @@ TEST(World, DefaultWorldHasTheReferenceGeometry) {
 TEST(World, DefaultWorldHasTheCoursesFurnitureAtTheLaserPlane) {
   // The course's world (robotics_library.world with its <state>, the AWS meshes cut at 0.095 m),
   // in map: centre, size along the item's axes, yaw, height. To 1 cm, and none of it on /map.
-  struct Item { double x, y, sx, sy, yaw, height; };
-  const Item course[] = {{9.658, 0.609, 0.856, 0.867, 0.0, 0.758},      {7.819, -4.666, 2.668, 0.333, -0.0052, 2.041},
+  struct Item {
+    double x, y, sx, sy, yaw, height;
+  };
+  const Item course[] = {{9.658, 0.609, 0.856, 0.867, 0.0, 0.758},       {7.819, -4.666, 2.668, 0.333, -0.0052, 2.041},
                          {10.499, -4.666, 2.668, 0.333, -0.0052, 2.041}, {13.729, -3.497, 2.668, 0.333, 1.5861, 2.041},
                          {11.700, 1.933, 2.668, 0.333, -3.1383, 2.041},  {9.166, -0.231, 0.062, 0.606, -1.5769, 0.832},
                          {8.974, -1.590, 2.696, 0.010, -1.5769, 0.832},  {9.350, -1.593, 2.696, 0.010, -1.5769, 0.832},
@@ -146,7 +148,8 @@ TEST(World, StartInsideAnObstacleIsRefused) {
 TEST(World, ExtentBeyondTheLimitsIsRefusedNamingTheEntry) {
   // The reported crash: an obstacle 100 km away made the map a 2-million-cell square.
   const std::string far = parseError(std::string("walls:\n  - {from: [0, 0], to: [1, 0]}\n"
-                                                 "  - {from: [100000, 0], to: [100001, 0]}\n") + kRobot);
+                                                 "  - {from: [100000, 0], to: [100001, 0]}\n") +
+                                     kRobot);
   EXPECT_EQ(far.rfind("test.yaml: walls[1]: from: (100000, 0) is more than 1000 m from the origin", 0), 0u) << far;
   EXPECT_NE(parseError(std::string("cylinders:\n  - {center: [-1e308, 0], radius: 0.2}\n") + kRobot)
                 .find("cylinders[0]: center: (-1e+308, 0) is more than 1000 m"),
@@ -173,15 +176,17 @@ TEST(World, ExtentBeyondTheLimitsIsRefusedNamingTheEntry) {
                 .find("walls[0]: to: expected a finite number, got '.inf'"),
             std::string::npos);
   // At the limit is fine.
-  EXPECT_EQ(parseError(std::string("walls:\n  - {from: [-999, 0], to: [999, 0], thickness: 1, height: 100}\n") + kRobot),
-            "");
+  EXPECT_EQ(
+      parseError(std::string("walls:\n  - {from: [-999, 0], to: [999, 0], thickness: 1, height: 100}\n") + kRobot), "");
 }
 
 TEST(World, MessagesStayOnOneLine) {
-  const std::string nested = parseError(std::string("cylinders:\n  - {center: [[1, 2], [3, 4]], radius: 0.2}\n") + kRobot);
+  const std::string nested =
+      parseError(std::string("cylinders:\n  - {center: [[1, 2], [3, 4]], radius: 0.2}\n") + kRobot);
   EXPECT_NE(nested.find("cylinders[0]: center: expected a finite number"), std::string::npos) << nested;
   EXPECT_EQ(nested.find('\n'), std::string::npos) << nested;
-  const std::string key = parseError(std::string("walls:\n  - {\"thick\\nness\": 1, from: [0, 0], to: [1, 0]}\n") + kRobot);
+  const std::string key =
+      parseError(std::string("walls:\n  - {\"thick\\nness\": 1, from: [0, 0], to: [1, 0]}\n") + kRobot);
   EXPECT_NE(key.find("walls[0]: unknown key 'thick\\nness'"), std::string::npos) << key;
   const std::string complex_key = parseError(std::string("walls:\n  - {[a, b]: 1}\n") + kRobot);
   EXPECT_NE(complex_key.find("walls[0]: keys must be plain names"), std::string::npos) << complex_key;

@@ -35,9 +35,12 @@ std::string readFile(const std::string& path) {
 // Spans of the text that look like numbers: what the value replacements aim at.
 std::vector<std::pair<size_t, size_t>> numberSpans(const std::string& t) {
   std::vector<std::pair<size_t, size_t>> spans;
-  const auto in_number = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == 'e'; };
+  const auto in_number = [](char c) {
+    return std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == 'e';
+  };
   for (size_t i = 0; i < t.size();) {
-    if (!std::isdigit(static_cast<unsigned char>(t[i])) && !(t[i] == '-' && i + 1 < t.size() && std::isdigit(static_cast<unsigned char>(t[i + 1])))) {
+    if (!std::isdigit(static_cast<unsigned char>(t[i])) &&
+        !(t[i] == '-' && i + 1 < t.size() && std::isdigit(static_cast<unsigned char>(t[i + 1])))) {
       ++i;
       continue;
     }
@@ -50,9 +53,9 @@ std::vector<std::pair<size_t, size_t>> numberSpans(const std::string& t) {
 }
 
 const std::vector<std::string> kValues = {
-    "1e6", "100000", "-100000", "1e308", "-1e308", "1e400", "nan", ".nan", "NaN", "inf", ".inf", "-.inf",
-    "", "0", "-0", "1e-308", "999.99", "-1000", "1000", "1000.001", "2000", "-4e3", "abc", "[1, 2]",
-    "{a: 1}", "~", "null", "0x10", "\"5\"", "true", "[]", "{}", "- 1", "3.", ".5", "1e9"};
+    "1e6",    "100000", "-100000", "1e308",  "-1e308", "1e400", "nan",  ".nan",     "NaN",  "inf",  ".inf", "-.inf",
+    "",       "0",      "-0",      "1e-308", "999.99", "-1000", "1000", "1000.001", "2000", "-4e3", "abc",  "[1, 2]",
+    "{a: 1}", "~",      "null",    "0x10",   "\"5\"",  "true",  "[]",   "{}",       "- 1",  "3.",   ".5",   "1e9"};
 const std::string kPunctuation = "[]{}:,-#&*!|>'\"%@`?\\\n \t";
 
 std::string mutate(std::string t, std::mt19937& rng) {

@@ -166,7 +166,8 @@ TEST(WorldGenerator, CorridorWithinTheFamilysRanges) {
 
     // Clear width between the faces, measured on the parsed walls: from the middle of each
     // wall piece's centre line to the nearest face on the other side, less half a thickness.
-    for (const auto& [mine, other] : {std::pair{g.corridor_left, g.corridor_right}, std::pair{g.corridor_right, g.corridor_left}})
+    for (const auto& [mine, other] :
+         {std::pair{g.corridor_left, g.corridor_right}, std::pair{g.corridor_right, g.corridor_left}})
       for (const std::string& label : mine) {
         const Footprint& f = byLabel(g.world, label).footprint;
         double d = std::numeric_limits<double>::infinity();
@@ -328,7 +329,8 @@ TEST(WorldGenerator, AtLeastThreeTablesInClearViewFromPoseB) {
       in_view += seen[k].beams >= 8 && seen[k].farthest <= 4.0 && seen[k].beams >= 0.9 * seen[k].alone;
     }
     EXPECT_GE(in_view, 3);
-    EXPECT_EQ(g.tables_in_view, int(std::count_if(g.tables.begin(), g.tables.end(), [](const Table& t) { return t.in_view; })));
+    EXPECT_EQ(g.tables_in_view,
+              int(std::count_if(g.tables.begin(), g.tables.end(), [](const Table& t) { return t.in_view; })));
     total += in_view;
   }
   std::printf("[          ] tables in clear view from Pose_B: %.2f per world\n", double(total) / kSeeds);
@@ -403,7 +405,8 @@ TEST(WorldFile, BadMissionEntriesAreNamed) {
       {"mission: {}", "test.yaml: mission: missing key 'pose_b'"},
       {"mission: [1, 2, 3]", "test.yaml: mission: expected a mapping of keys to values"},
       {"mission:", "test.yaml: mission: expected a mapping of keys to values"},
-      {"missions: {pose_b: [1, 2, 3]}", "test.yaml: top level: unknown key 'missions' (allowed: name, walls, boxes, cylinders, robot, mission)"},
+      {"missions: {pose_b: [1, 2, 3]}",
+       "test.yaml: top level: unknown key 'missions' (allowed: name, walls, boxes, cylinders, robot, mission)"},
   };
   for (const auto& [yaml, message] : cases) {
     const std::string e = parseError(robot + yaml + "\n");

@@ -53,8 +53,6 @@ inline Vec2 polarToCartesian(double range, double bearing) {
   return {range * std::cos(bearing), range * std::sin(bearing)};
 }
 
-inline bool isFinite(const Pose2D& p) {
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw);
-}
+inline bool isFinite(const Pose2D& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw); }
 
 }  // namespace assignment1

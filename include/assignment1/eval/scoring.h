@@ -16,14 +16,14 @@ struct TrueTable {
 };
 
 struct TableScore {
-  std::vector<int> match;       // per true table: the index of the reported table it is, or -1
-  std::vector<bool> is_false;   // per reported table: matches no true table
-  int found = 0;                // true tables that count, and were reported
-  int missed = 0;               // true tables that count, and were not
-  int found_uncounted = 0;      // true tables that do not count, reported all the same
+  std::vector<int> match;      // per true table: the index of the reported table it is, or -1
+  std::vector<bool> is_false;  // per reported table: matches no true table
+  int found = 0;               // true tables that count, and were reported
+  int missed = 0;              // true tables that count, and were not
+  int found_uncounted = 0;     // true tables that do not count, reported all the same
   int false_tables = 0;
-  std::vector<double> errors;   // centre error of every found table that counts, in true table order
-  double max_error = 0.0;       //   and the largest (a partly hidden table is not held to them)
+  std::vector<double> errors;  // centre error of every found table that counts, in true table order
+  double max_error = 0.0;      //   and the largest (a partly hidden table is not held to them)
 };
 
 /// One to one, nearest pairs first: a reported table is the true table within

@@ -24,14 +24,14 @@ namespace assignment1::mission {
 // ---- the robot view (the report's) ----
 
 struct PlotConfig {
-  int size = 500;         // pixels, square (report: 500 x 500)
-  double range = 6.0;     // metres from the laser to the image's top edge (ahead)
-  double robot_radius = 0.27;  // m, the base's disc
-  double table_radius = 0.1831;  // m, drawn for a table the detector gives no radius (report
-                                 //   mode): the report's tables
+  int size = 500;                         // pixels, square (report: 500 x 500)
+  double range = 6.0;                     // metres from the laser to the image's top edge (ahead)
+  double robot_radius = 0.27;             // m, the base's disc
+  double table_radius = 0.1831;           // m, drawn for a table the detector gives no radius (report
+                                          //   mode): the report's tables
   Pose2D laser_in_base{0.202, 0.0, 0.0};  // the laser in the base's frame: the disc is the base's
   std::string frame = "base_laser_link";  // the laser's frame, named in the picture
-  std::string base_frame = "base_link";    // the frame of the labels' coordinates
+  std::string base_frame = "base_link";   // the frame of the labels' coordinates
 };
 
 /// Where the robot view puts the laser: horizontally centred, 70 % of the way down, so that the
@@ -52,27 +52,27 @@ struct MapPlotTable {
 
 /// What the map view shows, every pose and point in the map frame but the clusters'.
 struct MapPlotInput {
-  std::optional<Grid> map;        // the occupancy map; none: drawn without, and the picture says so
-  std::vector<Pose2D> path;       // the base's poses during the goal, oldest first
-  std::optional<Pose2D> robot;    // the base at detection
-  Pose2D laser;                   // the laser at detection: the clusters' frame
+  std::optional<Grid> map;      // the occupancy map; none: drawn without, and the picture says so
+  std::vector<Pose2D> path;     // the base's poses during the goal, oldest first
+  std::optional<Pose2D> robot;  // the base at detection
+  Pose2D laser;                 // the laser at detection: the clusters' frame
   Pose2D pose_b;
-  Detection detection;            // clusters in the laser's frame
+  Detection detection;  // clusters in the laser's frame
   std::vector<MapPlotTable> tables;
   std::string frame = "map";
   std::string base_frame = "base_link";
   std::string detector_mode = "circle_fit";
-  double sim_time = 0.0;          // s, when the detection ended
+  double sim_time = 0.0;  // s, when the detection ended
 };
 
 struct MapPlotConfig {
-  int width = 1000;             // px, the whole picture; the height follows from the view
-  double margin = 1.0;          // m around the path, Pose_B, the robot and the tables
-  double map_context = 3.0;     // m: the map's known area this far beyond them is shown too
-  double max_aspect = 1.0;      // the plot area's height / width at most (a tall view gets narrower)
-  double min_aspect = 0.35;     // and at least (a flat view gets taller: room for the labels)
-  double robot_radius = 0.27;   // m, the base's disc
-  double table_radius = 0.1831; // m, for a table with no fitted radius
+  int width = 1000;              // px, the whole picture; the height follows from the view
+  double margin = 1.0;           // m around the path, Pose_B, the robot and the tables
+  double map_context = 3.0;      // m: the map's known area this far beyond them is shown too
+  double max_aspect = 1.0;       // the plot area's height / width at most (a tall view gets narrower)
+  double min_aspect = 0.35;      // and at least (a flat view gets taller: room for the labels)
+  double robot_radius = 0.27;    // m, the base's disc
+  double table_radius = 0.1831;  // m, for a table with no fitted radius
 };
 
 /// A marker in the legend, drawn as the picture draws that thing.
@@ -85,24 +85,26 @@ struct LegendEntry {
 };
 
 struct TableLabel {
-  int index = 0;          // 1-based, as in the result
-  Vec2 center;            // m, map frame
-  double radius = 0.0;    // m, as drawn
-  bool fitted = false;    // the detector fitted the radius
-  std::string text;       // "1 (9.53, -1.20) r=0.18"
+  int index = 0;        // 1-based, as in the result
+  Vec2 center;          // m, map frame
+  double radius = 0.0;  // m, as drawn
+  bool fitted = false;  // the detector fitted the radius
+  std::string text;     // "1 (9.53, -1.20) r=0.18"
   cv::Scalar colour;
-  cv::Rect box;           // px, where the text goes
+  cv::Rect box;  // px, where the text goes
 };
 
 /// The world -> pixel map of the plot area: x to the right, y up, metres-true.
 struct WorldToPixel {
   double x_min = 0.0, y_max = 0.0;  // m, the view's top-left corner
   double px_per_m = 1.0;
-  cv::Point2d origin;               // px, the plot area's top-left corner
+  cv::Point2d origin;  // px, the plot area's top-left corner
   cv::Point2d operator()(Vec2 p) const {
     return {origin.x + (p.x - x_min) * px_per_m, origin.y + (y_max - p.y) * px_per_m};
   }
-  Vec2 world(cv::Point2d px) const { return {x_min + (px.x - origin.x) / px_per_m, y_max - (px.y - origin.y) / px_per_m}; }
+  Vec2 world(cv::Point2d px) const {
+    return {x_min + (px.x - origin.x) / px_per_m, y_max - (px.y - origin.y) / px_per_m};
+  }
 };
 
 struct Extent {
@@ -112,19 +114,19 @@ struct Extent {
 
 /// Everything the map view draws, decided: the drawing only follows it.
 struct MapPlotLayout {
-  cv::Size size;                   // px, the image
-  cv::Rect plot_area;              // px, inside the axes
-  Extent view;                     // m, what the plot area shows
+  cv::Size size;       // px, the image
+  cv::Rect plot_area;  // px, inside the axes
+  Extent view;         // m, what the plot area shows
   WorldToPixel to_pixel;
-  std::vector<std::string> title;  // lines, top first
-  double tick_step = 1.0;          // m
+  std::vector<std::string> title;        // lines, top first
+  double tick_step = 1.0;                // m
   std::vector<double> x_ticks, y_ticks;  // m, within the view
   std::vector<std::string> x_tick_labels, y_tick_labels;
-  std::string x_label, y_label;    // "x [m] (map)"
+  std::string x_label, y_label;  // "x [m] (map)"
   std::vector<LegendEntry> legend;
   std::vector<TableLabel> tables;
   double font_scale = 0.5;
-  bool with_map = false;           // a map was given, and its cells fit its size
+  bool with_map = false;  // a map was given, and its cells fit its size
 };
 
 /// The robot's path for the picture, in bounded memory: a pose is kept when it lies `spacing`

@@ -37,10 +37,10 @@ struct MissionConfig {
   double corridor_time_limit = 200.0;  // s per stage
   double navigation_time_limit = 300.0;
   double detection_time_limit = 20.0;
-  double progress_period = 1.0;        // s between two "Distance to Pose_B" lines, at least
+  double progress_period = 1.0;           // s between two "Distance to Pose_B" lines, at least
   double corridor_progress_period = 5.0;  // s between two "In the corridor" lines; 0: none
-  double time_jump_tolerance = 0.5;    // s: time going back by more than this aborts the goal
-  double move_base_lost_patience = 1.0;  // s without a move_base server while it drives: abort
+  double time_jump_tolerance = 0.5;       // s: time going back by more than this aborts the goal
+  double move_base_lost_patience = 1.0;   // s without a move_base server while it drives: abort
   // Names for the texts only (the node knows them: resolved topic and action names).
   std::string scan_topic = "scan";
   std::string move_base_name = "move_base";
@@ -86,12 +86,12 @@ class Mission {
     std::vector<std::string> feedback;
     std::optional<Pose2D> move_base_goal;
     Outcome outcome = Outcome::kActive;
-    std::string text;             // the goal's final status text
-    std::vector<Table> tables;    // on success: the result, in result_frame
-    Detection detection;          // on success: every cluster, in the laser's frame
-    Pose2D laser;                 // on success: the laser's pose in result_frame
-    std::string scan_frame;       // on success: the laser frame of the averaged scans,
-    double scan_stamp = 0.0;      //   and the stamp of the first one
+    std::string text;           // the goal's final status text
+    std::vector<Table> tables;  // on success: the result, in result_frame
+    Detection detection;        // on success: every cluster, in the laser's frame
+    Pose2D laser;               // on success: the laser's pose in result_frame
+    std::string scan_frame;     // on success: the laser frame of the averaged scans,
+    double scan_stamp = 0.0;    //   and the stamp of the first one
     /// The corridor law acted on a scan: its terms, which gave `cmd`, and the scan's stamp and
     /// frame (for the server's `~corridor_law_terms`).
     struct LawTerms {
@@ -164,15 +164,15 @@ class Mission {
   double stage_started_ = 0.0, last_scan_ = 0.0, last_now_ = 0.0;
   CorridorLaw law_;
   CorridorEndDetector corridor_end_;
-  double last_progress_ = 0.0;  // when the last "Distance to Pose_B" line went out
+  double last_progress_ = 0.0;          // when the last "Distance to Pose_B" line went out
   double move_base_lost_since_ = -1.0;  // when move_base's server went away; -1: it is there
   bool progress_sent_ = false;
-  std::vector<Vec2> plan_;  // move_base's latest plan for this goal (empty: none yet)
-  double corridor_driven_ = 0.0;      // m: the commanded speed integrated over the corridor
-  double corridor_speed_ = 0.0;       // the speed commanded at corridor_speed_since_
+  std::vector<Vec2> plan_;        // move_base's latest plan for this goal (empty: none yet)
+  double corridor_driven_ = 0.0;  // m: the commanded speed integrated over the corridor
+  double corridor_speed_ = 0.0;   // the speed commanded at corridor_speed_since_
   double corridor_speed_since_ = 0.0;
-  int corridor_lines_ = 0;            // "In the corridor" lines sent
-  std::string last_progress_line_;  // the robot turning on the spot at Pose_B would repeat it
+  int corridor_lines_ = 0;                    // "In the corridor" lines sent
+  std::string last_progress_line_;            // the robot turning on the spot at Pose_B would repeat it
   int scans_taken_ = 0, scans_rejected_ = 0;  // in the current stage
   std::string last_rejection_;
   std::vector<Scan> detection_scans_;

@@ -13,43 +13,43 @@ namespace assignment1::mission {
 struct DetectorConfig {
   enum class Mode { kReport, kCircleFit, kSeedCode };
   Mode mode = Mode::kCircleFit;
-  int ignored_beams = 20;            // at each end (the chassis); not used by seed_code mode
+  int ignored_beams = 20;  // at each end (the chassis); not used by seed_code mode
   // report mode (eps also in seed_code mode)
-  double eps = 0.5;                  // m, DBSCAN neighbourhood (report: 0.5); seed_code mode links
-                                     //   two points only when strictly closer than this
-  int min_points = 1;                // DBSCAN core size: 1 links any two points closer than eps
-  double variance_threshold = 0.012; // m^2, clusters with variance up to this are tables
+  double eps = 0.5;                   // m, DBSCAN neighbourhood (report: 0.5); seed_code mode links
+                                      //   two points only when strictly closer than this
+  int min_points = 1;                 // DBSCAN core size: 1 links any two points closer than eps
+  double variance_threshold = 0.012;  // m^2, clusters with variance up to this are tables
   // seed_code mode: the seed's scanCallback as its code runs it, not as its report tells it.
   // The seed counts its beams as size = int((angle_max - angle_min) / angle_increment) in
   // float (one less than the ranges of a consistent scan) and keeps only the beams i with
   // size * seed_window_begin / seed_window_parts < i < size * seed_window_end / seed_window_parts
   // in integer arithmetic: the middle third, beams 222 to 442 (-36.6 to +36.2 degrees) of
   // Tiago's 666.
-  int seed_window_parts = 3;         // the seed's window: beams strictly between the first
-  int seed_window_begin = 1;         //   begin/parts and end/parts of size (seed: 1/3 and 2/3)
+  int seed_window_parts = 3;  // the seed's window: beams strictly between the first
+  int seed_window_begin = 1;  //   begin/parts and end/parts of size (seed: 1/3 and 2/3)
   int seed_window_end = 2;
   double seed_variance_margin = 0.012;  // m^2: tables are the clusters of variance > 0 and at
                                         //   most this above the smallest variance of any cluster
                                         //   in the scan (0 when it has a lone point: then the
                                         //   margin is an absolute bound)
   // circle-fit mode
-  double jump_distance = 0.1;        // m: consecutive returns further apart than this, and
-  double jump_ratio = 4.0;           //   than this many times the beam spacing at their range, split
-                                     //   (at most 0.139 m up to 6 m: a table 0.15 m from a wall is cut off it)
-  int min_segment_points = 6;        // fewer returns: too little to fit
-  double min_table_radius = 0.10;    // m: the tables' radii lie in [min_table_radius,
-  double max_table_radius = 0.40;    //   max_table_radius]
-  double table_radius = 0.0;         // m, a known radius instead (0: none), then the centre is
-                                     //   refitted at that radius
-  double radius_tolerance = 0.02;    // m: a free fit this far outside the range (or off the known
-                                     //   radius) still counts
-  double max_residual = 0.003;       // m, RMS distance of the points from the fitted circle (about
-                                     //   2.5 x the range noise / sqrt(scans averaged))
-  double min_arc_angle = 0.3;        // rad: the arc from its first to its last point, seen from the
-                                     //   centre (a table shows nearly half its circle unless hidden)
-  double corner_ratio = 0.9;         // the circle's RMS must be below this times the RMS of the best
-                                     //   one- or two-line fit (box and wall corners are two lines)
-  double max_range = 6.0;            // m: farther segments are too sparse to fit well
+  double jump_distance = 0.1;      // m: consecutive returns further apart than this, and
+  double jump_ratio = 4.0;         //   than this many times the beam spacing at their range, split
+                                   //   (at most 0.139 m up to 6 m: a table 0.15 m from a wall is cut off it)
+  int min_segment_points = 6;      // fewer returns: too little to fit
+  double min_table_radius = 0.10;  // m: the tables' radii lie in [min_table_radius,
+  double max_table_radius = 0.40;  //   max_table_radius]
+  double table_radius = 0.0;       // m, a known radius instead (0: none), then the centre is
+                                   //   refitted at that radius
+  double radius_tolerance = 0.02;  // m: a free fit this far outside the range (or off the known
+                                   //   radius) still counts
+  double max_residual = 0.003;     // m, RMS distance of the points from the fitted circle (about
+                                   //   2.5 x the range noise / sqrt(scans averaged))
+  double min_arc_angle = 0.3;      // rad: the arc from its first to its last point, seen from the
+                                   //   centre (a table shows nearly half its circle unless hidden)
+  double corner_ratio = 0.9;       // the circle's RMS must be below this times the RMS of the best
+                                   //   one- or two-line fit (box and wall corners are two lines)
+  double max_range = 6.0;          // m: farther segments are too sparse to fit well
 };
 
 /// The mode's name in parameters and pictures: "circle_fit", "report" or "seed_code".
@@ -60,14 +60,14 @@ bool parseMode(const std::string& name, DetectorConfig::Mode* mode);
 struct Cluster {
   std::vector<Vec2> points;  // in the scan's frame
   Vec2 centroid;
-  double variance = 0.0;     // mean squared distance to the centroid, m^2
+  double variance = 0.0;  // mean squared distance to the centroid, m^2
   bool is_table = false;
-  Vec2 center;               // the table's centre (centroid in report and seed_code modes,
-                             //   circle centre in circle-fit mode)
-  double radius = 0.0;       // fitted radius (circle-fit mode)
-  double residual = 0.0;     // RMS fit residual (circle-fit mode)
+  Vec2 center;                 // the table's centre (centroid in report and seed_code modes,
+                               //   circle centre in circle-fit mode)
+  double radius = 0.0;         // fitted radius (circle-fit mode)
+  double residual = 0.0;       // RMS fit residual (circle-fit mode)
   double line_residual = 0.0;  // RMS of the best one- or two-line fit (circle-fit mode)
-  double arc_angle = 0.0;    // rad, first to last point seen from the fitted centre (circle-fit mode)
+  double arc_angle = 0.0;      // rad, first to last point seen from the fitted centre (circle-fit mode)
 };
 
 struct Detection {

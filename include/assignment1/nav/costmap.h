@@ -17,16 +17,16 @@ struct Cell {
 };
 
 struct CostmapConfig {
-  double robot_radius = 0.27;     // cells closer than this to an obstacle are lethal
-  double inflation_radius = 0.55; // cost decays to zero at this distance
-  double cost_scaling = 5.0;      // 1/m: how fast the cost falls beyond the robot's radius
-  double obstacle_range = 2.5;    // m: laser hits nearer than this are marked
-  double raytrace_range = 3.0;    // m: beams clear the cells they cross up to this far
+  double robot_radius = 0.27;      // cells closer than this to an obstacle are lethal
+  double inflation_radius = 0.55;  // cost decays to zero at this distance
+  double cost_scaling = 5.0;       // 1/m: how fast the cost falls beyond the robot's radius
+  double obstacle_range = 2.5;     // m: laser hits nearer than this are marked
+  double raytrace_range = 3.0;     // m: beams clear the cells they cross up to this far
 };
 
 class Costmap {
  public:
-  static constexpr uint8_t kLethal = 254;   // the robot's centre here means contact
+  static constexpr uint8_t kLethal = 254;  // the robot's centre here means contact
   static constexpr uint8_t kMaxInflated = 252;
 
   /// `map` is the static layer, as /map gives it; unknown cells count as free.

@@ -20,7 +20,7 @@ struct Plugin {
 /// What the layout needs to know of the parameter server; names relative to the node (~).
 struct ParamSource {
   std::function<bool(const std::string&)> has;
-  std::function<std::string(const std::string&)> text;           // "" when unset or not a string
+  std::function<std::string(const std::string&)> text;             // "" when unset or not a string
   std::function<std::vector<Plugin>(const std::string&)> plugins;  // {} when unset or malformed
 };
 

@@ -33,8 +33,8 @@ class Navigator {
   struct Step {
     Twist cmd;
     Outcome outcome = Outcome::kActive;
-    std::string text;        // "Goal reached." or why it was aborted
-    bool new_plan = false;   // path() changed in this step
+    std::string text;       // "Goal reached." or why it was aborted
+    bool new_plan = false;  // path() changed in this step
   };
 
   explicit Navigator(const NavigatorConfig& config) : config_(config), tracker_(config.tracker) {}

@@ -11,19 +11,19 @@
 namespace assignment1::nav {
 
 struct TrackerConfig {
-  double max_vel_x = 0.55;          // m/s
-  double min_vel_x = 0.05;          // m/s, slowest forward speed while following
-  double max_vel_theta = 1.0;       // rad/s
+  double max_vel_x = 0.55;              // m/s
+  double min_vel_x = 0.05;              // m/s, slowest forward speed while following
+  double max_vel_theta = 1.0;           // rad/s
   double min_in_place_vel_theta = 0.2;  // rad/s, so the final turn does not stall
-  double acc_lim_x = 1.0;           // m/s^2
-  double acc_lim_theta = 2.0;       // rad/s^2
-  double lookahead = 0.4;           // m, pure pursuit carrot distance
-  double rotate_in_place_angle = 0.8;  // rad: turn on the spot when the carrot is further off
-  double slowdown_distance = 0.6;   // m: slow down within this distance of the goal
-  double xy_goal_tolerance = 0.10;  // m
-  double yaw_goal_tolerance = 0.05; // rad
-  double stopped_vel_x = 0.01;      // m/s: below this (and the next) the robot counts as stopped
-  double stopped_vel_theta = 0.02;  // rad/s
+  double acc_lim_x = 1.0;               // m/s^2
+  double acc_lim_theta = 2.0;           // rad/s^2
+  double lookahead = 0.4;               // m, pure pursuit carrot distance
+  double rotate_in_place_angle = 0.8;   // rad: turn on the spot when the carrot is further off
+  double slowdown_distance = 0.6;       // m: slow down within this distance of the goal
+  double xy_goal_tolerance = 0.10;      // m
+  double yaw_goal_tolerance = 0.05;     // rad
+  double stopped_vel_x = 0.01;          // m/s: below this (and the next) the robot counts as stopped
+  double stopped_vel_theta = 0.02;      // rad/s
 };
 
 class PathTracker {
@@ -62,7 +62,7 @@ class PathTracker {
   double goal_yaw_ = 0.0;
   size_t progress_ = 0;  // index of the path point the robot is closest to
   Phase phase_ = Phase::kFollowing;
-  Twist last_;           // last command, for the acceleration limits
+  Twist last_;  // last command, for the acceleration limits
 };
 
 /// Whether driving `cmd` from `pose` for `horizon` seconds keeps the robot's centre off lethal

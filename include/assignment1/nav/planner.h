@@ -10,8 +10,8 @@
 namespace assignment1::nav {
 
 struct PlannerConfig {
-  double cost_factor = 3.0;         // a cell at kMaxInflated costs (1 + cost_factor) times its length
-  double start_escape_radius = 0.5; // m: a start inside the lethal zone may step out this far
+  double cost_factor = 3.0;          // a cell at kMaxInflated costs (1 + cost_factor) times its length
+  double start_escape_radius = 0.5;  // m: a start inside the lethal zone may step out this far
 };
 
 struct PlanResult {

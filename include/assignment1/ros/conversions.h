@@ -14,12 +14,12 @@
 
 #include <opencv2/core.hpp>
 
+#include "assignment1/CorridorLawTerms.h"
 #include "assignment1/common/geometry.h"
 #include "assignment1/common/grid.h"
 #include "assignment1/common/scan.h"
 #include "assignment1/common/scan_check.h"
 #include "assignment1/common/twist.h"
-#include "assignment1/CorridorLawTerms.h"
 #include "assignment1/mission/corridor_law.h"
 
 namespace assignment1::ros_conversions {

@@ -16,16 +16,16 @@ struct LaserConfig {
   double angle_max = 1.9199;
   double range_min = 0.05;
   double range_max = 25.0;
-  double rate = 10.0;            // scans per second
-  double mount_x = 0.202;        // laser origin in base_link
+  double rate = 10.0;      // scans per second
+  double mount_x = 0.202;  // laser origin in base_link
   double mount_y = 0.0;
-  double height = 0.095;         // beam plane above the floor
-  double noise_stddev = 0.005;   // Gaussian range noise, metres
-  bool sweep = true;             // a rotating mirror: each beam at its own time; false: all at
-                                 //   once, as Gazebo's ray sensor casts them
-  bool chassis_occlusion = true; // the outermost beams see the robot's own body
-  int chassis_beams = 20;        // how many beams at each end
-  double chassis_radius = 0.27;  // the body they see: a circle around base_link
+  double height = 0.095;          // beam plane above the floor
+  double noise_stddev = 0.005;    // Gaussian range noise, metres
+  bool sweep = true;              // a rotating mirror: each beam at its own time; false: all at
+                                  //   once, as Gazebo's ray sensor casts them
+  bool chassis_occlusion = true;  // the outermost beams see the robot's own body
+  int chassis_beams = 20;         // how many beams at each end
+  double chassis_radius = 0.27;   // the body they see: a circle around base_link
   // Or, when not empty, the body as segments in base_link (a, b, a, b, ...): every beam that
   // meets one sees it there, whatever chassis_beams says (tiagoChassis()).
   std::vector<Vec2> chassis_segments;

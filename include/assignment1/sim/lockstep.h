@@ -41,8 +41,8 @@ struct LockstepReport {
   double done = -1.0;  // the instant of its last finished turn; < 0: none yet
   double next = 0.0;   // its next turn at the first instant >= next; <= 0: none
   std::vector<std::string> wake_topics;
-  std::map<std::string, uint64_t> sent;  // topic -> messages published there
-  std::set<std::string> inputs;          // topics it reads from other participants
+  std::map<std::string, uint64_t> sent;                              // topic -> messages published there
+  std::set<std::string> inputs;                                      // topics it reads from other participants
   std::map<std::pair<std::string, std::string>, uint64_t> received;  // (topic, publisher) -> count
 };
 
@@ -91,14 +91,14 @@ class LockstepScheduler {
   std::vector<std::string> readersOf(const std::string& topic) const;
 
   std::string self_;
-  LockstepReport own_;                          // the simulator as a receiver
+  LockstepReport own_;  // the simulator as a receiver
   std::map<std::string, LockstepReport> reports_;
-  std::map<std::string, double> turn_given_;    // node -> the instant it was given a turn at
+  std::map<std::string, double> turn_given_;  // node -> the instant it was given a turn at
   // Counts from before a node (re)joined, which no one can deliver any more:
   // (receiver, topic, sender's caller id) -> sent minus received at that moment.
   std::map<std::tuple<std::string, std::string, std::string>, int64_t> baseline_;
   std::map<std::string, LockstepReport> dropped_;  // their last report when they were dropped
-  std::string waiting_on_;  // the node the current wait is for, and since when (wall)
+  std::string waiting_on_;                         // the node the current wait is for, and since when (wall)
   double waiting_since_ = 0.0;
 };
 

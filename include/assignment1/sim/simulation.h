@@ -18,14 +18,14 @@
 namespace assignment1::sim {
 
 struct SimulationConfig {
-  double step = 0.01;              // physics step, s
-  double robot_radius = 0.27;      // the base's disc
-  double cmd_timeout = 0.5;        // no command for this long: stop (sim time)
-  double contact_skin = 0.001;     // gap left at contact, so the next sweep starts free
-  double contact_clearance = 0.01; // a contact ends when the robot is this far from everything
+  double step = 0.01;                     // physics step, s
+  double robot_radius = 0.27;             // the base's disc
+  double cmd_timeout = 0.5;               // no command for this long: stop (sim time)
+  double contact_skin = 0.001;            // gap left at contact, so the next sweep starts free
+  double contact_clearance = 0.01;        // a contact ends when the robot is this far from everything
   double odom_scale_error_linear = 0.0;   // odometry drift: relative error of distance
   double odom_scale_error_angular = 0.0;  // and of rotation
-  unsigned seed = 1;               // laser noise: each sweep's is drawn from (seed, its start time)
+  unsigned seed = 1;                      // laser noise: each sweep's is drawn from (seed, its start time)
   UnicycleLimits limits;
   LaserConfig laser;
 };
@@ -52,14 +52,14 @@ class Simulation {
   void reset() { teleport(world_.start); }
 
   double time() const { return double(steps_) * config_.step; }
-  const Pose2D& pose() const { return pose_; }        // ground truth, map frame
-  const Twist& twist() const { return twist_; }       // actual, base frame
+  const Pose2D& pose() const { return pose_; }   // ground truth, map frame
+  const Twist& twist() const { return twist_; }  // actual, base frame
   /// The base stands and no fresh command will move it: the world changes no more by itself.
   bool atRest() const;
-  const Pose2D& odomPose() const { return odom_; }    // odom frame
+  const Pose2D& odomPose() const { return odom_; }  // odom frame
   Twist odomTwist() const;
   uint32_t collisions() const { return collisions_; }
-  const Scan& lastScan() const { return scan_; }      // the latest sweep, stamped at its first beam
+  const Scan& lastScan() const { return scan_; }  // the latest sweep, stamped at its first beam
   const World& world() const { return world_; }
   const Scene& scene() const { return *scene_; }
   const Laser& laser() const { return laser_; }

@@ -9,11 +9,11 @@
 namespace assignment1::sim {
 
 struct UnicycleLimits {
-  double max_vel_x = 1.0;        // m/s forward
-  double min_vel_x = -0.5;       // m/s (negative: reverse allowed)
-  double max_vel_theta = 1.5;    // rad/s, either direction
-  double acc_lim_x = 2.5;        // m/s^2: the base's own limits; controllers ask for less
-  double acc_lim_theta = 3.2;    // rad/s^2
+  double max_vel_x = 1.0;      // m/s forward
+  double min_vel_x = -0.5;     // m/s (negative: reverse allowed)
+  double max_vel_theta = 1.5;  // rad/s, either direction
+  double acc_lim_x = 2.5;      // m/s^2: the base's own limits; controllers ask for less
+  double acc_lim_theta = 3.2;  // rad/s^2
 };
 
 /// Empty when usable, else the reason.
