@@ -1,8 +1,4 @@
 #include "assignment1/sim/twist_mux.h"
-
-#include <cmath>
-#include <set>
-
 namespace assignment1::sim {
 
 bool TwistMux::accept(size_t i, double now) {
@@ -29,18 +25,6 @@ std::vector<TwistMuxInput> tiagoTwistMux() {
           {"marker_vel", 99, 0.5, false},
           {"joy_vel", 100, 0.5, false},
           {"tab_vel", 100, 0.5, false}};
-}
-
-std::string validate(const std::vector<TwistMuxInput>& inputs) {
-  if (inputs.empty()) return "no velocity inputs";
-  std::set<std::string> seen;
-  for (const TwistMuxInput& in : inputs) {
-    if (in.topic.empty()) return "a velocity input has no topic";
-    if (!seen.insert(in.topic).second) return "velocity input '" + in.topic + "' is listed twice";
-    if (!(in.timeout > 0.0) || !std::isfinite(in.timeout))
-      return "velocity input '" + in.topic + "': timeout must be a positive number of seconds";
-  }
-  return "";
 }
 
 }  // namespace assignment1::sim

@@ -72,6 +72,28 @@ TEST(Scene, DiscOverlapNamesTheObstacle) {
   EXPECT_EQ(scene.discOverlap({1.5, -2.3}, 0.27), "cylinders[0]");
 }
 
+TEST(Laser, TiagosBaseMeetsItsOutermostBeamsOnly) {
+  // The Gazebo model's chassis: the grooves of PMB2's front wedge, beams 0-18 and 647-665 at
+  // 0.107-0.125 m, whatever chassis_beams says; every other beam sees the world.
+  const Scene scene(oneWallAndOneTable());
+  LaserConfig cfg;
+  cfg.noise_stddev = 0.0;
+  cfg.chassis_segments = tiagoChassis();
+  cfg.chassis_beams = 5;
+  const std::vector<float> r = Laser(cfg).scanAt(scene, {0, 0, 0}).ranges;
+  for (int i = 0; i < 666; ++i) {
+    const bool body = i <= 18 || i >= 647;
+    if (body) {
+      EXPECT_GT(r[size_t(i)], 0.10f) << i;
+      EXPECT_LT(r[size_t(i)], 0.13f) << i;
+    } else {
+      EXPECT_TRUE(r[size_t(i)] > 0.5f) << "beam " << i << " sees the body at " << r[size_t(i)];
+    }
+  }
+  cfg.chassis_occlusion = false;
+  EXPECT_TRUE(std::isinf(Laser(cfg).scanAt(scene, {0, 0, 0}).ranges[0]));
+}
+
 TEST(Laser, ChassisOcclusionAndReturnsPerREP117) {
   const Scene scene(oneWallAndOneTable());
   LaserConfig cfg;

@@ -13,13 +13,6 @@ size_t indexOf(const TwistMux& mux, const std::string& topic) {
   return mux.inputs().size();
 }
 
-TEST(TwistMux, TiagosInputsAreValid) {
-  EXPECT_EQ(validate(tiagoTwistMux()), "");
-  EXPECT_NE(validate({}), "");
-  EXPECT_NE(validate({{"a", 1, 0.5, false}, {"a", 2, 0.5, false}}).find("twice"), std::string::npos);
-  EXPECT_NE(validate({{"a", 1, 0.0, false}}).find("timeout"), std::string::npos);
-}
-
 TEST(TwistMux, AHigherPriorityInputHoldsALowerOneBackForItsTimeout) {
   TwistMux mux(tiagoTwistMux());
   const size_t nav = indexOf(mux, "nav_vel"), key = indexOf(mux, "key_vel");

@@ -36,8 +36,4 @@ class TwistMux {
 /// with its 0.5 s timeout.
 std::vector<TwistMuxInput> tiagoTwistMux();
 
-/// An empty string when `inputs` is usable, or the reason it is not (no inputs, an empty or
-/// repeated topic, a timeout that is not positive).
-std::string validate(const std::vector<TwistMuxInput>& inputs);
-
 }  // namespace assignment1::sim
