@@ -52,6 +52,12 @@ add_library(assignment1_mission src/mission/corridor_law.cpp src/mission/table_d
 target_include_directories(assignment1_mission PUBLIC include PRIVATE ${EIGEN3_INCLUDE_DIRS})
 target_link_libraries(assignment1_mission PUBLIC opencv_core opencv_imgproc)
 
+# The core closed on the simulator core (the mission and the navigator, no ROS), and how a
+# mission's tables are scored against the world: for the evaluation, the tests, the benchmarks.
+add_library(assignment1_eval src/eval/closed_loop.cpp src/eval/scoring.cpp)
+target_include_directories(assignment1_eval PUBLIC include)
+target_link_libraries(assignment1_eval PUBLIC assignment1_mission assignment1_nav assignment1_sim)
+
 # ---- nodes: translate messages and parameters ----
 include_directories(include ${catkin_INCLUDE_DIRS})
 
@@ -122,11 +128,11 @@ if(benchmark_FOUND)
   target_link_libraries(sim_benchmark assignment1_sim benchmark::benchmark)
   target_compile_definitions(sim_benchmark PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
   add_executable(nav_benchmark bench/nav_benchmark.cpp)
-  target_link_libraries(nav_benchmark assignment1_nav assignment1_sim assignment1_mission benchmark::benchmark)
+  target_link_libraries(nav_benchmark assignment1_eval benchmark::benchmark)
   target_include_directories(nav_benchmark PRIVATE test)
   target_compile_definitions(nav_benchmark PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
   add_executable(mission_benchmark bench/mission_benchmark.cpp)
-  target_link_libraries(mission_benchmark assignment1_mission assignment1_nav assignment1_sim benchmark::benchmark)
+  target_link_libraries(mission_benchmark assignment1_eval benchmark::benchmark)
   target_include_directories(mission_benchmark PRIVATE test)
   target_compile_definitions(mission_benchmark PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
 endif()
@@ -143,7 +149,7 @@ if(CATKIN_ENABLE_TESTING)
   if(NOT TARGET test_sim_core)
     message(FATAL_ERROR "gtest not found: install libgtest-dev (tests would be skipped silently)")
   endif()
-  target_link_libraries(test_sim_core assignment1_sim assignment1_nav assignment1_mission)
+  target_link_libraries(test_sim_core assignment1_eval)
   target_compile_definitions(test_sim_core PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
   catkin_add_gtest(test_move_base_layout test/unit/test_move_base_layout.cpp test/unit/main.cpp)
   target_link_libraries(test_move_base_layout assignment1_nav)
@@ -194,14 +200,10 @@ target_include_directories(assignment1_worldgen PUBLIC include)
 target_link_libraries(assignment1_worldgen PUBLIC assignment1_sim assignment1_nav)
 add_executable(generate_world src/tools/generate_world.cpp)
 target_link_libraries(generate_world assignment1_worldgen)
-# The mission over generated worlds, in-process on the code the nodes run (README "Evaluation"),
-# and how a mission's tables are scored against the world (shared with the regression tests).
+# The mission over generated worlds, in-process on the code the nodes run (README "Evaluation").
 find_package(Threads REQUIRED)
-add_library(assignment1_eval src/eval/scoring.cpp)
-target_include_directories(assignment1_eval PUBLIC include)
 add_executable(evaluate_worlds src/tools/evaluate_worlds.cpp)
-target_link_libraries(evaluate_worlds assignment1_eval assignment1_worldgen assignment1_mission assignment1_nav assignment1_sim
-  Threads::Threads)
+target_link_libraries(evaluate_worlds assignment1_eval assignment1_worldgen Threads::Threads)
 install(TARGETS assignment1_worldgen assignment1_eval generate_world evaluate_worlds
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -214,7 +216,7 @@ if(CATKIN_ENABLE_TESTING)
   # The corridor law on generated worlds, closed on the simulator core.
   catkin_add_gtest(test_corridor_family test/unit/test_corridor_family.cpp test/unit/main.cpp)
   target_include_directories(test_corridor_family PRIVATE test)
-  target_link_libraries(test_corridor_family assignment1_worldgen assignment1_mission assignment1_nav assignment1_sim)
+  target_link_libraries(test_corridor_family assignment1_worldgen assignment1_eval)
   # The whole mission on 20 generated worlds it was not tuned on (README "Evaluation").
   catkin_add_gtest(test_mission_worlds test/unit/test_mission_worlds.cpp test/unit/main.cpp)
   target_include_directories(test_mission_worlds PRIVATE test)
@@ -222,10 +224,10 @@ if(CATKIN_ENABLE_TESTING)
   # The table detector on generated worlds: a regression test and its figures (README "The detectors").
   catkin_add_gtest(test_detector_worlds test/unit/test_detector_worlds.cpp test/unit/main.cpp)
   target_include_directories(test_detector_worlds PRIVATE test)
-  target_link_libraries(test_detector_worlds assignment1_worldgen assignment1_mission)
+  target_link_libraries(test_detector_worlds assignment1_worldgen assignment1_eval)
   # A developer tool run from the workspace, never installed: catkin_lint skips the rest.
   #catkin_lint: skip
   add_executable(detector_eval bench/detector_eval.cpp)
   target_include_directories(detector_eval PRIVATE test)
-  target_link_libraries(detector_eval assignment1_worldgen assignment1_mission)
+  target_link_libraries(detector_eval assignment1_worldgen assignment1_eval)
 endif()
