@@ -74,6 +74,7 @@ Costmap::Costmap(const Grid& map, const CostmapConfig& config) : map_(map), conf
   for (float& c : static_clearance_) c *= float(map_.resolution);
   clearance_ = static_clearance_;
   marked_.assign(map_.cells.size(), 0);
+  mark_point_.assign(map_.cells.size(), Vec2{});
 }
 
 bool Costmap::toCell(Vec2 p, Cell* c) const {
@@ -87,7 +88,7 @@ Vec2 Costmap::toWorld(Cell c) const {
 }
 
 uint8_t Costmap::cost(Cell c) const {
-  // Clearance runs between cell centres; the surface can be half a cell nearer.
+  // The robot's centre can be anywhere in the cell: up to half a cell nearer (along the axes).
   const double d = clearance(c) - 0.5 * map_.resolution;
   if (d <= config_.robot_radius) return kLethal;
   if (d >= config_.inflation_radius) return 0;
@@ -126,9 +127,14 @@ void Costmap::updateFromScan(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& e
       double next_x = dir.x != 0 ? (step_x > 0 ? 1.0 - fx : fx) * delta_x : inf;
       double next_y = dir.y != 0 ? (step_y > 0 ? 1.0 - fy : fy) * delta_y : inf;
       for (double t = 0.0; t < clear_len;) {
-        uint8_t& m = marked_[index({cx, cy})];
-        changed |= m != 0;
-        m = 0;
+        const size_t k = index({cx, cy});
+        // A mark goes only when the beam passes where it was seen: one that crosses its cell
+        // beside the return (grazing a table's edge) says nothing about it.
+        if (marked_[k]) {
+          const Vec2 q = mark_point_[k] - sensor;
+          const double along = q.x * dir.x + q.y * dir.y, off = std::abs(q.x * dir.y - q.y * dir.x);
+          if (along < clear_len && off <= config_.clear_tolerance) marked_[k] = 0, changed = true;
+        }
         if (next_x < next_y)
           t = next_x, next_x += delta_x, cx += step_x;
         else
@@ -145,14 +151,16 @@ void Costmap::updateFromScan(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& e
     if (static_clearance_[index(c)] <= 1.5 * map_.resolution) continue;
     changed |= marked_[index(c)] == 0;
     marked_[index(c)] = 1;
+    mark_point_[index(c)] = ends[i];
   }
-  const int reach = int(std::ceil(footprint / map_.resolution));
+  // The footprint: the robot stands there, so nothing is (a mark there is stale or noise).
+  const int reach = int(std::ceil(config_.robot_radius / map_.resolution)) + 1;
   Cell rc;
   toCell(robot, &rc);
   for (int dy = -reach; dy <= reach; ++dy)
     for (int dx = -reach; dx <= reach; ++dx) {
       const Cell c{rc.x + dx, rc.y + dy};
-      if (contains(c) && norm(toWorld(c) - robot) <= footprint && marked_[index(c)])
+      if (contains(c) && norm(toWorld(c) - robot) <= config_.robot_radius && marked_[index(c)])
         marked_[index(c)] = 0, changed = true;
     }
   if (changed) recomputeClearance();
@@ -163,21 +171,23 @@ int Costmap::markedCells() const { return int(std::count(marked_.begin(), marked
 void Costmap::recomputeClearance() {
   clearance_ = static_clearance_;
   const int reach = int(std::ceil((config_.inflation_radius + map_.resolution) / map_.resolution));
-  if (kernel_.empty()) {  // distances of a (2 reach + 1)^2 neighbourhood, computed once
-    for (int dy = -reach; dy <= reach; ++dy)
-      for (int dx = -reach; dx <= reach; ++dx) kernel_.push_back(float(std::hypot(dx, dy) * map_.resolution));
-  }
-  const int side = 2 * reach + 1;
+  // A mark's distances run to the return that made it, not to its cell's centre: the return
+  // can lie anywhere in the cell, and the robot passing beside it must know where.
+  const double res = map_.resolution;
   for (size_t i = 0; i < marked_.size(); ++i) {
     if (!marked_[i]) continue;
     const int x = int(i % size_t(map_.width)), y = int(i / size_t(map_.width));
+    const double px = (mark_point_[i].x - map_.origin.x) / res - 0.5;
+    const double py = (mark_point_[i].y - map_.origin.y) / res - 0.5;
     for (int dy = -reach; dy <= reach; ++dy) {
       const int ny = y + dy;
       if (ny < 0 || ny >= map_.height) continue;
-      const float* k = &kernel_[size_t((dy + reach) * side)];
+      const double ey = (ny - py) * res, ey2 = ey * ey;
       float* row = &clearance_[size_t(ny) * size_t(map_.width)];
-      for (int dx = std::max(-reach, -x); dx <= std::min(reach, map_.width - 1 - x); ++dx)
-        row[x + dx] = std::min(row[x + dx], k[dx + reach]);
+      for (int dx = std::max(-reach, -x); dx <= std::min(reach, map_.width - 1 - x); ++dx) {
+        const double ex = (x + dx - px) * res;
+        row[x + dx] = std::min(row[x + dx], float(std::sqrt(ex * ex + ey2)));
+      }
     }
   }
 }

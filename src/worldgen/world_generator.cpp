@@ -612,6 +612,7 @@ std::string validate(const GeneratorParams& p) {
     return "furniture counts must be 0 <= min <= max";
   if (!(p.robot_radius > 0) || !(p.map_resolution > 0) || p.max_attempts < 1 || p.pose_b_tries < 1)
     return "robot_radius, map_resolution, max_attempts and pose_b_tries must be > 0";
+  if (!(p.route_margin >= 0)) return "route_margin must be >= 0";
   if (p.start_room_front.min < p.start_box_xy + p.robot_radius + kHalfWall ||
       p.start_room_back.min < p.start_box_xy + p.robot_radius + kHalfWall ||
       p.start_room_side.min < p.start_box_xy + p.robot_radius + kHalfWall ||
@@ -721,11 +722,12 @@ GeneratedWorld generateWorld(std::uint64_t seed, const GeneratorParams& p) {
     if (!(failure = checkStartBox(world, p)).empty()) continue;
 
     // Reachability on the rasterised map with the tables drawn in (they are not on /map, but
-    // the robot must not drive through them), inflated by the robot's radius, as move_base_lite.
+    // the robot must not drive through them), inflated as move_base_lite inflates, for a robot
+    // route_margin wider than it is.
     sim::World solid = world;
     for (sim::Obstacle& o : solid.obstacles) o.in_map = true;
     nav::CostmapConfig cc;
-    cc.robot_radius = p.robot_radius;
+    cc.robot_radius = p.robot_radius + p.route_margin;
     const nav::Costmap costmap(sim::rasterise(solid, p.map_resolution, p.map_margin), cc);
     const sim::Scene scene(world);
 

@@ -89,6 +89,51 @@ TEST(Costmap, ObstacleLayerMarksAndClears) {
   EXPECT_EQ(cm.markedCells(), 0);
 }
 
+TEST(Costmap, ASeenObstacleIsAsNearAsItsReturn) {
+  // A return at the near corner of its cell: a cell 0.30 m from that cell's centre is 0.28 m
+  // from the return itself, and the robot's centre there (up to half a cell off) could touch.
+  Costmap cm(emptyMap(6, 4), CostmapConfig{});
+  cm.updateFromScan({1.2, 2.0}, {1.0, 2.0}, {{2.502, 2.002}}, {true});
+  ASSERT_EQ(cm.markedCells(), 1);
+  Cell c;
+  cm.toCell({2.21, 2.01}, &c);  // centre (2.225, 2.025)
+  EXPECT_NEAR(cm.clearance(c), std::hypot(2.502 - 2.225, 2.025 - 2.002), 1e-6);
+  EXPECT_TRUE(cm.lethal(c)) << "0.278 m less half a cell is within the 0.27 m radius";
+  cm.toCell({2.16, 2.01}, &c);  // centre (2.175, 2.025): 0.328 m
+  EXPECT_FALSE(cm.lethal(c));
+}
+
+TEST(Costmap, AnObstacleBesideTheRobotStaysMarked) {
+  // A table seen from afar, then passed 0.28 m from the robot's centre: its near edge stays in
+  // the obstacle layer (clearing the footprint clears the robot's own disc, 0.27 m, only), or
+  // the robot would drive on into it believing the edge farther than it is.
+  Costmap cm(emptyMap(6, 4), CostmapConfig{});
+  cm.updateFromScan({1.2, 2.0}, {1.0, 2.0}, {{2.5, 2.27}}, {true});
+  ASSERT_EQ(cm.markedCells(), 1);
+  const Vec2 robot{2.5, 2.0};  // beside it now: its cell 0.276 m away
+  cm.updateFromScan(robot + Vec2{0.2, 0.0}, robot, {{4.5, 2.0}}, {false});
+  EXPECT_EQ(cm.markedCells(), 1);
+  EXPECT_FALSE(cm.freeAt(robot)) << "too close for the robot's radius";
+  // What lies inside the robot's own disc is cleared: the robot stands there.
+  cm.updateFromScan({1.2, 2.0}, {1.0, 2.0}, {{2.5, 2.20}}, {true});
+  ASSERT_EQ(cm.markedCells(), 2);
+  cm.updateFromScan(robot + Vec2{0.2, 0.0}, robot, {{4.5, 2.0}}, {false});
+  EXPECT_EQ(cm.markedCells(), 1);
+}
+
+TEST(Costmap, ABeamClearsAMarkOnlyWhereItWasSeen) {
+  // A return at the corner of its cell; a later beam crosses the cell 3 cm beside it (grazing
+  // the table's edge): the mark stays. A beam through where the return was clears it.
+  Costmap cm(emptyMap(6, 4), CostmapConfig{});
+  const Vec2 sensor{1.0, 2.0};
+  cm.updateFromScan(sensor, {0.8, 2.0}, {{2.502, 2.002}}, {true});
+  ASSERT_EQ(cm.markedCells(), 1);
+  cm.updateFromScan(sensor, {0.8, 2.0}, {{3.5, 2.0 + 2.5 * 0.03 / 1.52}}, {false});  // y 2.03 at x 2.52
+  EXPECT_EQ(cm.markedCells(), 1);
+  cm.updateFromScan(sensor, {0.8, 2.0}, {{3.5, 2.0 + 2.5 * 0.002}}, {false});
+  EXPECT_EQ(cm.markedCells(), 0);
+}
+
 TEST(Costmap, AGrazingBeamDoesNotClearItsNeighboursReturn) {
   Costmap cm(emptyMap(6, 4), CostmapConfig{});
   // The first beam ends on a table's edge; the second grazes that edge on its way to a wall

@@ -288,8 +288,9 @@ TEST(WorldGenerator, EveryStartInTheStartBoxIsFree) {
 }
 
 TEST(WorldGenerator, PoseBIsReachableAlongAPathClearOfEverything) {
-  // The generator planned on the rasterised map (tables drawn in) inflated by 0.27 m; here
-  // the path is checked against the exact geometry: the map is exact to about a cell.
+  // The generator planned on the rasterised map (tables drawn in) inflated for a robot
+  // route_margin (5 cm) wider than the 0.27 m one; here the path is checked against the exact
+  // geometry: the map is exact to about a cell, so the robot itself fits along all of it.
   double worst = 1e9;
   for (const GeneratedWorld& g : worlds()) {
     SCOPED_TRACE("seed " + std::to_string(g.seed));
@@ -309,7 +310,7 @@ TEST(WorldGenerator, PoseBIsReachableAlongAPathClearOfEverything) {
       for (int k = 1; k <= steps; ++k) worst = std::min(worst, clearance(g.world, a + (double(k) / steps) * d));
     }
   }
-  EXPECT_GE(worst, 0.27 - 0.05);
+  EXPECT_GE(worst, 0.27 + GeneratorParams{}.route_margin - 0.05);
   std::printf("[          ] the paths' smallest exact clearance: %.3f m\n", worst);
 }
 
@@ -363,6 +364,9 @@ TEST(WorldGenerator, ExhaustedAttemptsAndBadParamsSayWhy) {
         << e.what();
   }
   GeneratorParams bad;
+  bad.route_margin = -0.01;
+  EXPECT_THROW(generateWorld(1, bad), std::invalid_argument);
+  bad = {};
   bad.min_tables = 2;  // fewer than the 3 that must be in view
   EXPECT_THROW(generateWorld(1, bad), std::invalid_argument);
   bad = {};

@@ -21,7 +21,8 @@ struct CostmapConfig {
   double inflation_radius = 0.55;  // cost decays to zero at this distance
   double cost_scaling = 5.0;       // 1/m: how fast the cost falls beyond the robot's radius
   double obstacle_range = 2.5;     // m: laser hits nearer than this are marked
-  double raytrace_range = 3.0;     // m: beams clear the cells they cross up to this far
+  double raytrace_range = 3.0;     // m: beams clear the cells they cross up to this far,
+  double clear_tolerance = 0.02;   // m:   a mark when they pass this near where it was seen
 };
 
 class Costmap {
@@ -41,20 +42,24 @@ class Costmap {
   bool toCell(Vec2 p, Cell* c) const;
   Vec2 toWorld(Cell c) const;  // the cell's centre
 
-  /// Distance from the cell's centre to the nearest obstacle (static or seen), metres.
+  /// Distance from the cell's centre to the nearest obstacle, metres: to the nearest occupied
+  /// cell's centre of the static layer, and to the very return of a seen one.
   double clearance(Cell c) const { return clearance_[index(c)]; }
-  /// 0 (free, far from obstacles) .. kMaxInflated (inflated) .. kLethal.
+  /// 0 (free, far from obstacles) .. kMaxInflated (inflated) .. kLethal: lethal where the
+  /// clearance, less half a cell (the robot's centre may be anywhere in it), is robot_radius or less.
   uint8_t cost(Cell c) const;
   bool lethal(Cell c) const { return cost(c) >= kLethal; }
   /// Whether the robot could stand with its centre at p: inside the map and not lethal.
   bool freeAt(Vec2 p) const;
 
-  /// Obstacle layer from one scan in the map frame: each beam clears the cells it crosses from
-  /// `sensor` towards `ends[i]` (up to raytrace_range), and marks its end when `is_hit[i]` (a
+  /// Obstacle layer from one scan in the map frame: each beam clears the marks it passes (within
+  /// clear_tolerance of the return that made them) from `sensor` towards `ends[i]` (up to
+  /// raytrace_range), and marks its end when `is_hit[i]` (a
   /// return, not "nothing up to here") and it lies within obstacle_range. Returns off the
-  /// static map's obstacles are what gets marked. Returns inside the robot's own disc around
-  /// `robot` (its chassis, seen by the outermost beams) are never marked, and the disc is
-  /// cleared, as costmap_2d clears the footprint.
+  /// static map's obstacles are what gets marked. Returns within robot_radius plus one cell of
+  /// `robot` (its chassis, seen by the outermost beams) are never marked; marks within
+  /// robot_radius are cleared, as costmap_2d clears the footprint (no wider: an obstacle the
+  /// robot passes close by must keep its near edge).
   void updateFromScan(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& ends, const std::vector<bool>& is_hit);
   int markedCells() const;
 
@@ -67,7 +72,7 @@ class Costmap {
   std::vector<float> static_clearance_;  // from the static layer only, computed once
   std::vector<float> clearance_;         // static and obstacle layers
   std::vector<uint8_t> marked_;          // obstacle layer
-  std::vector<float> kernel_;            // inflation neighbourhood distances
+  std::vector<Vec2> mark_point_;         // where the latest return in each marked cell was
 };
 
 /// A laser scan as beam end points in the map frame, for Costmap::updateFromScan, given the

@@ -74,6 +74,10 @@ struct GeneratorParams {
   double start_box_yaw = 20.0 * kPi / 180.0;  //   and this in yaw must be collision-free (the
                                               //   robot is a disc: its yaw cannot change that)
   double pose_b_clearance = 0.15;             // Pose_B: the robot's disc this far from everything
+  double route_margin = 0.05;                 // Pose_B is reachable for a disc this much wider
+                                              //   than the robot: a gap that leaves the robot
+                                              //   less is one a 5 cm costmap cannot tell from a
+                                              //   wall, and must not be the only way
   int min_tables_in_view = 3;
   int min_beams_on_table = 8;        // a table is in clear view when this many beams hit it,
   double view_range = 4.0;           //   every one of those hits is within this range,
