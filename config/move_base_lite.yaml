@@ -1,9 +1,9 @@
 # Parameters of `move_base_lite` (private, ~name), with their defaults; the code has the same.
 # This is the node's own, flat layout. Names are move_base's (and its planners', costmap_2d's)
-# where those exist; so are the defaults, except those marked "move_base: ...", which README
-# ("The navigation node", "Parameters") explains. A move_base parameter set (~global_costmap/...,
-# ~local_costmap/..., ~TrajectoryPlannerROS/... or ~DWAPlannerROS/...) loads too and wins over
-# these names: see README "Two parameter layouts".
+# where those exist; so are the defaults, except those marked "move_base: ...", which
+# doc/move_base_lite.md ("Defaults that differ from move_base's") explains. A move_base parameter
+# set (~global_costmap/..., ~local_costmap/..., ~TrajectoryPlannerROS/... or ~DWAPlannerROS/...)
+# loads too and wins over these names: see doc/move_base_lite.md "Two parameter layouts".
 
 controller_frequency: 20.0    # Hz: control loop and feedback
 planner_patience: 5.0         # s without a valid plan before the goal is aborted
@@ -11,7 +11,7 @@ controller_patience: 15.0     # s without progress before the goal is aborted
 progress_distance: 0.05       # m moved, or
 progress_angle: 0.1           # rad turned, count as progress
 planner_frequency: 0.0        # Hz; 0 plans on a new goal and whenever the path is blocked
-global_frame: map
+global_frame: map             # the map's frame: goals are brought into it, the plan and feedback are in it
 robot_base_frame: base_footprint  # move_base: base_link; the simulator's and Tiago's base frame
 
 # goal tolerances (base_local_planner's defaults)
@@ -49,7 +49,7 @@ raytrace_range: 3.0           # m: beams clear the cells they cross up to here
 
 # inputs
 scan_timeout: 1.0             # s: an older scan is stale; the robot stops until one arrives
-lockstep: auto                # take part in the simulator's lockstep (README "Lockstep"): one turn
+lockstep: auto                # take part in the simulator's lockstep (doc/lockstep.md): one turn
                               #   per control cycle while a goal runs; true, false, or auto: when
                               #   the simulator runs in lockstep
 sender_check_period: 1.0      # wall s between checks that the node that sent the goal is still in

@@ -1,6 +1,6 @@
 # Parameters of the mission `server` (private, ~name), with their defaults. The report's
 # numbers are the defaults; the code has the same ones.
-# Live (dynamic_reconfigure at /server, README "Live tuning"): the corridor law's and the
+# Live (dynamic_reconfigure at /server, doc/server.md "Live tuning"): the corridor law's and the
 # detector's parameters below, except ignored_beams, laser_offset, side_sector_*, the end of
 # the corridor's corridor_* and detection_scans; a law change takes effect at the next scan, a
 # detector change at the next detection. The others are read once, at start.
@@ -56,7 +56,7 @@ seed_variance_margin: 0.012  # m^2: clusters whose variance is this close to the
 jump_distance: 0.1           # m: neighbouring returns farther apart than this, and
 jump_ratio: 4.0              #   than this many beam spacings at their range, split a segment
                              #   (at most 0.139 m within 6 m: a table 0.15 m from a wall is cut off it)
-min_segment_points: 6
+min_segment_points: 6        # fewer returns in a segment are too few to fit a circle to
 min_table_radius: 0.10       # m: the tables' radii lie in [min_table_radius, max_table_radius]
 max_table_radius: 0.40       # m
 table_radius: 0.0            # m, a known radius instead of the range (0: none); the centre is
@@ -106,13 +106,13 @@ feedback_grace: 0.2          # wall s from the last feedback line to the result:
 action_name: info            # where the Info action is served (the seed's client looks for
                              #   `info`); its goal's pose_B_yaw is in degrees, motion_control_law
                              #   0 or 1; result_frame, cluster_image, tables_topic are set beside it
-move_base_action: move_base
+move_base_action: move_base  # the move_base action Pose_B is sent to
 plan_topic: move_base/plan move_base/NavfnROS/plan move_base/GlobalPlanner/plan
                              # move_base's global plan (nav_msgs/Path), for "Distance to Pose_B"
                              #   along it, on whichever of these topics (space-separated) the
                              #   running move_base publishes: move_base_lite's ~plan, the real
                              #   one's navfn or global_planner plan; "": none (the straight line)
-lockstep: auto               # take part in the simulator's lockstep (README "Lockstep"): true,
+lockstep: auto               # take part in the simulator's lockstep (doc/lockstep.md): true,
                              #   false, or auto: when the simulator runs in lockstep
 lockstep_period: 0.25        # sim s between its turns while a goal runs, besides one per scan in
                              #   the corridor and at detection, and one at move_base's result

@@ -7,7 +7,7 @@ physics_rate: 100.0         # Hz of sim time; /clock ticks at this rate
 odom_rate: 50.0             # Hz of sim time for /odom, /base_pose_ground_truth and tf
 seed: 1                     # laser noise: each sweep's noise is drawn from (seed, its start time)
 
-# lockstep (README "Lockstep"): sim time advances only when every participant has done its turn
+# lockstep (doc/lockstep.md): sim time advances only when every participant has done its turn
 lockstep: false             # true: the protocol on lockstep/tick and lockstep/report
 lockstep_timeout: 2.0       # wall s a participant may hold sim time up before it is dropped
 lockstep_idle_rtf: 1.0      # while no participant asks for time, sim time runs at this real-time
@@ -37,7 +37,7 @@ odom_variance_xy: 1.0e-4    # m^2, on the pose and twist covariance diagonals
 odom_variance_yaw: 1.0e-3   # rad^2
 
 # base laser (SICK TiM571)
-laser_beams: 666
+laser_beams: 666            # beams per scan, angle_min to angle_max
 laser_angle_min: -1.9199    # rad
 laser_angle_max: 1.9199     # rad
 laser_range_min: 0.05       # m
