@@ -184,6 +184,11 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_tuning_ranges PRIVATE src/nodes)
   target_link_libraries(test_tuning_ranges assignment1_server_node ${catkin_LIBRARIES})
   add_dependencies(test_tuning_ranges ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
+  # The documentation (doc/tests.md "The documentation checks"): the tables of doc/ generated from
+  # config/*.yaml and launch/*.launch still what those files give, every key in its table, every
+  # relative link of README.md and doc/*.md pointing somewhere. Writes its own result file.
+  catkin_run_tests_target(docs param_docs docs-param_docs.xml
+    COMMAND "${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/param_docs --check --xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/docs-param_docs.xml")
 endif()
 
 # ---- world generator: a ROS-free core library, a plain command and its unit test ----
