@@ -45,7 +45,8 @@ cost_scaling_factor: 5.0      # 1/m: how fast it decays (move_base: 10)
 cost_factor: 3.0              # the planner pays (1 + cost_factor) per metre through the most inflated cells
 start_escape_radius: 0.5      # m: a robot too close to an obstacle may plan from a free cell this near
 obstacle_range: 2.5           # m: laser hits nearer than this are marked (what the map lacks)
-raytrace_range: 3.0           # m: beams clear the cells they cross up to here
+raytrace_range: 3.0           # m: beams clear the marks they pass up to here,
+clear_tolerance: 0.02         # m:   a mark when they pass this near the return that made it
 
 # inputs
 scan_timeout: 1.0             # s: an older scan is stale; the robot stops until one arrives
