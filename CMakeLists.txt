@@ -67,20 +67,22 @@ target_link_libraries(assignment1_ros_conversions ${catkin_LIBRARIES} opencv_cor
 add_dependencies(assignment1_ros_conversions ${PROJECT_NAME}_generate_messages_cpp)
 
 # Each node's ROS side as a library, so that sim_stack can host several in one process.
-add_library(assignment1_simulator_node src/nodes/simulator_ros.cpp)
+add_library(assignment1_simulator_node src/nodes/simulator_ros.cpp src/nodes/simulator_lockstep.cpp
+  src/ros/simulator_config.cpp)
 target_link_libraries(assignment1_simulator_node assignment1_sim assignment1_ros_conversions ${catkin_LIBRARIES})
 add_dependencies(assignment1_simulator_node ${PROJECT_NAME}_generate_messages_cpp)
 
-add_library(assignment1_lockstep_participant src/nodes/lockstep_participant.cpp)
+add_library(assignment1_lockstep_participant src/ros/lockstep_participant.cpp)
 target_link_libraries(assignment1_lockstep_participant ${catkin_LIBRARIES})
 add_dependencies(assignment1_lockstep_participant ${PROJECT_NAME}_generate_messages_cpp)
 
-add_library(assignment1_move_base_lite_node src/nodes/move_base_lite.cpp)
+add_library(assignment1_move_base_lite_node src/nodes/move_base_lite.cpp src/ros/move_base_lite_config.cpp)
 target_link_libraries(assignment1_move_base_lite_node assignment1_lockstep_participant assignment1_nav
   assignment1_ros_conversions ${catkin_LIBRARIES})
 add_dependencies(assignment1_move_base_lite_node ${PROJECT_NAME}_generate_messages_cpp)
 
-add_library(assignment1_server_node src/nodes/mission_server.cpp src/nodes/server_tuning.cpp)
+add_library(assignment1_server_node src/nodes/mission_server.cpp src/nodes/mission_server_pictures.cpp
+  src/ros/server_config.cpp src/ros/server_tuning.cpp)
 target_link_libraries(assignment1_server_node assignment1_lockstep_participant assignment1_mission
   assignment1_ros_conversions opencv_imgcodecs ${catkin_LIBRARIES})
 add_dependencies(assignment1_server_node ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
@@ -159,8 +161,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_conversions test/unit/test_conversions.cpp test/unit/main.cpp)
   target_link_libraries(test_conversions assignment1_ros_conversions)
   # Live tuning: the .cfg's defaults are the C++ ones (no master needed).
-  catkin_add_gtest(test_tuning test/unit/test_tuning.cpp src/nodes/server_tuning.cpp test/unit/main.cpp)
-  target_include_directories(test_tuning PRIVATE src/nodes)
+  catkin_add_gtest(test_tuning test/unit/test_tuning.cpp src/ros/server_tuning.cpp test/unit/main.cpp)
   target_link_libraries(test_tuning assignment1_mission ${catkin_LIBRARIES})
   add_dependencies(test_tuning ${PROJECT_NAME}_gencfg)
 

@@ -23,26 +23,11 @@
 
 #include "assignment1/nav/costmap.h"
 #include "assignment1/nav/navigator.h"
-#include "lockstep_participant.h"
-#include "param_reader.h"
-#include "tf_feed.h"
+#include "assignment1/ros/lockstep_participant.h"
+#include "assignment1/ros/move_base_lite_config.h"
+#include "assignment1/ros/tf_feed.h"
 
 namespace assignment1 {
-
-struct MoveBaseLiteConfig {
-  double controller_frequency = 20.0;
-  double scan_timeout = 1.0;         // s: an older scan is stale, the robot stops
-  double sender_check_period = 1.0;  // wall s between checks that the goal's sender is still in the graph; 0: never
-  double map_timeout = 10.0;         // s: how long a goal waits for the first map
-  std::string global_frame = "map", robot_base_frame = "base_footprint";
-  LockstepMode lockstep_mode = LockstepMode::kFollow;  // ~lockstep: true, false, auto (README "Lockstep")
-  bool lockstep = false;                               // taking part (lockstep_mode resolved when the node starts)
-  nav::CostmapConfig costmap;
-  nav::NavigatorConfig navigator;
-};
-
-/// Every private parameter of move_base_lite, with its default (config/move_base_lite.yaml lists them).
-MoveBaseLiteConfig readMoveBaseLiteConfig(ParamReader& params);
 
 class MoveBaseLite {
  public:

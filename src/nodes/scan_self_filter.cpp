@@ -13,7 +13,7 @@
 
 #include "assignment1/nav/self_filter.h"
 #include "assignment1/ros/conversions.h"
-#include "param_reader.h"
+#include "assignment1/ros/param_reader.h"
 
 namespace assignment1 {
 namespace {

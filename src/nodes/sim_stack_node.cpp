@@ -20,9 +20,9 @@
 #include <thread>
 #include <type_traits>
 
+#include "assignment1/ros/param_reader.h"
 #include "mission_server.h"
 #include "move_base_lite.h"
-#include "param_reader.h"
 #include "simulator_ros.h"
 
 namespace {

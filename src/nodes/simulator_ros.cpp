@@ -29,13 +29,6 @@ volatile std::sig_atomic_t g_stop = 0;  // set by requestStop (SIGINT): finish t
 // it sets its own time as it ticks, and its publisher keeps the real name.
 constexpr const char* kOwnClock = "/simulator_own_clock_unused";
 
-// A name in worlds/ ("robotics_library") or a path to a world file.
-std::string resolveWorld(const std::string& world) {
-  if (world.find('/') != std::string::npos || (world.size() > 5 && world.substr(world.size() - 5) == ".yaml"))
-    return world;
-  return ros::package::getPath("assignment1") + "/worlds/" + world + ".yaml";
-}
-
 geometry_msgs::TransformStamped transform(const std::string& parent, const std::string& child, const Pose2D& p,
                                           double z, const ros::Time& stamp) {
   geometry_msgs::TransformStamped t;
@@ -58,97 +51,6 @@ ros::M_string simulatorRemappings(int argc, char** argv) {
   }
   if (!remappings.count("clock") && !remappings.count("/clock")) remappings["/clock"] = kOwnClock;
   return remappings;
-}
-
-SimulatorConfig readSimulatorConfig(ParamReader& p) {
-  SimulatorConfig c;
-  c.world = p.text("world", c.world);
-  c.world_path = resolveWorld(c.world);
-  c.real_time_factor = p.number("real_time_factor", c.real_time_factor, 0.0, 1e6);
-  c.lockstep = p.flag("lockstep", c.lockstep);
-  c.lockstep_timeout = p.number("lockstep_timeout", c.lockstep_timeout, 0.01, 1e6);
-  c.lockstep_idle_rtf = p.number("lockstep_idle_rtf", c.lockstep_idle_rtf, 0.0, 1e6);
-  std::istringstream wait_for(p.text("lockstep_wait_for", ""));
-  for (std::string name; wait_for >> name;) c.lockstep_wait_for.push_back(ros::names::resolve(name));
-  c.odom_rate = p.number("odom_rate", c.odom_rate, 1e-3, 1e4);
-  c.base_link_height = p.number("base_link_height", c.base_link_height, 0.0, 10.0);
-  c.map_resolution = p.number("map_resolution", c.map_resolution, 1e-3, 10.0);
-  c.map_margin = p.number("map_margin", c.map_margin, 0.0, 100.0);
-  c.map_file = p.text("map_file", c.map_file);
-  c.variance_xy = p.number("odom_variance_xy", c.variance_xy, 0.0, 1e6);
-  c.variance_yaw = p.number("odom_variance_yaw", c.variance_yaw, 0.0, 1e6);
-  SimulatorFrames& f = c.frames;
-  f.map = p.text("map_frame", f.map);
-  f.odom = p.text("odom_frame", f.odom);
-  f.base_footprint = p.text("base_frame", f.base_footprint);
-  f.base_link = p.text("base_link_frame", f.base_link);
-  f.laser = p.text("laser_frame", f.laser);
-  c.start_x = p.number("start_x", c.start_x, -1e6, 1e6);
-  c.start_y = p.number("start_y", c.start_y, -1e6, 1e6);
-  c.start_yaw = p.number("start_yaw", c.start_yaw, -1e3, 1e3);
-
-  sim::SimulationConfig& s = c.sim;
-  s.step = 1.0 / p.number("physics_rate", 1.0 / s.step, 1.0, 1e5);
-  s.robot_radius = p.number("robot_radius", s.robot_radius, 1e-3, 10.0);
-  s.cmd_timeout = p.number("cmd_vel_timeout", s.cmd_timeout, 1e-3, 1e6);
-  s.contact_skin = p.number("contact_skin", s.contact_skin, 0.0, 0.1);
-  s.contact_clearance = p.number("contact_clearance", s.contact_clearance, 0.0, 1.0);
-  s.odom_scale_error_linear = p.number("odom_drift_linear", s.odom_scale_error_linear, -0.5, 0.5);
-  s.odom_scale_error_angular = p.number("odom_drift_angular", s.odom_scale_error_angular, -0.5, 0.5);
-  s.seed = unsigned(p.integer("seed", int(s.seed), 0, 1 << 30));
-  sim::UnicycleLimits& l = s.limits;
-  l.max_vel_x = p.number("max_vel_x", l.max_vel_x, 0.0, 100.0);
-  l.min_vel_x = p.number("min_vel_x", l.min_vel_x, -100.0, 0.0);
-  l.max_vel_theta = p.number("max_vel_theta", l.max_vel_theta, 0.0, 100.0);
-  l.acc_lim_x = p.number("acc_lim_x", l.acc_lim_x, 1e-3, 1e3);
-  l.acc_lim_theta = p.number("acc_lim_theta", l.acc_lim_theta, 1e-3, 1e3);
-  sim::LaserConfig& z = s.laser;
-  z.beams = p.integer("laser_beams", z.beams, 2, 100000);
-  z.angle_min = p.number("laser_angle_min", z.angle_min, -kPi, kPi);
-  z.angle_max = p.number("laser_angle_max", z.angle_max, -kPi, kPi);
-  z.range_min = p.number("laser_range_min", z.range_min, 0.0, 1e3);
-  z.range_max = p.number("laser_range_max", z.range_max, 0.0, 1e3);
-  z.rate = p.number("laser_rate", z.rate, 1e-3, 1e3);
-  z.mount_x = p.number("laser_x", z.mount_x, -10.0, 10.0);
-  z.mount_y = p.number("laser_y", z.mount_y, -10.0, 10.0);
-  z.height = p.number("laser_height", z.height, 0.0, 10.0);
-  // gazebo: the laser as the course's Gazebo publishes TIAGo's (no noise, every beam cast at
-  // once); realistic: the real TiM571's range noise and rotating mirror (README "Laser").
-  const std::string model = p.text("laser_model", "gazebo");
-  if (model == "gazebo")
-    z.noise_stddev = 0.0, z.sweep = false, z.chassis_segments = sim::tiagoChassis();
-  else if (model != "realistic")
-    p.problem("laser_model", "must be 'gazebo' or 'realistic', got '" + model + "'");
-  // Unset: the model's (NaN: not written back, since it depends on laser_model).
-  const double noise = p.number("laser_noise_stddev", NAN, 0.0, 10.0);
-  if (!std::isnan(noise)) z.noise_stddev = noise;
-  z.chassis_occlusion = p.flag("chassis_occlusion", z.chassis_occlusion);
-  z.chassis_beams = p.integer("chassis_occluded_beams", z.chassis_beams, 0, 100000);
-  z.chassis_radius = s.robot_radius;
-  return c;
-}
-
-std::unique_ptr<sim::Simulation> loadSimulation(const SimulatorConfig& c) {
-  std::unique_ptr<sim::Simulation> sim;
-  try {
-    sim::World world = sim::loadWorldFile(c.world_path);
-    if (!std::isnan(c.start_x) || !std::isnan(c.start_y) || !std::isnan(c.start_yaw)) {
-      if (!std::isnan(c.start_x)) world.start.x = c.start_x;
-      if (!std::isnan(c.start_y)) world.start.y = c.start_y;
-      if (!std::isnan(c.start_yaw)) world.start.yaw = normalizeAngle(c.start_yaw);
-      world.source += " (start overridden by ~start_x/~start_y/~start_yaw)";
-    }
-    sim = std::make_unique<sim::Simulation>(std::move(world), c.sim);
-    if (!c.map_file.empty()) sim::loadMapFile(c.map_file);  // refused here, before anything is published
-  } catch (const sim::WorldError& e) {
-    ROS_FATAL("%s", e.what());
-    return nullptr;
-  }
-  const sim::World& w = sim->world();
-  ROS_INFO("world '%s' from %s: %zu obstacles, start (%.3f, %.3f, %.3f rad), real-time factor %g%s%s", w.name.c_str(),
-           c.world_path.c_str(), w.obstacles.size(), w.start.x, w.start.y, w.start.yaw, c.real_time_factor,
-           c.real_time_factor == 0.0 ? " (as fast as possible)" : "", c.lockstep ? ", lockstep" : "");
-  return sim;
 }
 
 SimulatorNode::SimulatorNode(SimulatorConfig config, std::unique_ptr<sim::Simulation> sim)
@@ -192,6 +94,7 @@ SimulatorNode::SimulatorNode(SimulatorConfig config, std::unique_ptr<sim::Simula
 }
 
 void SimulatorNode::requestStop() { g_stop = 1; }
+bool SimulatorNode::stopRequested() { return g_stop != 0; }
 
 int SimulatorNode::run() {
   // Before the first /clock: participants whose ~lockstep is auto read it once time is valid.
@@ -291,145 +194,6 @@ int SimulatorNode::run() {
   if (on_stopped_) on_stopped_();
   ros::shutdown();
   return 0;
-}
-
-bool SimulatorNode::settleInstant() {
-  ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
-  const double now = sim_->time();
-  while (ros::ok() && !g_stop) {
-    const double wall = ros::WallTime::now().toSec();
-    std::string who;
-    const std::string why = lockstep_->blocker(now, wall, &who);
-    if (!who.empty()) {
-      if (lockstep_->waitedFor(who, wall) > cfg_.lockstep_timeout) {
-        ROS_WARN(
-            "lockstep: dropped %s, which kept sim time waiting for %.1f s of wall time (%s); the simulation "
-            "goes on without waiting for it",
-            who.c_str(), cfg_.lockstep_timeout, why.c_str());
-        lockstep_->drop(who);
-        continue;
-      }
-      queue->callAvailable(ros::WallDuration(0.001));  // returns as soon as something arrives
-      continue;
-    }
-    const std::string turn = lockstep_->nextTurn(now, published_now_);
-    if (turn.empty()) return true;
-    publishTick(turn, {});
-  }
-  return false;
-}
-
-void SimulatorNode::publishTick(const std::string& node, const std::set<std::string>& coming) {
-  if (clock_sent_ != now()) publishClock();
-  LockstepTick tick;
-  tick.stamp = now();
-  tick.node = node;
-  std::map<std::string, uint64_t> counts = published_;
-  for (const std::string& topic : coming) ++counts[topic];
-  const std::map<std::string, int64_t>& missed = missed_[node];
-  for (const auto& [topic, count] : counts) {
-    const auto m = missed.find(topic);
-    tick.topics.push_back(topic);
-    tick.counts.push_back(uint64_t(std::max<int64_t>(0, int64_t(count) - (m == missed.end() ? 0 : m->second))));
-  }
-  ros::Publisher& pub = tick_pubs_[node];
-  // A participant that joined while sim time ran may not be connected to its tick topic yet.
-  const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(cfg_.lockstep_timeout);
-  while (pub.getNumSubscribers() == 0 && ros::WallTime::now() < give_up && ros::ok())
-    ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.001));
-  pub.publish(boost::make_shared<LockstepTick>(tick));
-}
-
-std::string SimulatorNode::waitingFor() {
-  // Only at the start: a participant that dies later, while it needs no time, holds up nothing.
-  if (all_joined_) return "";
-  std::string names;
-  for (const std::string& name : cfg_.lockstep_wait_for) {
-    const auto pub = tick_pubs_.find(name);
-    if (!lockstep_->has(name) || pub == tick_pubs_.end() || pub->second.getNumSubscribers() == 0)
-      names += (names.empty() ? "" : ", ") + name;
-  }
-  // A command sent before this node is connected to its sender would be lost.
-  for (const ros::Subscriber& sub : cmd_subs_)
-    if (names.empty() && sub.getNumPublishers() < lockstep_->senders(sub.getTopic()))
-      names = "this node is connected to every participant's " + sub.getTopic() + " publisher";
-  all_joined_ = names.empty();
-  return names;
-}
-
-bool SimulatorNode::standStill() {
-  if (standing_since_.isZero()) standing_since_ = ros::WallTime::now();
-  if (!said_standing_) {
-    const std::string absent = waitingFor();
-    if (!absent.empty())
-      ROS_INFO("lockstep: sim time stands at %.3f s until %s joined", sim_->time(), absent.c_str());
-    else
-      ROS_INFO("lockstep: sim time stands at %.3f s until a participant asks for time (%zu joined)", sim_->time(),
-               lockstep_->participants());
-    said_standing_ = true;
-  }
-  // Late joiners still learn the time; everything else waits for a report.
-  for (int i = 0; i < 20 && ros::ok() && !g_stop; ++i) {
-    ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.01));
-    if (lockstep_->timeNeeded() && waitingFor().empty()) return true;
-  }
-  publishClock();
-  return ros::ok() && !g_stop;
-}
-
-void SimulatorNode::onLockstepReport(const LockstepReport::ConstPtr& m) {
-  sim::LockstepReport r;
-  r.node = m->node;
-  r.incarnation = m->incarnation;
-  r.publisher = m->publisher;
-  r.seq = m->seq;
-  r.done = m->done.isZero() ? -1.0 : m->done.toSec();
-  r.next = m->next.toSec();
-  r.wake_topics = m->wake_topics;
-  for (size_t i = 0; i < m->sent_topics.size() && i < m->sent_counts.size(); ++i)
-    r.sent[m->sent_topics[i]] = m->sent_counts[i];
-  r.inputs.insert(m->input_topics.begin(), m->input_topics.end());
-  const size_t n = std::min({m->received_topics.size(), m->received_publishers.size(), m->received_counts.size()});
-  for (size_t i = 0; i < n; ++i) r.received[{m->received_topics[i], m->received_publishers[i]}] = m->received_counts[i];
-  const std::string joined = lockstep_->onReport(r);
-  // What it missed of this node's data before it subscribed it will never receive: learnt when
-  // it joins, and again from each report while sim time has stood still for a moment (nothing
-  // of this node's is in flight then).
-  const bool quiet = !standing_since_.isZero() && (ros::WallTime::now() - standing_since_).toSec() > 0.1;
-  if (!joined.empty()) ROS_INFO("%s", joined.c_str());
-  if (joined.empty() && !(quiet && lockstep_->has(r.node))) return;
-  // Each participant its own tick topic, so that no one wakes up for another's turn.
-  if (!tick_pubs_.count(r.node)) {
-    // On connecting, a tick at stamp zero (no turn) tells the participant this node's name and
-    // data topics, whose messages it need not acknowledge, before its first turn.
-    const std::string node = r.node;
-    tick_pubs_[node] = nh_.advertise<LockstepTick>(
-        sim::lockstepTickTopic(node), 10, [this, node](const ros::SingleSubscriberPublisher& pub) {
-          LockstepTick hello;
-          hello.node = node;
-          for (const std::string& topic :
-               {scan_pub_.getTopic(), odom_pub_.getTopic(), truth_pub_.getTopic(), tf_pub_.getTopic(),
-                map_pub_.getTopic(), collisions_pub_.getTopic(), std::string("/tf_static")}) {
-            const auto it = published_.find(topic);
-            hello.topics.push_back(topic);
-            hello.counts.push_back(it == published_.end() ? 0 : it->second);
-          }
-          pub.publish(hello);
-        });
-  }
-  std::map<std::string, int64_t>& missed = missed_[r.node];
-  missed.clear();
-  for (const auto& [topic, count] : published_) {
-    const auto got = r.received.find({topic, ros::this_node::getName()});
-    missed[topic] = int64_t(count) - int64_t(got == r.received.end() ? 0 : got->second);
-  }
-}
-
-void SimulatorNode::published(const ros::Publisher& pub) { published(pub.getTopic()); }
-
-void SimulatorNode::published(const std::string& topic) {
-  ++published_[topic];
-  published_now_.insert(topic);
 }
 
 void SimulatorNode::onCmdVel(size_t input, const ros::MessageEvent<geometry_msgs::Twist const>& event) {

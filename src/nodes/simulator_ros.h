@@ -22,51 +22,16 @@
 #include "assignment1/LockstepReport.h"
 #include "assignment1/LockstepTick.h"
 #include "assignment1/SetPose.h"
+#include "assignment1/ros/simulator_config.h"
 #include "assignment1/sim/lockstep.h"
 #include "assignment1/sim/simulation.h"
 #include "assignment1/sim/twist_mux.h"
-#include "param_reader.h"
 
 namespace assignment1 {
-
-struct SimulatorFrames {
-  std::string map = "map";
-  std::string odom = "odom";
-  std::string base_footprint = "base_footprint";
-  std::string base_link = "base_link";
-  std::string laser = "base_laser_link";
-};
-
-struct SimulatorConfig {
-  std::string world = "robotics_library";  // a name in worlds/ or a path to a world file
-  std::string world_path;                  // the file `world` names
-  double real_time_factor = 1.0;           // 0: as fast as possible
-  bool lockstep = false;                   // sim time waits for the participants (README "Lockstep")
-  double lockstep_idle_rtf = 1.0;          // lockstep with no participant asking for time: sim time runs at
-                                           //   this real-time factor for the nodes that take no part; 0: stands still
-  double lockstep_timeout = 2.0;           // wall s a participant may keep sim time waiting before it is dropped
-  std::vector<std::string> lockstep_wait_for;  // sim time stands still until these nodes have joined
-  double odom_rate = 50.0;                     // Hz of sim time
-  double base_link_height = 0.0985;
-  double map_resolution = 0.05, map_margin = 0.5;
-  std::string map_file;  // a map_server map file to publish on /map instead of the world's walls
-  double variance_xy = 1e-4, variance_yaw = 1e-3;
-  SimulatorFrames frames;
-  // ~start_x, ~start_y, ~start_yaw: each one given replaces that part of the world's start (NaN: not given)
-  double start_x = NAN, start_y = NAN, start_yaw = NAN;
-  sim::SimulationConfig sim;
-};
-
-/// Every private parameter of the simulator, with its default (config/simulator.yaml lists them).
-SimulatorConfig readSimulatorConfig(ParamReader& params);
 
 /// The arguments' remappings for ros::init, plus the one that keeps this node off its own
 /// /clock (see simulator_ros.cpp) unless the user remapped clock.
 ros::M_string simulatorRemappings(int argc, char** argv);
-
-/// The world file with the ~start_* overrides, simulated; logs what it loaded. Null (and a
-/// fatal line logged) when the world cannot be loaded or simulated.
-std::unique_ptr<sim::Simulation> loadSimulation(const SimulatorConfig& config);
 
 class SimulatorNode {
  public:
@@ -76,6 +41,7 @@ class SimulatorNode {
   int run();
   /// Async-signal-safe (for SIGINT): run() finishes its step, reports and shuts ROS down.
   static void requestStop();
+  static bool stopRequested();
   /// `f` runs once the loop has ended, before ROS shuts down.
   void onStopped(std::function<void()> f) { on_stopped_ = std::move(f); }
 

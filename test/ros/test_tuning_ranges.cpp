@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "mission_server.h"
-#include "server_tuning.h"
+#include "assignment1/ros/server_tuning.h"
 
 using namespace assignment1;
 

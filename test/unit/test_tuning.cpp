@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "server_tuning.h"
+#include "assignment1/ros/server_tuning.h"
 
 using namespace assignment1;
 

@@ -18,8 +18,8 @@
 
 #include "assignment1/LockstepReport.h"
 #include "assignment1/LockstepTick.h"
+#include "assignment1/ros/param_reader.h"
 #include "assignment1/sim/lockstep.h"
-#include "param_reader.h"
 
 namespace assignment1 {
 

@@ -1,4 +1,4 @@
-#include "server_tuning.h"
+#include "assignment1/ros/server_tuning.h"
 
 #include <boost/any.hpp>
 

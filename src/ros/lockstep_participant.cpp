@@ -1,4 +1,4 @@
-#include "lockstep_participant.h"
+#include "assignment1/ros/lockstep_participant.h"
 
 #include <unistd.h>
 
