@@ -19,6 +19,9 @@ find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
+# The Python package assignment1 (src/assignment1, setup.py): what the scripts and tests share.
+catkin_python_setup()
+
 add_action_files(DIRECTORY action FILES Info.action)
 add_message_files(DIRECTORY msg FILES LockstepTick.msg LockstepReport.msg CorridorLawTerms.msg)
 add_service_files(DIRECTORY srv FILES SetPose.srv)
@@ -157,6 +160,10 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_tuning PRIVATE src/nodes)
   target_link_libraries(test_tuning assignment1_mission ${catkin_LIBRARIES})
   add_dependencies(test_tuning ${PROJECT_NAME}_gencfg)
+
+  # The Python package on plain data: argument parsing, table scoring, the feedback texts
+  # against mission.h, and rospy's transport as bus.sender_of reads it.
+  catkin_add_nosetests(test/python)
 
   add_rostest(test/ros/simulator.test)
   add_rostest(test/ros/move_base_lite.test)

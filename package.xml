@@ -11,6 +11,8 @@
   <license>BSD</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <!-- setup.py (catkin_python_setup): the Python package assignment1 in src/assignment1 -->
+  <buildtool_depend>python3-setuptools</buildtool_depend>
   <build_depend>message_generation</build_depend>
   <build_depend>pkg-config</build_depend>
   <build_export_depend>message_runtime</build_export_depend>
@@ -58,4 +60,6 @@
   <test_depend>gtest</test_depend>
   <!-- test/ros/*.py (rosdep/python.yaml keys) -->
   <test_depend>python3-yaml</test_depend>
+  <!-- test/python: the Python package's unit tests (catkin_add_nosetests) -->
+  <test_depend>python3-nose</test_depend>
 </package>
