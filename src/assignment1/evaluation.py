@@ -1,0 +1,279 @@
+"""The mission over generated worlds, for the default methods and the report's side by side.
+
+  rosrun assignment1 evaluate --worlds 200 --starts 1 --out eval/
+
+Each method runs `evaluate_worlds` (the mission in-process on the code the nodes run, one
+thread per core) on the same worlds and starts, then this script writes, per method, its
+runs.csv and tables.csv, and for all of them summary.txt, summary.json and evaluation.png
+(needs python3-matplotlib: `tools/install_deps --evaluation`). With --nodes K, the first K
+worlds also run on the nodes (`roslaunch mission.launch rtf:=0`, in lockstep), and the summary
+says whether they agree with the in-process runs."""
+import argparse
+import csv
+import json
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+from assignment1.cli import OneLineParser
+from assignment1.scoring import TrueTable, score_tables
+
+METHODS = {"default": ("centering", "circle_fit"), "report": ("report", "report")}
+TARGETS = "targets for the default methods: success 100 %, 0 collisions, recall 1.0, precision 1.0, p95 error <= 2 cm"
+
+
+def fail(why, code=2):
+    print("evaluate: " + why, file=sys.stderr)
+    sys.exit(code)
+
+
+SCRIPT_DIR = None  # the folder of the command's script, set by main()
+
+
+def executable(name):
+    """A package executable: beside the command's script in the workspace, or found by rospack."""
+    here = os.path.join(SCRIPT_DIR or "", name)
+    if os.access(here, os.X_OK):
+        return here
+    try:
+        import roslib.packages
+        found = roslib.packages.find_node("assignment1", name)
+    except Exception:  # no ROS environment at all
+        found = []
+    if not found:
+        fail("cannot find the %s executable: build the package and source devel/setup.bash" % name, 1)
+    return found[0]
+
+
+def percentile(values, p):
+    if not values:
+        return float("nan")
+    s = sorted(values)
+    k = (len(s) - 1) * p / 100.0
+    lo, hi = int(math.floor(k)), int(math.ceil(k))
+    return s[lo] + (s[hi] - s[lo]) * (k - lo)
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def summarize(runs, tables):
+    n = len(runs)
+    ok = sum(r["state"] == "SUCCEEDED" for r in runs)
+    in_view = sum(int(r["tables_in_view"]) for r in runs)
+    found = sum(int(r["found"]) for r in runs)
+    true_reports = found + sum(int(r["found_out_of_view"]) for r in runs)
+    false = sum(int(r["false"]) for r in runs)
+    errors = [float(t["error"]) for t in tables if t["found"] == "1" and t["in_view"] == "1"]
+    failures = {}
+    for r in runs:
+        if r["state"] != "SUCCEEDED":
+            reason = re.sub(r"[-0-9.]+", "N", r["text"])[:90]
+            failures[reason] = failures.get(reason, 0) + 1
+    return {
+        "runs": n,
+        "success_rate": ok / n if n else float("nan"),
+        "collisions": sum(int(r["collisions"]) for r in runs),
+        "runs_with_collisions": sum(int(r["collisions"]) > 0 for r in runs),
+        "recall": found / in_view if in_view else float("nan"),
+        "precision": true_reports / (true_reports + false) if true_reports + false else float("nan"),
+        "false_tables": false,
+        "error_p50_m": percentile(errors, 50),
+        "error_p95_m": percentile(errors, 95),
+        "error_max_m": max(errors) if errors else float("nan"),
+        "sim_time_p50_s": percentile([float(r["sim_s"]) for r in runs], 50),
+        "failures": dict(sorted(failures.items(), key=lambda kv: -kv[1])),
+    }
+
+
+def summary_lines(label, s):
+    lines = ["%s: %d runs, success %.1f %%, %d collisions (in %d runs), recall %.3f, precision %.3f "
+             "(%d false tables), centre error p50 %.1f mm, p95 %.1f mm, max %.1f mm, sim time p50 %.0f s" %
+             (label, s["runs"], 100 * s["success_rate"], s["collisions"], s["runs_with_collisions"], s["recall"],
+              s["precision"], s["false_tables"], 1000 * s["error_p50_m"], 1000 * s["error_p95_m"],
+              1000 * s["error_max_m"], s["sim_time_p50_s"])]
+    for reason, count in s["failures"].items():
+        lines.append("  %4d x %s" % (count, reason))
+    return lines
+
+
+def label_axes(ax, xlabel, ylabel, title, grid="both"):
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3, axis=grid)
+
+
+def plot(out, results):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("evaluate: no plot: python3-matplotlib is not installed (tools/install_deps --evaluation installs it)",
+              file=sys.stderr)
+        return None
+    fig, axes = plt.subplots(1, 3, figsize=(18, 5.5))
+    ax = axes[0]
+    for (label, (runs, _)), marker, dx in zip(results.items(), "o^", (-0.004, 0.004)):
+        for good, colour in ((True, "tab:green"), (False, "tab:red")):
+            pts = [(float(r["corridor_width"]) + dx, sum(abs(float(b)) for b in r["bends_deg"].split()))
+                   for r in runs if (r["state"] == "SUCCEEDED" and r["collisions"] == "0") == good]
+            if pts:
+                ax.scatter(*zip(*pts), c=colour, marker=marker, s=22, alpha=0.7,
+                           label="%s: %s (%d)" % (label, "succeeded" if good else "failed", len(pts)))
+    label_axes(ax, "corridor clear width [m]", "sum of |bends| [deg]", "Missions: success without collision, per world")
+
+    ax = axes[1]
+    runs, tables = results["default"] if "default" in results else next(iter(results.values()))
+    found = [t for t in tables if t["found"] == "1" and t["in_view"] == "1"]
+    if found:
+        sc = ax.scatter([float(t["range_from_pose_b"]) for t in found], [1000 * float(t["error"]) for t in found],
+                        c=[float(t["radius"]) for t in found], cmap="viridis", s=14, vmin=0.1, vmax=0.4)
+        fig.colorbar(sc, ax=ax, label="table radius [m]")
+    ax.axhline(20, color="tab:red", ls="--", lw=1, label="target: 20 mm")
+    label_axes(ax, "range from Pose_B [m]", "centre error [mm]",
+               "Tables in clear view, found: centre error (default methods)")
+
+    ax = axes[2]
+    bands = [(0.10, 0.15), (0.15, 0.20), (0.20, 0.25), (0.25, 0.30), (0.30, 0.35), (0.35, 0.401)]
+    width = 0.8 / max(1, len(results))
+    for i, (label, (_, tables)) in enumerate(results.items()):
+        recall = []
+        for lo, hi in bands:
+            band = [t for t in tables if t["in_view"] == "1" and lo <= float(t["radius"] or 0) < hi]
+            recall.append(sum(t["found"] == "1" for t in band) / len(band) if band else 0.0)
+        ax.bar([k + (i - (len(results) - 1) / 2) * width for k in range(len(bands))], recall, width, label=label)
+    ax.set_xticks(range(len(bands)))
+    ax.set_xticklabels(["%.2f-%.2f" % (lo, min(hi, 0.4)) for lo, hi in bands])
+    ax.set_ylim(0, 1.05)
+    label_axes(ax, "table radius [m]", "recall (tables in clear view from Pose_B)", "Detection recall by table size",
+               grid="y")
+    fig.tight_layout()
+    path = os.path.join(out, "evaluation.png")
+    fig.savefig(path, dpi=90)
+    return path
+
+
+def run_on_nodes(world_yaml, pose_b, start, port):
+    """One mission on the nodes in lockstep (mission.launch rtf:=0): (state, collisions, tables)."""
+    env = dict(os.environ, ROS_HOME=tempfile.mkdtemp(prefix="evaluate_ros_"))
+    env["ROS_MASTER_URI"] = "http://localhost:%d" % port
+    env["ROS_LOG_DIR"] = os.path.join(env["ROS_HOME"], "log")  # where the simulator's last line is read
+    args = ["roslaunch", "-p", str(port), "assignment1", "mission.launch", "rtf:=0", "json:=true", "result_frame:=map",
+            "world:=" + world_yaml, "x:=%.4f" % pose_b[0], "y:=%.4f" % pose_b[1], "yaw:=%.4f" % math.degrees(pose_b[2]),
+            "start_x:=%.4f" % start[0], "start_y:=%.4f" % start[1], "start_yaw_deg:=%.4f" % math.degrees(start[2])]
+    proc = subprocess.run(args, capture_output=True, text=True, timeout=900, env=env)
+    out = next((json.loads(l) for l in proc.stdout.splitlines() if l.startswith('{"state"')), None)
+    collisions = None
+    for root, _, files in os.walk(os.path.join(env["ROS_HOME"], "log")):
+        for name in files:
+            if name.startswith("simulator") and name.endswith("stdout.log"):
+                m = re.findall(r"(\d+) collisions", open(os.path.join(root, name)).read())
+                collisions = int(m[-1]) if m else collisions
+    shutil.rmtree(env["ROS_HOME"], ignore_errors=True)
+    if out is None:
+        return "NO RESULT", collisions, []
+    return out["state"], collisions, [(o["x"], o["y"]) for o in out["obstacles"]]
+
+
+def compare_on_nodes(out, first_seed, count, runs, tables):
+    """The first `count` worlds (start 0) on the nodes, as many at once as there are cores: do
+    they agree with the in-process runs?"""
+    import concurrent.futures
+    import yaml
+    generate = executable("generate_world")
+
+    def one(k):
+        seed = first_seed + k
+        path = os.path.abspath(os.path.join(out, "worlds", "%d.yaml" % seed))  # the nodes run elsewhere
+        gen = subprocess.run([generate, "--seed", str(seed), "--out", path], capture_output=True, text=True)
+        if gen.returncode != 0:
+            return False, "seed %d: %s" % (seed, gen.stderr.strip())
+        w = yaml.safe_load(open(path))
+        row = next(r for r in runs if int(r["seed"]) == seed and r["start"] == "0")
+        state, collisions, found = run_on_nodes(path, w["mission"]["pose_b"], w["robot"]["start"], 11800 + k)
+        # As the in-process figure (eval::scoreTables): the tables in clear view count.
+        in_view = {int(t["table"]) for t in tables if int(t["seed"]) == seed and t["start"] == "0" and t["in_view"] == "1"}
+        score = score_tables(found, [TrueTable(tuple(c["center"]), i in in_view)
+                                     for i, c in enumerate(w.get("cylinders", []))])
+        reported = int(row["found"]) + int(row["found_out_of_view"]) + int(row["false"])
+        same = state == row["state"] and collisions == int(row["collisions"]) and len(found) == reported
+        return same, ("seed %d: in-process %s, %s collisions, %d tables (max error %.1f mm); nodes %s, %s collisions, "
+                      "%d tables (max error %.1f mm)%s" %
+                      (seed, row["state"], row["collisions"], reported, 1000 * float(row["max_error"]), state, collisions,
+                       len(found), 1000 * score.max_error, "" if same else "  <- differs"))
+
+    os.makedirs(os.path.join(out, "worlds"), exist_ok=True)
+    with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+        done = list(pool.map(one, range(count)))
+    return ["on the nodes (lockstep, rtf 0), the first %d worlds: %d agree with the in-process runs "
+            "(same state, collisions and number of tables)" % (count, sum(same for same, _ in done))] + \
+        ["  " + line for _, line in done]
+
+
+def main(script=None):
+    """The command; `script`: its path, where the package's executables may stand beside it."""
+    global SCRIPT_DIR
+    SCRIPT_DIR = os.path.dirname(os.path.realpath(script)) if script else None
+    p = OneLineParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter,
+                      error_line="evaluate: %(message)s (see --help)")
+    p.add_argument("--out", required=True, help="folder for the CSV files, the summary and the plot")
+    p.add_argument("--first-seed", type=int, default=20000, help="worlds are seeds FIRST_SEED.. (default 20000)")
+    p.add_argument("--worlds", type=int, default=200, help="generated worlds (default 200)")
+    p.add_argument("--starts", type=int, default=1, help="starts per world: the world's, then random in the box")
+    p.add_argument("--methods", default="default,report", help="default (centering, circle_fit), report, or both")
+    p.add_argument("--jobs", type=int, default=0, help="threads (default: one per core)")
+    p.add_argument("--nodes", type=int, default=0, metavar="K", help="also run the first K worlds on the nodes")
+    a = p.parse_args()
+    if a.worlds < 1 or a.starts < 1 or a.first_seed < 0 or a.jobs < 0 or a.nodes < 0 or a.nodes > a.worlds:
+        fail("--worlds and --starts must be >= 1, --first-seed, --jobs >= 0, --nodes from 0 to --worlds")
+    methods = [m.strip() for m in a.methods.split(",") if m.strip()]
+    if not methods or any(m not in METHODS for m in methods):
+        fail("--methods takes default and/or report, not %r" % a.methods)
+    os.makedirs(a.out, exist_ok=True)
+    evaluator = executable("evaluate_worlds")
+    results, lines, report = {}, [], {}
+    for m in methods:
+        law, detector = METHODS[m]
+        folder = os.path.join(a.out, m)
+        os.makedirs(folder, exist_ok=True)
+        started = time.time()
+        cmd = [evaluator, "--out", folder, "--first-seed", str(a.first_seed), "--worlds", str(a.worlds),
+               "--starts", str(a.starts), "--law", law, "--detector", detector]
+        if a.jobs:
+            cmd += ["--jobs", str(a.jobs)]
+        print("evaluate: %s methods (law %s, detector %s) on %d worlds x %d starts" % (m, law, detector, a.worlds, a.starts),
+              file=sys.stderr)
+        rc = subprocess.run(cmd).returncode
+        if rc != 0:
+            fail("evaluate_worlds exited with %d" % rc, 1)
+        runs, tables = read_csv(os.path.join(folder, "runs.csv")), read_csv(os.path.join(folder, "tables.csv"))
+        results[m] = (runs, tables)
+        report[m] = summarize(runs, tables)
+        report[m]["wall_s"] = time.time() - started
+        lines += summary_lines("%s (law %s, detector %s), %.0f s of wall time" % (m, law, detector, report[m]["wall_s"]),
+                               report[m])
+    lines.append(TARGETS)
+    lines.append("worlds: seeds %d-%d, %d start(s) each" % (a.first_seed, a.first_seed + a.worlds - 1, a.starts))
+    if a.nodes:
+        runs, tables = results.get("default", next(iter(results.values())))
+        lines += compare_on_nodes(a.out, a.first_seed, a.nodes, runs, tables)
+    picture = plot(a.out, results)
+    with open(os.path.join(a.out, "summary.txt"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    with open(os.path.join(a.out, "summary.json"), "w") as f:
+        json.dump(report, f, indent=2)
+    print("\n".join(lines))
+    print("written: %s (runs.csv and tables.csv per method), summary.txt, summary.json%s" %
+          (a.out, ", " + os.path.basename(picture) if picture else ""))
+    return 0
+
