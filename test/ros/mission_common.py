@@ -1,31 +1,20 @@
-"""What the tests share: the report's feedback, the world's tables, and yaw <-> quaternion
+"""What the tests share beyond the package (assignment1.feedback, .goal_client, .scoring,
+.bus): the world's tables and checks against them, lockstep's waits, and yaw <-> quaternion
 through KDL (python3-pykdl, what tf2_geometry_msgs and tf2_kdl convert with)."""
 import json
-import math
 import os
-import threading
 import time
-import xmlrpc.client
 
-import actionlib
 import PyKDL
-import rosgraph
 import rospkg
 import rospy
 import yaml
 from geometry_msgs.msg import Quaternion
 
-FIXED = ["The robot started moving using the motion control law",
-         "The robot has reached the end of the corridor",
-         "The robot started moving using move_base",
-         "The robot has arrived at the goal location and it stopped",
-         "The robot is starting the detection of the obstacles",
-         "The robot has finished the detection of the obstacles"]
+from assignment1 import feedback
+from assignment1.scoring import score_tables
 
-
-def is_progress(line):
-    """A progress line ("In the corridor: ...", "Distance to Pose_B: ..."), not one of the six."""
-    return line.startswith("In the corridor: ") or line.startswith("Distance to Pose_B: ")
+TABLE_TOLERANCE = 0.05  # m: how far a reported table may be from the world's
 
 
 def quaternion_of_yaw(yaw):
@@ -51,16 +40,23 @@ def json_line(text):
     return json.loads(lines[0])
 
 
+def assert_tables_in_place(test, found, truth=None, tolerance=TABLE_TOLERANCE):
+    """Each reported table (x, y) is a table of `truth` (default the world's), one to one and
+    within `tolerance`, as eval::scoreTables counts."""
+    truth = world_tables() if truth is None else truth
+    score = score_tables(found, truth, tolerance)
+    off = [p for p, wrong in zip(found, score.is_false) if wrong]
+    test.assertEqual(off, [], "reported tables that are no table within %.3f m, one to one, of %s" % (tolerance, truth))
+
+
 def check_mission_json(test, out, law, frame="map", count=4):
     """A successful mission: state, frame, feedback in the report's order, tables in place."""
     test.assertEqual(out["state"], "SUCCEEDED", out["text"])
     test.assertEqual(out["frame"], frame)
-    fixed = [f for f in out["feedback"] if not is_progress(f)]
-    test.assertEqual(fixed, FIXED if law else FIXED[2:])
+    fixed = [f for f in out["feedback"] if not feedback.is_progress(f)]
+    test.assertEqual(fixed, feedback.expected(law))
     test.assertEqual(len(out["obstacles"]), count)
-    for o in out["obstacles"]:
-        error = min(math.hypot(o["x"] - x, o["y"] - y) for x, y in world_tables())
-        test.assertLess(error, 0.05, o)
+    assert_tables_in_place(test, [(o["x"], o["y"]) for o in out["obstacles"]])
 
 
 # Lockstep (README "Lockstep"): sim time stands still while no goal runs, so a test waits in
@@ -102,58 +98,6 @@ def settle(seconds=0.5):
         time.sleep(seconds)
     else:
         rospy.sleep(seconds)
-
-
-class GoalClient(actionlib.SimpleActionClient):
-    """A SimpleActionClient that does not lose a goal's first feedback (as scripts/client):
-    rospy's learns its goal's handle only when send_goal returns, and drops what the server sent
-    before that (the mission's first line goes out the moment the server takes the goal)."""
-
-    def __init__(self, *args):
-        super().__init__(*args)
-        self._sending, self._earlier = False, []  # the earlier goals' handles: never adopted
-
-    def wait_for_server(self, timeout=rospy.Duration(60)):
-        """`timeout` in wall time (actionlib counts ROS time, which in lockstep stands still or
-        races), and also until the server's feedback and result publishers list this node
-        (getBusInfo): this node's side of the connections is up first, and feedback sent in
-        between is lost."""
-        deadline = time.time() + timeout.to_sec()
-        ready = threading.Event()
-        threading.Thread(target=lambda: super(GoalClient, self).wait_for_server() and ready.set(),
-                         daemon=True).start()
-        if not ready.wait(timeout.to_sec()):
-            return False
-        ac, me = self.action_client, rospy.get_name()
-        topics = {ac.feedback_sub.resolved_name, ac.result_sub.resolved_name}
-        server = ac.last_status_msg._connection_header["callerid"]
-        node = xmlrpc.client.ServerProxy(rosgraph.Master(me).lookupNode(server))
-        while time.time() < deadline:
-            code, _, info = node.getBusInfo(me)
-            if code == 1 and topics <= {i[4] for i in info if i[1] == me and i[2] == "o" and (len(i) < 6 or i[5])}:
-                return True
-            time.sleep(0.02)
-        return False
-
-    def send_goal(self, goal, done_cb=None, active_cb=None, feedback_cb=None):
-        self._sending = True
-        try:
-            super().send_goal(goal, done_cb, active_cb, feedback_cb)
-        finally:
-            self._sending = False
-        self._earlier.append(self.gh)
-
-    def _adopt(self, gh):
-        if self._sending and self.gh is None and gh not in self._earlier:
-            self.gh = gh
-
-    def _handle_transition(self, gh):
-        self._adopt(gh)
-        super()._handle_transition(gh)
-
-    def _handle_feedback(self, gh, feedback):
-        self._adopt(gh)
-        super()._handle_feedback(gh, feedback)
 
 
 def cases(test_class, argv):

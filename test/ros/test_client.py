@@ -16,8 +16,10 @@ import rostest
 from nav_msgs.msg import Odometry
 from std_srvs.srv import Empty
 
+from assignment1.feedback import FIXED, is_progress
+
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mission_common import FIXED, Latest, check_mission_json, is_progress, json_line, yaw_of  # noqa: E402
+from mission_common import Latest, check_mission_json, json_line, yaw_of  # noqa: E402
 
 
 def client(*args, env=None, timeout=300, name="client"):

@@ -5,26 +5,18 @@ import signal
 import sys
 import time
 import unittest
-import xmlrpc.client
 
 import actionlib
-import rosgraph
 import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
 from nav_msgs.msg import Odometry
 
+from assignment1.bus import pid_of
 from assignment1.msg import InfoAction, InfoGoal
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from mission_common import Latest  # noqa: E402
-
-
-def pid_of(node):
-    api = rosgraph.Master(rospy.get_name()).lookupNode(node)
-    code, _, pid = xmlrpc.client.ServerProxy(api).getPid(rospy.get_name())
-    assert code == 1, "no pid for %s" % node
-    return pid
 
 
 class FaultsTest(unittest.TestCase):

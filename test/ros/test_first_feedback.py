@@ -13,8 +13,10 @@ import rospy
 import rostest
 from std_srvs.srv import Empty
 
+from assignment1.feedback import FIXED
+
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mission_common import FIXED, json_line  # noqa: E402
+from mission_common import json_line  # noqa: E402
 
 RUNS = 20
 POSE_B = ("0.6", "0.0", "0", "0", "0")  # in the start room, 0.6 m ahead of the start, clear of the door posts

@@ -4,7 +4,6 @@ run, at rtf 0 and at rtf 10, with the nodes in one process or each in its own; a
 lockstep) agrees with it on the state, the fixed feedback lines and the tables to 1 mm (its scans
 are other draws of the noise: with 100 scans averaged, six paced runs were within 0.6 mm of the
 lockstep one; with 20, up to 2.04 mm)."""
-import math
 import os
 import subprocess
 import sys
@@ -12,8 +11,10 @@ import unittest
 
 import rostest
 
+from assignment1.feedback import FIXED, is_progress
+
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mission_common import FIXED, check_mission_json, is_progress, json_line  # noqa: E402
+from mission_common import assert_tables_in_place, check_mission_json, json_line  # noqa: E402
 
 
 def mission(*args):
@@ -49,8 +50,8 @@ class LockstepMissionTest(unittest.TestCase):
         self.assertEqual(paced["state"], locked["state"])
         self.assertEqual([f for f in paced["feedback"] if not is_progress(f)], FIXED)
         self.assertEqual(len(paced["obstacles"]), len(locked["obstacles"]))
-        for p in paced["obstacles"]:
-            self.assertLess(min(math.hypot(p["x"] - q["x"], p["y"] - q["y"]) for q in locked["obstacles"]), 0.001, p)
+        assert_tables_in_place(self, [(p["x"], p["y"]) for p in paced["obstacles"]],
+                               [(q["x"], q["y"]) for q in locked["obstacles"]], 0.001)
 
 
 if __name__ == "__main__":

@@ -11,6 +11,7 @@ import rospy
 import rostest
 from rosgraph_msgs.msg import Clock, Log
 
+from assignment1.bus import sender_of
 from assignment1.msg import LockstepReport, LockstepTick
 
 
@@ -30,7 +31,7 @@ class Participant:
         if tick.node != self.name:
             return
         if tick.stamp.is_zero():  # no turn: the simulator's hello, with its name and data topics
-            self.hello = (tick._connection_header["callerid"], list(tick.topics))
+            self.hello = (sender_of(tick), list(tick.topics))
         else:
             with self.cv:
                 self.ticks.append(tick.stamp.to_sec())

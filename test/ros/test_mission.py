@@ -18,22 +18,23 @@ from sensor_msgs.msg import Image, LaserScan
 from std_msgs.msg import UInt32
 from std_srvs.srv import Empty
 
+from assignment1.feedback import FIXED, is_progress
+from assignment1.goal_client import GoalClient
 from assignment1.msg import InfoAction, InfoGoal
 from assignment1.srv import SetPose
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mission_common import FIXED, GoalClient, Latest, is_progress, settle, world_tables  # noqa: E402
+from mission_common import Latest, assert_tables_in_place, settle  # noqa: E402
 
 class MissionTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("test_mission")
         cls.client = GoalClient("info", InfoAction)
-        assert cls.client.wait_for_server(rospy.Duration(60)), "no assignment1 action server"
+        assert cls.client.wait_until_ready(60), "no assignment1 action server"
         rospy.wait_for_service("/simulator/set_pose", timeout=30)
         cls.set_pose = rospy.ServiceProxy("/simulator/set_pose", SetPose)
         cls.reset = rospy.ServiceProxy("/simulator/reset", Empty)
-        cls.tables = world_tables()
         cls.truth = Latest("/base_pose_ground_truth", Odometry)
         cls.scan = Latest("/scan", LaserScan)
         cls.images = []  # every cluster picture, as it comes
@@ -53,9 +54,7 @@ class MissionTest(unittest.TestCase):
         found = list(zip(result.obstacles_positions_x, result.obstacles_positions_y))
         if expected_count is not None:
             self.assertEqual(len(found), expected_count, found)
-        for fx, fy in found:
-            error = min(math.hypot(fx - tx, fy - ty) for tx, ty in self.tables)
-            self.assertLess(error, 0.05, "a reported table at (%.3f, %.3f) is %.3f m off" % (fx, fy, error))
+        assert_tables_in_place(self, found)
 
     def check_full_mission(self, law):
         self.reset()
@@ -152,7 +151,7 @@ class MissionTest(unittest.TestCase):
         self.client.send_goal(InfoGoal(pose_B_x=11.0, pose_B_y=0.0, pose_B_yaw=0.0, motion_control_law=1))
         rospy.sleep(5.0)
         other = GoalClient("info", InfoAction)
-        self.assertTrue(other.wait_for_server(rospy.Duration(10)))
+        self.assertTrue(other.wait_until_ready(10))
         feedback = []
         other.send_goal(InfoGoal(pose_B_x=3.0, pose_B_y=0.0, pose_B_yaw=0.0, motion_control_law=0),
                         feedback_cb=lambda f: feedback.append(f.status))

@@ -10,8 +10,11 @@ import unittest
 
 import rostest
 
+from assignment1.feedback import FIXED, is_progress
+from assignment1.scoring import score_tables
+
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mission_common import FIXED, check_mission_json, is_progress, json_line, world_tables  # noqa: E402
+from mission_common import assert_tables_in_place, check_mission_json, json_line, world_tables  # noqa: E402
 
 
 # The pace, from the .test file's args (rtf:=0: lockstep, as fast as the machine allows).
@@ -71,8 +74,8 @@ class MissionLaunchTest(unittest.TestCase):
         lx, ly = 11.0 + 0.202 * math.cos(yaw), 0.202 * math.sin(yaw)
         seen = [((x - lx) * math.cos(yaw) + (y - ly) * math.sin(yaw),
                  -(x - lx) * math.sin(yaw) + (y - ly) * math.cos(yaw)) for x, y in world_tables()]
-        near = [o for o in out["obstacles"] if min(math.hypot(o["x"] - x, o["y"] - y) for x, y in seen) < 0.35]
-        self.assertGreaterEqual(len(near), 2, (out["obstacles"], seen))
+        near = score_tables([(o["x"], o["y"]) for o in out["obstacles"]], seen, 0.35)
+        self.assertGreaterEqual(near.found, 2, (out["obstacles"], seen))
 
     def test_run_mission_prints_the_mission_and_nothing_else(self):
         proc = quiet()  # mission.launch's defaults: Pose_B (11, 0, -45 deg), tables in base_link
@@ -96,8 +99,7 @@ class MissionLaunchTest(unittest.TestCase):
         self.assertTrue(all(a != b for a, b in zip(distance, distance[1:])), "no line repeated")
         # the tables in base_link, as asked, and in map, where they can be checked
         self.assertEqual(len(tables(lines, "base_link")), 4)
-        for x, y in tables(lines, "map"):
-            self.assertLess(min(math.hypot(x - tx, y - ty) for tx, ty in world_tables()), 0.05, (x, y))
+        assert_tables_in_place(self, tables(lines, "map"))
         self.assertRegex(lines[-1], r"^Mission SUCCEEDED \(Found 4 tables \(base_link frame\)\): [0-9.]+ s of sim time, "
                                     r"[0-9.]+ s of wall time, collisions: 0, picture: \S+\.png$")
 

@@ -2,23 +2,18 @@
 """Live tuning as a ROS user does it: dynamic_reconfigure's Python client (what dynparam and
 rqt_reconfigure use) against the running server, and the corridor law's terms on
 ~corridor_law_terms."""
-import os
-import sys
 import threading
 import time
 import unittest
-import xmlrpc.client
 
 import dynamic_reconfigure.client
-import rosgraph
 import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
 
+from assignment1 import bus
+from assignment1.goal_client import GoalClient
 from assignment1.msg import CorridorLawTerms, InfoAction, InfoGoal
-
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mission_common import GoalClient  # noqa: E402
 
 KD = 0.66  # config/server.yaml's
 
@@ -29,7 +24,7 @@ class ReconfigureTest(unittest.TestCase):
         rospy.init_node("test_reconfigure")
         cls.tuning = dynamic_reconfigure.client.Client("/server", timeout=30)
         cls.goals = GoalClient("info", InfoAction)
-        assert cls.goals.wait_for_server(rospy.Duration(60)), "no assignment1 action server"
+        assert cls.goals.wait_until_ready(60), "no assignment1 action server"
         cls.terms, cls.lock = [], threading.Lock()
         cls.sub = rospy.Subscriber("/server/corridor_law_terms", CorridorLawTerms, cls.on_terms, queue_size=1000)
 
@@ -105,9 +100,7 @@ class ReconfigureTest(unittest.TestCase):
         self.assertEqual(self.tuning.update_configuration({"control_law_mode": "report"})["control_law_mode"],
                          "report")
         self.assertEqual(rospy.get_param("/server/kp"), 100.0)
-        master = rosgraph.Master(rospy.get_name())
-        code, _, pid = xmlrpc.client.ServerProxy(master.lookupNode("/server")).getPid(rospy.get_name())
-        self.assertEqual(code, 1, "the server answers")
+        self.assertGreater(bus.pid_of("/server"), 0, "the server answers")
         self.assertEqual(self.tuning.get_configuration(timeout=5)["kp"], 100.0)
 
 

@@ -19,8 +19,10 @@ from sensor_msgs.msg import LaserScan
 from std_msgs.msg import UInt32
 from std_srvs.srv import Empty
 
+from assignment1.goal_client import GoalClient
+
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mission_common import GoalClient, Latest, quaternion_of_yaw, yaw_of  # noqa: E402
+from mission_common import Latest, quaternion_of_yaw, yaw_of  # noqa: E402
 
 CMD = "/mobile_base_controller/cmd_vel"
 CHASSIS = 25           # beams at each end that see the robot's own body: ignored
@@ -167,7 +169,7 @@ class TiagoCodeTest(unittest.TestCase):
         self.assertEqual(collisions(), before, "a collision in the corridor")
 
         client = GoalClient("/move_base", MoveBaseAction)
-        self.assertTrue(client.wait_for_server(rospy.Duration(30)), "no /move_base action server")
+        self.assertTrue(client.wait_until_ready(30), "no /move_base action server")
         goal = MoveBaseGoal()
         goal.target_pose.header.frame_id = "map"
         goal.target_pose.header.stamp = rospy.Time.now()
