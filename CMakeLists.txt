@@ -174,6 +174,7 @@ if(CATKIN_ENABLE_TESTING)
 
   add_rostest(test/ros/simulator.test)
   add_rostest(test/ros/move_base_lite.test)
+  add_rostest(test/ros/lockstep_inputs.test)
   add_rostest(test/ros/move_base_lite_paced.test)
   add_rostest(test/ros/mission.test)
   add_rostest(test/ros/server_alone.test)

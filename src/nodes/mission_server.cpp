@@ -38,49 +38,38 @@ MissionServer::MissionServer(const ServerConfig& config, const ros::NodeHandle& 
       nh_(nh),
       pnh_(pnh),
       lockstep_(cfg_.lockstep, nh_, pnh_.getNamespace()),
-      no_delay_(noDelayInputs()),
-      listener_(tf_, nh_, cfg_.lockstep ? 0 : 100),  // lockstep: drop none (tf_feed.h)
       move_base_nh_([this] {
         ros::NodeHandle nh(nh_);
         nh.setCallbackQueue(&move_base_queue_);
         return nh;
       }()),
-      move_base_(move_base_nh_, cfg_.move_base_action, false),
-      server_(makeActionServer()),
       path_(cfg_.plot_path_spacing) {
-  // The listener's queue is nh_'s, which the node's spinner thread serves: lookups may wait.
+  // Every topic lockstep counts is declared once, through lockstep_. nh_'s queue is served by
+  // the node's spinner thread: tf lookups may wait.
   tf_.setUsingDedicatedThread(true);
-  // TIAGo's base controller input, as the seed's server drives the corridor (README "Running code written for TIAGo").
-  cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("mobile_base_controller/cmd_vel", 10);
+  listener_ = lockstep_.feedTf(tf_, nh_);
+  // TIAGo's base controller input, as the seed's server drives the corridor (doc/tiago.md).
+  cmd_pub_ = lockstep_.advertise<geometry_msgs::Twist>(nh_, "mobile_base_controller/cmd_vel", 10);
   image_pub_ = pnh_.advertise<sensor_msgs::Image>("clusters_image", 1, true);
   markers_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("tables", 1, true);
   terms_pub_ = pnh_.advertise<CorridorLawTerms>("corridor_law_terms", 100);
-  scan_sub_ = nh_.subscribe("scan", 5, &MissionServer::onScan, this, ros::TransportHints().tcpNoDelay());
-  // The map, for the picture only: latched and sent once, so no lockstep input (not counted).
-  if (cfg_.plot_in_map) map_sub_ = nh_.subscribe("map", 1, &MissionServer::onMap, this);
-  // Lockstep: each counter after the subscription it counts for, on the same queue.
+  scan_sub_ = lockstep_.subscribe(nh_, "scan", 5, &MissionServer::onScan, this);
+  if (cfg_.plot_in_map) map_sub_ = lockstep_.subscribe(nh_, "map", 1, &MissionServer::onMap, this);  // the picture's
+  // move_base's news, on its own queue: feedback and result through the action client, and
+  // the plan (counted like them).
+  for (const std::string& topic : cfg_.plan_topics)
+    plan_subs_.push_back(lockstep_.subscribe<nav_msgs::Path>(
+        move_base_nh_, topic, 10, [this, topic](const nav_msgs::Path::ConstPtr& m) { onPlan(topic, m); }));
   const std::string mb = cfg_.move_base_action;
-  lockstep_.countReceived<sensor_msgs::LaserScan>(nh_, "scan");
-  lockstep_.countReceived<tf2_msgs::TFMessage>(nh_, "/tf");
-  lockstep_.countReceived<tf2_msgs::TFMessage>(nh_, "/tf_static");
-  lockstep_.countReceived<move_base_msgs::MoveBaseActionFeedback>(move_base_nh_, mb + "/feedback");
-  for (const std::string& topic : cfg_.plan_topics) {
-    // On move_base's queue: the plan is move_base's news too (and counted like it).
-    // Lockstep counts each plan received: a queue that drops none.
-    const boost::function<void(const nav_msgs::Path::ConstPtr&)> cb = [this, topic](const nav_msgs::Path::ConstPtr& m) {
-      onPlan(topic, m);
-    };
-    plan_subs_.push_back(move_base_nh_.subscribe<nav_msgs::Path>(topic, cfg_.lockstep ? 0 : 10, cb, ros::VoidConstPtr(),
-                                                                 ros::TransportHints().tcpNoDelay()));
-    lockstep_.countReceived<nav_msgs::Path>(move_base_nh_, topic);
-  }
-  lockstep_.countReceived<move_base_msgs::MoveBaseActionResult>(move_base_nh_, mb + "/result", [this] {
+  lockstep_.libraryInput<move_base_msgs::MoveBaseActionFeedback>(move_base_nh_, mb + "/feedback");
+  lockstep_.libraryInput<move_base_msgs::MoveBaseActionResult>(move_base_nh_, mb + "/result", [this] {
     std::lock_guard<std::mutex> lock(mutex_);
     if (accepting_) lockstep_.turnSoon();  // the next stage starts at once, not at the next period
   });
-  lockstep_.publishes(cmd_pub_.getTopic());
-  lockstep_.countOwn<move_base_msgs::MoveBaseActionGoal>(nh_, mb + "/goal");
-  lockstep_.countOwn<actionlib_msgs::GoalID>(nh_, mb + "/cancel");
+  lockstep_.libraryOutput<move_base_msgs::MoveBaseActionGoal>(nh_, mb + "/goal");
+  lockstep_.libraryOutput<actionlib_msgs::GoalID>(nh_, mb + "/cancel");
+  move_base_ = std::make_unique<MoveBaseClient>(move_base_nh_, cfg_.move_base_action, false);
+  server_ = makeActionServer();
   move_base_spinner_.start();
   cfg_.mission.scan_topic = scan_sub_.getTopic();
   cfg_.mission.move_base_name = nh_.resolveName(cfg_.move_base_action);
@@ -107,13 +96,6 @@ MissionServer::MissionServer(const ServerConfig& config, const ros::NodeHandle& 
            nh_.resolveName(cfg_.action_name).c_str(), mission::modeName(cfg_.mission.law.mode),
            mission::modeName(cfg_.mission.detector.mode), cfg_.mission.result_frame.c_str());
   if (cfg_.lockstep) ROS_INFO("taking part in the simulator's lockstep");
-}
-
-bool MissionServer::noDelayInputs() {
-  noDelayTf(lockstep_, nh_);
-  lockstep_.noDelay<move_base_msgs::MoveBaseActionFeedback>(nh_, cfg_.move_base_action + "/feedback");
-  lockstep_.noDelay<move_base_msgs::MoveBaseActionResult>(nh_, cfg_.move_base_action + "/result");
-  return true;
 }
 
 std::unique_ptr<MissionServer::ActionServer> MissionServer::makeActionServer() {
@@ -259,7 +241,7 @@ void MissionServer::sendMoveBaseGoal(const Pose2D& pose_b) {
   // The callbacks may run after this goal is over, even in the next mission's time: they
   // only queue events, stamped with the goal they belong to, and the goal's thread drops
   // those of an older goal.
-  move_base_.sendGoal(
+  move_base_->sendGoal(
       goal,
       [this, id](const actionlib::SimpleClientGoalState& state, const move_base_msgs::MoveBaseResultConstPtr&) {
         Event e(Event::Kind::kMoveBaseDone, id);
@@ -278,12 +260,11 @@ void MissionServer::sendMoveBaseGoal(const Pose2D& pose_b) {
 
 bool MissionServer::apply(const mission::Mission::Step& step) {
   if (step.cmd) {
-    cmd_pub_.publish(boost::make_shared<geometry_msgs::Twist>(ros_conversions::toTwistMsg(*step.cmd)));
-    lockstep_.sent(cmd_pub_.getTopic());
+    lockstep_.publish(cmd_pub_, boost::make_shared<geometry_msgs::Twist>(ros_conversions::toTwistMsg(*step.cmd)));
   }
   if (step.cancel_move_base) {
     lockstep_.expectOwn(move_base_nh_.resolveName(cfg_.move_base_action + "/cancel"));
-    move_base_.cancelGoal();
+    move_base_->cancelGoal();
   }
   for (const std::string& line : step.feedback) {
     ROS_INFO("%s", line.c_str());
@@ -442,7 +423,7 @@ void MissionServer::execute(ActionServer* server, const InfoGoalConstPtr& goal) 
     else if (stalled)
       over = apply(mission.onClockStalled(cfg_.clock_stall_timeout));
     else if (in_turn_ || !lockstep_.enabled())
-      over = apply(mission.tick(now(), move_base_.isServerConnected()));
+      over = apply(mission.tick(now(), move_base_->isServerConnected()));
     if (!over && in_turn_) {
       wake();
       endTurn(turn_time_ + cfg_.lockstep_period);

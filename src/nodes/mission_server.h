@@ -64,8 +64,6 @@ class MissionServer {
     std::shared_ptr<const mission::MissionConfig> tuning;  // live tuning: the law and detector to use
   };
 
-  /// Lockstep: the inputs that tf and actionlib subscribe to, without Nagle's delay.
-  bool noDelayInputs();
   std::unique_ptr<ActionServer> makeActionServer();
   /// Restarts the action server after sim time went back, once no goal runs.
   void watchClock();
@@ -101,13 +99,12 @@ class MissionServer {
   ros::NodeHandle nh_, pnh_;
   ros::CallbackQueue move_base_queue_;  // move_base's news on a queue and thread of their own
   LockstepParticipant lockstep_;        //   (declared first: lockstep_ subscribes on it)
-  bool no_delay_;                       // noDelayInputs() ran, before the tf listener and move_base client subscribe
   bool in_turn_ = false;                // the goal thread is in a lockstep turn, at turn_time_
   double turn_time_ = 0.0;
   tf2_ros::Buffer tf_;
-  TfFeed listener_;  // on nh_'s queue, served by one thread (lockstep counts)
+  std::unique_ptr<TfFeed> listener_;  // on nh_'s queue, served by one thread (lockstep counts)
   ros::NodeHandle move_base_nh_;
-  MoveBaseClient move_base_;
+  std::unique_ptr<MoveBaseClient> move_base_;  // made once its topics are declared to lockstep
   ros::AsyncSpinner move_base_spinner_{1, &move_base_queue_};
   std::unique_ptr<ActionServer> server_;
   ActionServer* goal_server_ = nullptr;  // the one whose goal thread runs execute(); only that thread uses it

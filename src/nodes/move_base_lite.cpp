@@ -41,24 +41,19 @@ MoveBaseLite::MoveBaseLite(MoveBaseLiteConfig config, const ros::NodeHandle& nh,
     : cfg_(withLockstepResolved(std::move(config), nh)),
       nh_(nh),
       pnh_(pnh),
-      lockstep_(cfg_.lockstep, nh_, pnh_.getNamespace()),
-      no_delay_(noDelayTf(lockstep_, nh_)),
-      listener_(tf_, nh_, cfg_.lockstep ? 0 : 100),  // lockstep: drop none (tf_feed.h)
-      server_(
-          nh_, "move_base", [this](const MoveBaseGoalConstPtr& goal) { execute(goal); }, false) {
-  // The listener's queue is nh_'s, which one thread serves (ros::spin, or sim_stack's spinner): lookups may wait.
+      lockstep_(cfg_.lockstep, nh_, pnh_.getNamespace()) {
+  // Every topic lockstep counts is declared once, through lockstep_; all on nh_'s queue, which
+  // one thread serves (ros::spin, or sim_stack's spinner): tf lookups may wait.
   tf_.setUsingDedicatedThread(true);
-  cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
-  // In lockstep the server counts every plan it receives: a queue of 1 would drop one
-  // published while the last is still being sent, and the server's turn would wait for it.
-  plan_pub_ = pnh_.advertise<nav_msgs::Path>("plan", cfg_.lockstep ? sim::kLockstepPublisherQueue : 1, true);
+  listener_ = lockstep_.feedTf(tf_, nh_);
+  cmd_pub_ = lockstep_.advertise<geometry_msgs::Twist>(nh_, "cmd_vel", 10);
+  plan_pub_ = lockstep_.advertise<nav_msgs::Path>(pnh_, "plan", 1, true);  // the mission server's distance lines
   goal_pub_ = pnh_.advertise<geometry_msgs::PoseStamped>("current_goal", 1, true);
   own_goal_pub_ = nh_.advertise<move_base_msgs::MoveBaseActionGoal>("move_base/goal", 1);
-  map_sub_ = nh_.subscribe("map", 1, &MoveBaseLite::onMap, this, ros::TransportHints().tcpNoDelay());
-  scan_sub_ = nh_.subscribe("scan", 1, &MoveBaseLite::onScan, this, ros::TransportHints().tcpNoDelay());
-  odom_sub_ = nh_.subscribe("odom", 1, &MoveBaseLite::onOdom, this, ros::TransportHints().tcpNoDelay());
-  collisions_sub_ =
-      nh_.subscribe("collisions", 1, &MoveBaseLite::onCollisions, this, ros::TransportHints().tcpNoDelay());
+  map_sub_ = lockstep_.subscribe(nh_, "map", 1, &MoveBaseLite::onMap, this);
+  scan_sub_ = lockstep_.subscribe(nh_, "scan", 1, &MoveBaseLite::onScan, this);
+  odom_sub_ = lockstep_.subscribe(nh_, "odom", 1, &MoveBaseLite::onOdom, this);
+  collisions_sub_ = lockstep_.subscribe(nh_, "collisions", 1, &MoveBaseLite::onCollisions, this);
   simple_goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &MoveBaseLite::onSimpleGoal, this);
   goal_sender_sub_ =
       nh_.subscribe("move_base/goal", 10, &MoveBaseLite::onGoalSent, this, ros::TransportHints().tcpNoDelay());
@@ -69,29 +64,20 @@ MoveBaseLite::MoveBaseLite(MoveBaseLiteConfig config, const ros::NodeHandle& nh,
                                               [this](const ros::WallTimerEvent&) { checkSender(); });
     sender_spinner_.start();
   }
-  lockstep_.noDelay<actionlib_msgs::GoalID>(nh_, "move_base/cancel");
-  server_.start();
-  // Lockstep: each counter after the subscription it counts for (the action server's subscribes
-  // in start()), all on nh_'s queue, which one thread serves.
-  lockstep_.countReceived<nav_msgs::OccupancyGrid>(nh_, "map");
-  lockstep_.countReceived<sensor_msgs::LaserScan>(nh_, "scan");
-  lockstep_.countReceived<nav_msgs::Odometry>(nh_, "odom");
-  lockstep_.countReceived<std_msgs::UInt32>(nh_, "collisions");
-  lockstep_.countReceived<tf2_msgs::TFMessage>(nh_, "/tf");
-  lockstep_.countReceived<tf2_msgs::TFMessage>(nh_, "/tf_static");
-  // A goal actionlib took (it refuses some, e.g. one older than the last cancel) gets a turn at
-  // once; so does a cancel while a goal runs. The counters run after actionlib's callbacks.
-  lockstep_.countReceived<move_base_msgs::MoveBaseActionGoal>(nh_, "move_base/goal", [this] {
-    if (server_.isNewGoalAvailable() || server_.isActive()) lockstep_.turnSoon();
+  // The action server's topics: a goal actionlib took (it refuses some, e.g. one older than the
+  // last cancel) gets a turn at once; so does a cancel while a goal runs.
+  lockstep_.libraryInput<move_base_msgs::MoveBaseActionGoal>(nh_, "move_base/goal", [this] {
+    if (server_->isNewGoalAvailable() || server_->isActive()) lockstep_.turnSoon();
   });
-  lockstep_.countReceived<actionlib_msgs::GoalID>(nh_, "move_base/cancel", [this] {
+  lockstep_.libraryInput<actionlib_msgs::GoalID>(nh_, "move_base/cancel", [this] {
     std::lock_guard<std::mutex> lock(mutex_);
     if (goal_running_) lockstep_.turnSoon();
   });
-  lockstep_.publishes(cmd_pub_.getTopic());
-  lockstep_.publishes(plan_pub_.getTopic());  // the mission server reads it for its distance lines
-  lockstep_.countOwn<move_base_msgs::MoveBaseActionFeedback>(nh_, "move_base/feedback");
-  lockstep_.countOwn<move_base_msgs::MoveBaseActionResult>(nh_, "move_base/result");
+  lockstep_.libraryOutput<move_base_msgs::MoveBaseActionFeedback>(nh_, "move_base/feedback");
+  lockstep_.libraryOutput<move_base_msgs::MoveBaseActionResult>(nh_, "move_base/result");
+  server_ = std::make_unique<Server>(
+      nh_, "move_base", [this](const MoveBaseGoalConstPtr& goal) { execute(goal); }, false);
+  server_->start();
   lockstep_.start();
   if (cfg_.lockstep) ROS_INFO("taking part in the simulator's lockstep");
 }
@@ -111,7 +97,7 @@ void MoveBaseLite::endTurn(double next) {
 MoveBaseLite::~MoveBaseLite() {
   sender_timer_.stop();
   sender_spinner_.stop();
-  server_.shutdown();  // the goal's thread (which ends at shutdown) first, then the members
+  server_->shutdown();  // the goal's thread (which ends at shutdown) first, then the members
   publishStop();
 }
 
@@ -192,10 +178,7 @@ bool MoveBaseLite::robotPose(Pose2D* pose, std::string* why) {
   }
 }
 
-void MoveBaseLite::publishStop() {
-  cmd_pub_.publish(ros_conversions::toTwistMsg(Twist{}));
-  lockstep_.sent(cmd_pub_.getTopic());
-}
+void MoveBaseLite::publishStop() { lockstep_.publish(cmd_pub_, ros_conversions::toTwistMsg(Twist{})); }
 
 void MoveBaseLite::publishPlan(const std::vector<Vec2>& path) {
   nav_msgs::Path msg;
@@ -207,14 +190,13 @@ void MoveBaseLite::publishPlan(const std::vector<Vec2>& path) {
     s.pose = ros_conversions::toPoseMsg({p.x, p.y, 0.0});
     msg.poses.push_back(s);
   }
-  plan_pub_.publish(msg);
-  lockstep_.sent(plan_pub_.getTopic());
+  lockstep_.publish(plan_pub_, msg);
 }
 
 void MoveBaseLite::abort(const std::string& why) {
   publishStop();
   ROS_WARN("goal aborted: %s", why.c_str());
-  server_.setAborted(move_base_msgs::MoveBaseResult(), why);
+  server_->setAborted(move_base_msgs::MoveBaseResult(), why);
 }
 
 std::string MoveBaseLite::accept(const MoveBaseGoal& goal, Pose2D* target) {
@@ -248,9 +230,9 @@ bool MoveBaseLite::waitForMap() {
       if (costmap_) return true;
     }
     if (!said) ROS_WARN("waiting for the map on %s", map_sub_.getTopic().c_str());
-    if (server_.isPreemptRequested()) {
+    if (server_->isPreemptRequested()) {
       publishStop();
-      server_.setPreempted();
+      server_->setPreempted();
       return false;
     }
     if ((ros::Time::now() - started).toSec() > cfg_.map_timeout) {
@@ -267,7 +249,7 @@ void MoveBaseLite::publishFeedback(const Pose2D& pose, const ros::Time& now) {
   feedback.base_position.header.stamp = now;
   feedback.base_position.header.frame_id = cfg_.global_frame;
   feedback.base_position.pose = ros_conversions::toPoseMsg(pose);
-  server_.publishFeedback(feedback);
+  server_->publishFeedback(feedback);
 }
 
 void MoveBaseLite::onGoalSent(const ros::MessageEvent<move_base_msgs::MoveBaseActionGoal const>& event) {
@@ -351,14 +333,14 @@ void MoveBaseLite::execute(const MoveBaseGoalConstPtr& first) {
         if (!ros::ok()) break;
       }
     }
-    if (server_.isPreemptRequested()) {
-      if (!server_.isNewGoalAvailable()) {
+    if (server_->isPreemptRequested()) {
+      if (!server_->isNewGoalAvailable()) {
         publishStop();
-        server_.setPreempted(move_base_msgs::MoveBaseResult(), "Goal canceled");
+        server_->setPreempted(move_base_msgs::MoveBaseResult(), "Goal canceled");
         return;
       }
       // A new goal replaces this one without stopping, as with move_base.
-      if (std::string why = accept(*server_.acceptNewGoal(), &target); !why.empty()) return abort(why);
+      if (std::string why = accept(*server_->acceptNewGoal(), &target); !why.empty()) return abort(why);
       navigator.setGoal(target, ros::Time::now().toSec());
       collisions_at_start = collisionCount();
     }
@@ -402,15 +384,14 @@ void MoveBaseLite::execute(const MoveBaseGoalConstPtr& first) {
     if (step.outcome == nav::Navigator::Outcome::kAborted) return abort(step.text);
     if (step.outcome == nav::Navigator::Outcome::kSucceeded) {
       publishStop();
-      server_.setSucceeded(move_base_msgs::MoveBaseResult(), step.text);
+      server_->setSucceeded(move_base_msgs::MoveBaseResult(), step.text);
       return;
     }
-    cmd_pub_.publish(boost::make_shared<geometry_msgs::Twist>(ros_conversions::toTwistMsg(step.cmd)));
-    lockstep_.sent(cmd_pub_.getTopic());
+    lockstep_.publish(cmd_pub_, boost::make_shared<geometry_msgs::Twist>(ros_conversions::toTwistMsg(step.cmd)));
     if (have_pose) publishFeedback(pose, now);
   }
   publishStop();
-  if (server_.isActive()) server_.setAborted(move_base_msgs::MoveBaseResult(), "move_base_lite is shutting down");
+  if (server_->isActive()) server_->setAborted(move_base_msgs::MoveBaseResult(), "move_base_lite is shutting down");
 }
 
 uint32_t MoveBaseLite::collisionCount() {

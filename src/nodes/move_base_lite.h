@@ -80,12 +80,11 @@ class MoveBaseLite {
   MoveBaseLiteConfig cfg_;
   ros::NodeHandle nh_, pnh_;
   LockstepParticipant lockstep_;
-  bool no_delay_;         // noDelayTf ran, before the tf listener subscribes
   bool in_turn_ = false;  // the goal's thread is in a lockstep turn, at turn_time_
   double turn_time_ = 0.0;
   tf2_ros::Buffer tf_;
-  TfFeed listener_;  // on nh_'s queue, served by one thread (lockstep counts)
-  Server server_;
+  std::unique_ptr<TfFeed> listener_;  // on nh_'s queue, served by one thread (lockstep counts)
+  std::unique_ptr<Server> server_;    // made once its topics are declared to lockstep
   ros::Publisher cmd_pub_, plan_pub_, goal_pub_, own_goal_pub_;
   ros::Subscriber map_sub_, scan_sub_, odom_sub_, collisions_sub_, simple_goal_sub_, goal_sender_sub_;
   ros::CallbackQueue sender_queue_;  // checkSender's own queue and thread

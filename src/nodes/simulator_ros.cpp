@@ -62,7 +62,7 @@ SimulatorNode::SimulatorNode(SimulatorConfig config, std::unique_ptr<sim::Simula
   // corridor stage ahead of an idle move_base on a loaded machine), and a turn waits for every
   // message counted: the queues are deep (sim::kLockstepPublisherQueue; tf2_ros's broadcaster
   // would hold 100).
-  const uint32_t queue = cfg_.lockstep ? sim::kLockstepPublisherQueue : 10;
+  const uint32_t queue = sim::publisherQueue(cfg_.lockstep, 10);
   // TIAGo's base laser: Gazebo publishes scan_raw; the course's navigation copies it to scan
   // (its filter chain is empty in the public simulation).
   scan_raw_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan_raw", queue);
@@ -71,10 +71,10 @@ SimulatorNode::SimulatorNode(SimulatorConfig config, std::unique_ptr<sim::Simula
   amcl_pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("amcl_pose", queue, /*latch=*/true);
   odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", queue);
   truth_pub_ = nh_.advertise<nav_msgs::Odometry>("base_pose_ground_truth", queue);
-  tf_pub_ = nh_.advertise<tf2_msgs::TFMessage>("/tf", cfg_.lockstep ? sim::kLockstepPublisherQueue : 100);
+  tf_pub_ = nh_.advertise<tf2_msgs::TFMessage>("/tf", sim::publisherQueue(cfg_.lockstep, 100));
   map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, /*latch=*/true);
   collisions_pub_ =
-      pnh_.advertise<std_msgs::UInt32>("collisions", cfg_.lockstep ? sim::kLockstepPublisherQueue : 1, /*latch=*/true);
+      pnh_.advertise<std_msgs::UInt32>("collisions", sim::publisherQueue(cfg_.lockstep, 1), /*latch=*/true);
   std::set<std::string> cmd_topics;
   for (size_t i = 0; i < twist_mux_.inputs().size(); ++i) {
     const boost::function<void(const ros::MessageEvent<geometry_msgs::Twist const>&)> cb =

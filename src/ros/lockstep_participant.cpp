@@ -2,8 +2,6 @@
 
 #include <unistd.h>
 
-#include <tf2_msgs/TFMessage.h>
-
 #include <chrono>
 
 namespace assignment1 {
@@ -91,8 +89,24 @@ void LockstepParticipant::wakeOn(const std::vector<std::string>& topics) {
 
 void LockstepParticipant::start() {
   if (!enabled_) return;
+  for (const std::function<void()>& count : library_inputs_) count();  // after the libraries subscribed
+  library_inputs_.clear();
   std::lock_guard<std::mutex> lock(mutex_);
   report();
+}
+
+std::unique_ptr<TfFeed> LockstepParticipant::feedTf(tf2::BufferCore& buffer, const ros::NodeHandle& nh) {
+  // Paced: tf2_ros::TransformListener's queue of 100. Lockstep: a turn waits for every tf
+  // message of its instant, so none may be dropped (tf_feed.h), and each is counted.
+  if (!enabled_) return std::make_unique<TfFeed>(buffer, nh, 100);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    inputs_.insert(nh.resolveName("/tf"));
+    inputs_.insert(nh.resolveName("/tf_static"));
+  }
+  return std::make_unique<TfFeed>(buffer, nh, 0, [this](const std::string& topic, const std::string& publisher) {
+    received(topic, publisher, {});
+  });
 }
 
 void LockstepParticipant::turnSoon() {
@@ -251,12 +265,6 @@ void LockstepParticipant::report() {
   }
   report_pub_.publish(report);
   last_report_ = report;
-}
-
-bool noDelayTf(LockstepParticipant& lockstep, ros::NodeHandle& nh) {
-  lockstep.noDelay<tf2_msgs::TFMessage>(nh, "/tf");
-  lockstep.noDelay<tf2_msgs::TFMessage>(nh, "/tf_static");
-  return true;
 }
 
 }  // namespace assignment1

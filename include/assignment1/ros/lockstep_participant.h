@@ -19,6 +19,7 @@
 #include "assignment1/LockstepReport.h"
 #include "assignment1/LockstepTick.h"
 #include "assignment1/ros/param_reader.h"
+#include "assignment1/ros/tf_feed.h"
 #include "assignment1/sim/lockstep.h"
 
 namespace assignment1 {
@@ -51,39 +52,72 @@ class LockstepParticipant {
 
   bool enabled() const { return enabled_; }
 
-  /// Counts the messages of `topic` this node handles, per publisher. Call it after the
-  /// node's own subscription to `topic` on the same NodeHandle (so the same callback queue,
-  /// which must be served by one thread): the count then says a message was handled, not
-  /// merely that it arrived. A message from any node but the simulator is reported at once,
-  /// after `then` (for example a schedule change) has run.
+  // ---- The node's lockstep topics: each declared once, here ----
+
+  /// Subscribes the node's `callback` to `topic` on `nh`'s queue (one thread must serve it),
+  /// counted: the count follows the callback, so it says the message was handled. A message
+  /// from any node but the simulator is reported at once, after `then` (a schedule change, say)
+  /// has run. The queue holds `queue` messages when paced; in lockstep it drops none (a dropped
+  /// message would hold a turn up until the guard). Without Nagle's delay in either mode.
   template <class M>
-  void countReceived(ros::NodeHandle nh, const std::string& topic, std::function<void()> then = {}) {
-    if (!enabled_) return;
+  ros::Subscriber subscribe(ros::NodeHandle nh, const std::string& topic, uint32_t queue,
+                            std::function<void(const boost::shared_ptr<M const>&)> callback,
+                            std::function<void()> then = {}) {
     const std::string name = nh.resolveName(topic);
-    inputs_.insert(name);
-    subscribe<M>(nh, topic, [this, name, then](const ros::MessageEvent<M const>& e) {
-      received(name, e.getPublisherName(), then);
-    });
+    if (enabled_) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      inputs_.insert(name);
+    }
+    return rawSubscribe<M>(nh, name, enabled_ ? 0 : queue,
+                           [this, name, callback, then](const ros::MessageEvent<M const>& e) {
+                             callback(e.getConstMessage());
+                             if (enabled_) received(name, e.getPublisherName(), then);
+                           });
   }
-  /// Makes `topic`'s connection to this node send without delay (TCP_NODELAY): a turn waits for
-  /// every message, and Nagle's algorithm would hold each one back for tens of milliseconds.
-  /// The first subscription to a topic in a node makes its connections, so call this before
-  /// the subscriptions of code that does not ask for it itself (tf's listener, actionlib's).
+  template <class M, class Node>
+  ros::Subscriber subscribe(ros::NodeHandle nh, const std::string& topic, uint32_t queue,
+                            void (Node::*callback)(const boost::shared_ptr<M const>&), Node* node,
+                            std::function<void()> then = {}) {
+    return subscribe<M>(
+        nh, topic, queue, [node, callback](const boost::shared_ptr<M const>& m) { (node->*callback)(m); },
+        std::move(then));
+  }
+  /// A publisher of the node's own, counted by publish(): `queue` messages when paced, none
+  /// dropped in lockstep (declared before start(), so the simulator can wait for its connection).
   template <class M>
-  void noDelay(ros::NodeHandle nh, const std::string& topic) {
-    if (!enabled_) return;
-    subscribe<M>(nh, topic, [](const ros::MessageEvent<M const>&) {});
+  ros::Publisher advertise(ros::NodeHandle nh, const std::string& topic, uint32_t queue, bool latch = false) {
+    ros::Publisher pub = nh.advertise<M>(topic, sim::publisherQueue(enabled_, queue), latch);
+    publishes(pub.getTopic());
+    return pub;
   }
-  /// Counts what this node publishes on `topic` through a publisher it does not own (an
-  /// actionlib server's or client's), by listening to itself; the count is brought up to date
+  /// Publishes `msg` (a message or a shared pointer to one) on a publisher from advertise().
+  template <class M>
+  void publish(const ros::Publisher& pub, const M& msg) {
+    pub.publish(msg);
+    sent(pub.getTopic());
+  }
+  /// tf (/tf and /tf_static) into `buffer`, on `nh`'s queue, counted.
+  std::unique_ptr<TfFeed> feedTf(tf2::BufferCore& buffer, const ros::NodeHandle& nh);
+  /// A topic that a library object subscribes to for the node (an actionlib client's or
+  /// server's), counted. Declare it before the object is made, so that its connection sends
+  /// without Nagle's delay; the count subscribes in start(), after the library, so that it
+  /// runs after the library's callback on the same queue.
+  template <class M>
+  void libraryInput(ros::NodeHandle nh, const std::string& topic, std::function<void()> then = {}) {
+    if (!enabled_) return;
+    listen<M>(nh, topic, [](const ros::MessageEvent<M const>&) {});  // only its TCP_NODELAY
+    library_inputs_.push_back([this, nh, topic, then] { countReceived<M>(nh, topic, then); });
+  }
+  /// What this node publishes on `topic` through a library object's publisher (an actionlib
+  /// server's or client's), counted by listening to itself; the count is brought up to date
   /// before each report.
   template <class M>
-  void countOwn(ros::NodeHandle nh, const std::string& topic) {
+  void libraryOutput(ros::NodeHandle nh, const std::string& topic) {
     if (!enabled_) return;
     const std::string name = nh.resolveName(topic);
     publishes(name);
     nh.setCallbackQueue(&own_queue_);
-    subscribe<M>(nh, topic, [this, name](const ros::MessageEvent<M const>& e) {
+    listen<M>(nh, topic, [this, name](const ros::MessageEvent<M const>& e) {
       if (e.getPublisherName() == ros::this_node::getName()) ++sent_[name];  // runs in report()
     });
   }
@@ -97,7 +131,8 @@ class LockstepParticipant {
   /// The simulator's topics whose messages give this node a turn at that instant.
   void wakeOn(const std::vector<std::string>& resolved_topics);
 
-  /// Joins: the first report. Call once everything is counted.
+  /// Joins: the first report, once the library inputs' counters are in. Call once every topic
+  /// is declared and the library objects are made.
   void start();
   /// Asks for a turn as soon as possible (a goal came in), and reports.
   void turnSoon();
@@ -111,14 +146,32 @@ class LockstepParticipant {
   void finishTurn(double now, double next);
 
  private:
+  /// Counts the messages of `topic` this node handles, per publisher, by a second subscription
+  /// after the handler's on the same queue (for library inputs).
   template <class M>
-  void subscribe(ros::NodeHandle& nh, const std::string& topic,
-                 const boost::function<void(const ros::MessageEvent<M const>&)>& callback) {
+  void countReceived(ros::NodeHandle nh, const std::string& topic, std::function<void()> then = {}) {
+    const std::string name = nh.resolveName(topic);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      inputs_.insert(name);
+    }
+    listen<M>(nh, topic,
+              [this, name, then](const ros::MessageEvent<M const>& e) { received(name, e.getPublisherName(), then); });
+  }
+  /// A subscription of the participant's own (a counter), kept while it lives.
+  template <class M>
+  void listen(ros::NodeHandle nh, const std::string& topic,
+              const boost::function<void(const ros::MessageEvent<M const>&)>& callback) {
+    subscribers_.push_back(rawSubscribe<M>(nh, topic, 0, callback));
+  }
+  template <class M>
+  static ros::Subscriber rawSubscribe(ros::NodeHandle nh, const std::string& topic, uint32_t queue,
+                                      const boost::function<void(const ros::MessageEvent<M const>&)>& callback) {
     ros::SubscribeOptions ops;
-    // Unbounded (0): a count that missed a message would hold the turn up until the guard.
-    ops.template initByFullCallbackType<const ros::MessageEvent<M const>&>(nh.resolveName(topic), 0, callback);
+    // 0: unbounded; a count that missed a message would hold the turn up until the guard.
+    ops.template initByFullCallbackType<const ros::MessageEvent<M const>&>(nh.resolveName(topic), queue, callback);
     ops.transport_hints = ros::TransportHints().tcpNoDelay();
-    subscribers_.push_back(nh.subscribe(ops));
+    return nh.subscribe(ops);
   }
   void onTick(const ros::MessageEvent<LockstepTick const>& event);
   void received(const std::string& topic, const std::string& publisher, const std::function<void()>& then);
@@ -151,10 +204,8 @@ class LockstepParticipant {
   std::map<std::pair<std::string, std::string>, uint64_t> received_;
   LockstepReport::Ptr last_report_;
   uint64_t seq_ = 0;
-  std::map<std::string, uint64_t> expected_own_;  // topic -> the count expectOwn waits for
+  std::map<std::string, uint64_t> expected_own_;       // topic -> the count expectOwn waits for
+  std::vector<std::function<void()>> library_inputs_;  // their counters, made in start()
 };
-
-/// noDelay for tf's two topics (before a tf2_ros::TransformListener subscribes to them).
-bool noDelayTf(LockstepParticipant& lockstep, ros::NodeHandle& nh);  // true
 
 }  // namespace assignment1

@@ -10,14 +10,18 @@
 #include <tf2/exceptions.h>
 #include <tf2_msgs/TFMessage.h>
 
+#include <functional>
 #include <string>
 
 namespace assignment1 {
 
 class TfFeed {
  public:
+  /// Called after each message is in the buffer, with its topic and publisher.
+  using Handled = std::function<void(const std::string& topic, const std::string& publisher)>;
   /// `queue` 0: unbounded. Subscribes on `nh`'s callback queue, without Nagle's delay.
-  TfFeed(tf2::BufferCore& buffer, ros::NodeHandle nh, uint32_t queue) : buffer_(buffer) {
+  TfFeed(tf2::BufferCore& buffer, ros::NodeHandle nh, uint32_t queue, Handled handled = {})
+      : buffer_(buffer), handled_(std::move(handled)) {
     tf_sub_ = subscribe(nh, "/tf", queue, false);
     static_sub_ = subscribe(nh, "/tf_static", queue, true);
   }
@@ -27,7 +31,11 @@ class TfFeed {
 
   ros::Subscriber subscribe(ros::NodeHandle& nh, const std::string& topic, uint32_t queue, bool is_static) {
     ros::SubscribeOptions ops;
-    ops.initByFullCallbackType<const Event&>(topic, queue, [this, is_static](const Event& e) { add(e, is_static); });
+    const std::string name = nh.resolveName(topic);
+    ops.initByFullCallbackType<const Event&>(name, queue, [this, name, is_static](const Event& e) {
+      add(e, is_static);
+      if (handled_) handled_(name, e.getPublisherName());
+    });
     ops.transport_hints = ros::TransportHints().tcpNoDelay();
     return nh.subscribe(ops);
   }
@@ -50,6 +58,7 @@ class TfFeed {
   }
 
   tf2::BufferCore& buffer_;
+  Handled handled_;
   ros::Time last_update_;
   ros::Subscriber tf_sub_, static_sub_;
 };

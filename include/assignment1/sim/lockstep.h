@@ -29,6 +29,10 @@ inline constexpr const char* kLockstepEnabledParam = "lockstep/enabled";
 /// subscriber (2000 s of sim time of the 50 Hz tf; a bound all the same, since a publisher's
 /// queue holds for RViz or `rostopic echo` too). Participants' own subscriptions are unbounded.
 inline constexpr unsigned kLockstepPublisherQueue = 100000;
+/// A publisher's queue: `paced` messages when paced, none dropped in lockstep.
+inline constexpr unsigned publisherQueue(bool lockstep, unsigned paced) {
+  return lockstep ? kLockstepPublisherQueue : paced;
+}
 
 /// What a participant said in its latest report (the LockstepReport message, as plain data).
 struct LockstepReport {
