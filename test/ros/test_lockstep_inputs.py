@@ -42,7 +42,9 @@ class LockstepInputsTest(unittest.TestCase):
                 continue
             for node in set(nodes) & set(PARTICIPANTS):
                 others = publishers.get(topic, set()) & sources - {node}
-                if not others:
+                # A topic the node publishes too is its own output, listened to for the count
+                # (the server's move_base goals; move_base_lite's goals from RViz): checked below.
+                if not others or node in publishers.get(topic, set()):
                     continue
                 checked += 1
                 with lock:
