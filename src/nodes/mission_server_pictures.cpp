@@ -1,7 +1,5 @@
 // The mission server's pictures: the cluster image (written and published) and the tables'
 // markers, once a detection is done.
-#include <visualization_msgs/MarkerArray.h>
-
 #include <opencv2/imgcodecs.hpp>
 
 #include "assignment1/ros/conversions.h"
@@ -88,37 +86,8 @@ void MissionServer::publishPictures(const mission::Mission::Step& step) {
     ROS_WARN("the table markers stay in %s: %s", cfg_.mission.result_frame.c_str(), e.what());
   }
 
-  visualization_msgs::MarkerArray markers;
-  visualization_msgs::Marker clear;
-  clear.action = visualization_msgs::Marker::DELETEALL;
-  markers.markers.push_back(clear);
-  int id = 0;
-  for (const mission::Table& t : step.tables) {
-    visualization_msgs::Marker m;
-    m.header = header;
-    m.ns = "tables";
-    m.id = id++;
-    m.type = visualization_msgs::Marker::CYLINDER;
-    const Vec2 p = to_global.transform(t.position);
-    m.pose.position.x = p.x;
-    m.pose.position.y = p.y;
-    m.pose.position.z = 0.4;
-    m.pose.orientation.w = 1.0;
-    m.scale.x = m.scale.y = 2.0 * (t.radius > 0 ? t.radius : cfg_.plot.table_radius);
-    m.scale.z = 0.8;
-    m.color.r = 1.0f;
-    m.color.g = 0.6f;
-    m.color.a = 0.8f;
-    markers.markers.push_back(m);
-    m.ns = "labels";
-    m.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
-    m.text = std::to_string(id);
-    m.pose.position.z = 1.0;
-    m.scale.z = 0.3;
-    m.color.r = m.color.g = m.color.b = 1.0f;
-    markers.markers.push_back(m);
-  }
-  markers_pub_.publish(markers);
+  const double radius = cfg_.plot.table_radius;  // for a table reported without one
+  markers_pub_.publish(ros_conversions::toTableMarkers(step.tables, to_global, header, radius));
 }
 
 }  // namespace assignment1

@@ -131,4 +131,39 @@ sensor_msgs::ImagePtr toImageMsg(const cv::Mat& bgr, const std_msgs::Header& hea
   return cv_bridge::CvImage(header, "bgr8", bgr).toImageMsg();
 }
 
+visualization_msgs::MarkerArray toTableMarkers(const std::vector<mission::Table>& tables, const Pose2D& to_frame,
+                                               const std_msgs::Header& header, double default_radius) {
+  visualization_msgs::MarkerArray markers;
+  visualization_msgs::Marker clear;
+  clear.action = visualization_msgs::Marker::DELETEALL;
+  markers.markers.push_back(clear);
+  int id = 0;
+  for (const mission::Table& t : tables) {
+    visualization_msgs::Marker m;
+    m.header = header;
+    m.ns = "tables";
+    m.id = id++;
+    m.type = visualization_msgs::Marker::CYLINDER;
+    const Vec2 p = to_frame.transform(t.position);
+    m.pose.position.x = p.x;
+    m.pose.position.y = p.y;
+    m.pose.position.z = 0.4;
+    m.pose.orientation.w = 1.0;
+    m.scale.x = m.scale.y = 2.0 * (t.radius > 0 ? t.radius : default_radius);
+    m.scale.z = 0.8;
+    m.color.r = 1.0f;
+    m.color.g = 0.6f;
+    m.color.a = 0.8f;
+    markers.markers.push_back(m);
+    m.ns = "labels";
+    m.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+    m.text = std::to_string(id);
+    m.pose.position.z = 1.0;
+    m.scale.z = 0.3;
+    m.color.r = m.color.g = m.color.b = 1.0f;
+    markers.markers.push_back(m);
+  }
+  return markers;
+}
+
 }  // namespace assignment1::ros_conversions

@@ -157,3 +157,28 @@ TEST(Conversions, PictureBecomesABgr8ImageWithItsHeader) {
 
 }  // namespace
 }  // namespace assignment1::ros_conversions
+
+namespace assignment1 {
+
+TEST(Conversions, TableMarkersInTheFrameGivenNumberedFromOne) {
+  std_msgs::Header header;
+  header.frame_id = "map";
+  header.stamp = ros::Time(12.5);
+  const std::vector<mission::Table> tables{{{1.0, 0.0}, 0.2}, {{0.0, 2.0}, 0.0}};
+  const visualization_msgs::MarkerArray a = ros_conversions::toTableMarkers(tables, {10.0, 0.0, kPi / 2}, header, 0.3);
+  ASSERT_EQ(a.markers.size(), 5u);
+  EXPECT_EQ(a.markers[0].action, visualization_msgs::Marker::DELETEALL);
+  const visualization_msgs::Marker& first = a.markers[1];
+  EXPECT_EQ(first.header.frame_id, "map");
+  EXPECT_EQ(first.header.stamp, ros::Time(12.5));
+  EXPECT_EQ(first.type, visualization_msgs::Marker::CYLINDER);
+  EXPECT_NEAR(first.pose.position.x, 10.0, 1e-9);  // (1, 0) turned by 90 deg, then moved by (10, 0)
+  EXPECT_NEAR(first.pose.position.y, 1.0, 1e-9);
+  EXPECT_NEAR(first.scale.x, 0.4, 1e-9);
+  EXPECT_EQ(a.markers[2].text, "1");
+  EXPECT_NEAR(a.markers[3].scale.x, 0.6, 1e-9) << "no fitted radius: the default";
+  EXPECT_NEAR(a.markers[3].pose.position.x, 8.0, 1e-9);
+  EXPECT_EQ(a.markers[4].text, "2");
+}
+
+}  // namespace assignment1

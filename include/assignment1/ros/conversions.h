@@ -11,6 +11,7 @@
 #include <sensor_msgs/LaserScan.h>
 #include <std_msgs/Header.h>
 #include <tf2/buffer_core.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <opencv2/core.hpp>
 
@@ -21,6 +22,7 @@
 #include "assignment1/common/scan_check.h"
 #include "assignment1/common/twist.h"
 #include "assignment1/mission/corridor_law.h"
+#include "assignment1/mission/mission.h"
 
 namespace assignment1::ros_conversions {
 
@@ -57,5 +59,11 @@ nav_msgs::OccupancyGrid toOccupancyGridMsg(const Grid& g);
 
 /// A BGR picture (CV_8UC3) as a bgr8 image message, through cv_bridge.
 sensor_msgs::ImagePtr toImageMsg(const cv::Mat& bgr, const std_msgs::Header& header);
+
+/// The tables as RViz markers: a DELETEALL, then per table a cylinder (0.8 m tall, its fitted
+/// radius, `default_radius` without one) and its number above it, each at `to_frame` applied to
+/// its position, in `header`'s frame.
+visualization_msgs::MarkerArray toTableMarkers(const std::vector<mission::Table>& tables, const Pose2D& to_frame,
+                                               const std_msgs::Header& header, double default_radius);
 
 }  // namespace assignment1::ros_conversions
