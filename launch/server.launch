@@ -1,4 +1,4 @@
-<!-- The mission's action server, at /assignment1, with its parameters from config/. -->
+<!-- The mission's action server, at /info (the seed's action name), with its parameters from config/. -->
 <launch>
   <arg name="result_frame" default="base_link" doc="base_link (the robot's frame) or map"/>
   <arg name="control_law_mode" default="centering" doc="centering or report"/>

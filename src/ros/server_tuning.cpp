@@ -25,74 +25,53 @@ std::string text(const boost::any& v) {
 }
 }  // namespace
 
+// The live parameters, once: each one's field in cfg/ServerTuning.cfg and its place in the
+// mission's configuration (the modes, names there and enums here, are converted apart).
+template <class Tuning, class Mission, class Visit>
+void forEachLive(Tuning& t, Mission& m, Visit&& visit) {
+  auto& l = m.law;
+  visit(t.linear_velocity, l.linear_velocity);
+  visit(t.kp, l.kp);
+  visit(t.kd, l.kd);
+  visit(t.collision_x, l.collision_x);
+  visit(t.collision_y, l.collision_y);
+  visit(t.avoidance_gain, l.avoidance_gain);
+  visit(t.centering_gain, l.centering_gain);
+  visit(t.heading_gain, l.heading_gain);
+  visit(t.path_length, l.path_length);
+  visit(t.path_half_width, l.path_half_width);
+  visit(t.max_goal_angle, l.max_goal_angle);
+  visit(t.max_angular_velocity, l.max_angular_velocity);
+  auto& d = m.detector;
+  visit(t.eps, d.eps);
+  visit(t.min_points, d.min_points);
+  visit(t.variance_threshold, d.variance_threshold);
+  visit(t.seed_variance_margin, d.seed_variance_margin);
+  visit(t.jump_distance, d.jump_distance);
+  visit(t.jump_ratio, d.jump_ratio);
+  visit(t.min_segment_points, d.min_segment_points);
+  visit(t.min_table_radius, d.min_table_radius);
+  visit(t.max_table_radius, d.max_table_radius);
+  visit(t.table_radius, d.table_radius);
+  visit(t.radius_tolerance, d.radius_tolerance);
+  visit(t.max_residual, d.max_residual);
+  visit(t.min_arc_angle, d.min_arc_angle);
+  visit(t.corner_ratio, d.corner_ratio);
+  visit(t.max_detection_range, d.max_range);
+}
+
 ServerTuningConfig toTuning(const mission::MissionConfig& m) {
   ServerTuningConfig t = ServerTuningConfig::__getDefault__();
-  const mission::CorridorLawConfig& l = m.law;
-  t.control_law_mode = mission::modeName(l.mode);
-  t.linear_velocity = l.linear_velocity;
-  t.kp = l.kp;
-  t.kd = l.kd;
-  t.collision_x = l.collision_x;
-  t.collision_y = l.collision_y;
-  t.avoidance_gain = l.avoidance_gain;
-  t.centering_gain = l.centering_gain;
-  t.heading_gain = l.heading_gain;
-  t.path_length = l.path_length;
-  t.path_half_width = l.path_half_width;
-  t.max_goal_angle = l.max_goal_angle;
-  t.max_angular_velocity = l.max_angular_velocity;
-  const mission::DetectorConfig& d = m.detector;
-  t.detector_mode = mission::modeName(d.mode);
-  t.eps = d.eps;
-  t.min_points = d.min_points;
-  t.variance_threshold = d.variance_threshold;
-  t.seed_variance_margin = d.seed_variance_margin;
-  t.jump_distance = d.jump_distance;
-  t.jump_ratio = d.jump_ratio;
-  t.min_segment_points = d.min_segment_points;
-  t.min_table_radius = d.min_table_radius;
-  t.max_table_radius = d.max_table_radius;
-  t.table_radius = d.table_radius;
-  t.radius_tolerance = d.radius_tolerance;
-  t.max_residual = d.max_residual;
-  t.min_arc_angle = d.min_arc_angle;
-  t.corner_ratio = d.corner_ratio;
-  t.max_detection_range = d.max_range;
+  t.control_law_mode = mission::modeName(m.law.mode);
+  t.detector_mode = mission::modeName(m.detector.mode);
+  forEachLive(t, m, [](auto& tuning, const auto& mission) { tuning = mission; });
   return t;
 }
 
 mission::MissionConfig withTuning(mission::MissionConfig m, const ServerTuningConfig& t) {
-  mission::CorridorLawConfig& l = m.law;
-  mission::parseMode(t.control_law_mode, &l.mode);  // fixTuning has refused any other name
-  l.linear_velocity = t.linear_velocity;
-  l.kp = t.kp;
-  l.kd = t.kd;
-  l.collision_x = t.collision_x;
-  l.collision_y = t.collision_y;
-  l.avoidance_gain = t.avoidance_gain;
-  l.centering_gain = t.centering_gain;
-  l.heading_gain = t.heading_gain;
-  l.path_length = t.path_length;
-  l.path_half_width = t.path_half_width;
-  l.max_goal_angle = t.max_goal_angle;
-  l.max_angular_velocity = t.max_angular_velocity;
-  mission::DetectorConfig& d = m.detector;
-  mission::parseMode(t.detector_mode, &d.mode);
-  d.eps = t.eps;
-  d.min_points = t.min_points;
-  d.variance_threshold = t.variance_threshold;
-  d.seed_variance_margin = t.seed_variance_margin;
-  d.jump_distance = t.jump_distance;
-  d.jump_ratio = t.jump_ratio;
-  d.min_segment_points = t.min_segment_points;
-  d.min_table_radius = t.min_table_radius;
-  d.max_table_radius = t.max_table_radius;
-  d.table_radius = t.table_radius;
-  d.radius_tolerance = t.radius_tolerance;
-  d.max_residual = t.max_residual;
-  d.min_arc_angle = t.min_arc_angle;
-  d.corner_ratio = t.corner_ratio;
-  d.max_range = t.max_detection_range;
+  mission::parseMode(t.control_law_mode, &m.law.mode);  // fixTuning has refused any other name
+  mission::parseMode(t.detector_mode, &m.detector.mode);
+  forEachLive(t, m, [](const auto& tuning, auto& mission) { mission = tuning; });
   return m;
 }
 

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "mission_server.h"
 #include "assignment1/ros/server_tuning.h"
+#include "mission_server.h"
 
 using namespace assignment1;
 
