@@ -47,6 +47,10 @@ start_escape_radius: 0.5      # m: a robot too close to an obstacle may plan fro
 obstacle_range: 2.5           # m: laser hits nearer than this are marked (what the map lacks)
 raytrace_range: 3.0           # m: beams clear the marks they pass up to here,
 clear_tolerance: 0.02         # m:   a mark when they pass this near the return that made it
+static_refine_range: 1.0      # m: returns on the map's own small obstacles this near the robot are
+                              #   marked too, where they are (the map holds them only to a cell);
+small_obstacle_cells: 16      #   small: at most this many map cells, 8-connected (a desk's leg, a
+                              #   post; not a wall, whose returns' noise would narrow a passage)
 
 # inputs
 scan_timeout: 1.0             # s: an older scan is stale; the robot stops until one arrives

@@ -37,6 +37,10 @@ corridor_far: 1.0            # m: then both farther than this: the end (at least
 corridor_enter_scans: 30     # scans in a row between two walls: in the corridor (more than
                              #   the posts of a doorway take to pass at 0.1 m/s)
 corridor_exit_scans: 3       # scans in a row with both walls far after that: the end
+corridor_exit_width: 2.5     # m: or both sides farther than this in sum (a robot turned at the
+                             #   mouth keeps the entry wall's corner in view on one side),
+corridor_exit_wide_scans: 15 #   for this many scans in a row: the end too (an angled robot
+                             #   measures a wide corridor that wide up to 10 cm before its end)
 
 # --- table detection (report, 1.3) ---
 detector_mode: circle_fit    # circle_fit (default) | report (DBSCAN, variance, centroid, as the

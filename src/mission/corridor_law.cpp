@@ -177,10 +177,14 @@ bool CorridorEndDetector::update(const Scan& scan) {
   // The measured width, not each side: a robot off the middle of a wide corridor is in it too.
   const bool near = left + right < config_.max_width;
   const bool far = left > config_.far && right > config_.far;
+  // One side open and the other near: a robot that turned at the mouth towards the open side
+  // keeps the entry wall's corner in view; wide enough for long enough is the end too.
+  const bool wide = left + right > config_.exit_width;
   near_count_ = near ? near_count_ + 1 : 0;
   far_count_ = far ? far_count_ + 1 : 0;
+  wide_count_ = wide ? wide_count_ + 1 : 0;
   if (near_count_ >= config_.enter_scans) in_corridor_ = true;
-  if (in_corridor_ && far_count_ >= config_.exit_scans) done_ = true;
+  if (in_corridor_ && (far_count_ >= config_.exit_scans || wide_count_ >= config_.exit_wide_scans)) done_ = true;
   return done_;
 }
 

@@ -75,6 +75,42 @@ Costmap::Costmap(const Grid& map, const CostmapConfig& config) : map_(map), conf
   clearance_ = static_clearance_;
   marked_.assign(map_.cells.size(), 0);
   mark_point_.assign(map_.cells.size(), Vec2{});
+  // The cells within two of a small obstacle of the map (a post, a desk's leg: at most
+  // small_obstacle_cells cells, 8-connected) and of no other: where returns refine the map.
+  std::vector<int> component(occupied.size(), -1);
+  std::vector<size_t> sizes, stack;
+  for (size_t i = 0; i < occupied.size(); ++i) {
+    if (!occupied[i] || component[i] >= 0) continue;
+    const int label = int(sizes.size());
+    size_t size = 0;
+    component[i] = label;
+    stack.assign(1, i);
+    while (!stack.empty()) {
+      const size_t k = stack.back();
+      stack.pop_back();
+      ++size;
+      const int x = int(k % size_t(map_.width)), y = int(k / size_t(map_.width));
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const Cell n{x + dx, y + dy};
+          if (!contains(n) || !occupied[index(n)] || component[index(n)] >= 0) continue;
+          component[index(n)] = label;
+          stack.push_back(index(n));
+        }
+    }
+    sizes.push_back(size);
+  }
+  near_small_.assign(occupied.size(), 0);
+  std::vector<uint8_t> near_large(occupied.size(), 0);
+  for (size_t i = 0; i < occupied.size(); ++i) {
+    if (component[i] < 0) continue;
+    const bool small = int(sizes[size_t(component[i])]) <= config_.small_obstacle_cells;
+    const int x = int(i % size_t(map_.width)), y = int(i / size_t(map_.width));
+    for (int dy = -2; dy <= 2; ++dy)
+      for (int dx = -2; dx <= 2; ++dx)
+        if (const Cell n{x + dx, y + dy}; contains(n)) (small ? near_small_ : near_large)[index(n)] = 1;
+  }
+  for (size_t i = 0; i < occupied.size(); ++i) near_small_[i] &= uint8_t(!near_large[i]);
 }
 
 bool Costmap::toCell(Vec2 p, Cell* c) const {
@@ -147,11 +183,26 @@ void Costmap::updateFromScan(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& e
     if (!is_hit[i] || norm(ends[i] - sensor) > config_.obstacle_range || norm(ends[i] - robot) <= footprint) continue;
     Cell c;
     if (!toCell(ends[i], &c)) continue;
-    // A return on one of the map's own walls is already in the static layer.
-    if (static_clearance_[index(c)] <= 1.5 * map_.resolution) continue;
+    // A return on one of the map's own obstacles is in the static layer already, but only to its
+    // cell: on a small one near the robot it is marked too, where it is (a desk's leg can stand
+    // 4 cm nearer than its cell says), and unmarked once the robot is farther (static_marks_
+    // below). A wall's cells err less, and its returns' noise would narrow a tight passage.
+    const bool on_static = static_clearance_[index(c)] <= 1.5 * map_.resolution;
+    if (on_static && (!near_small_[index(c)] || norm(ends[i] - robot) > config_.static_refine_range)) continue;
+    if (on_static && marked_[index(c)] != 2) static_marks_.push_back(index(c));
     changed |= marked_[index(c)] == 0;
-    marked_[index(c)] = 1;
+    marked_[index(c)] = on_static ? 2 : 1;
     mark_point_[index(c)] = ends[i];
+  }
+  for (size_t k = 0; k < static_marks_.size();) {
+    const size_t i = static_marks_[k];
+    if (marked_[i] == 2 && norm(mark_point_[i] - robot) <= config_.static_refine_range) {
+      ++k;
+      continue;
+    }
+    if (marked_[i] == 2) marked_[i] = 0, changed = true;
+    static_marks_[k] = static_marks_.back();
+    static_marks_.pop_back();
   }
   // The footprint: the robot stands there, so nothing is (a mark there is stale or noise).
   const int reach = int(std::ceil(config_.robot_radius / map_.resolution)) + 1;
@@ -170,12 +221,16 @@ int Costmap::markedCells() const { return int(std::count(marked_.begin(), marked
 
 void Costmap::recomputeClearance() {
   clearance_ = static_clearance_;
-  const int reach = int(std::ceil((config_.inflation_radius + map_.resolution) / map_.resolution));
+  const int full_reach = int(std::ceil((config_.inflation_radius + map_.resolution) / map_.resolution));
+  // A mark on a static cell only corrects the static layer where it could make a cell lethal:
+  // the inflation beyond is the static layer's already.
+  const int static_reach = int(std::ceil(config_.robot_radius / map_.resolution)) + 2;
   // A mark's distances run to the return that made it, not to its cell's centre: the return
   // can lie anywhere in the cell, and the robot passing beside it must know where.
   const double res = map_.resolution;
   for (size_t i = 0; i < marked_.size(); ++i) {
     if (!marked_[i]) continue;
+    const int reach = marked_[i] == 2 ? std::min(static_reach, full_reach) : full_reach;
     const int x = int(i % size_t(map_.width)), y = int(i / size_t(map_.width));
     const double px = (mark_point_[i].x - map_.origin.x) / res - 0.5;
     const double py = (mark_point_[i].y - map_.origin.y) / res - 0.5;

@@ -182,6 +182,8 @@ MoveBaseLiteConfig readMoveBaseLiteConfig(ParamReader& p) {
   m.obstacle_range = p.number("obstacle_range", m.obstacle_range, 0.0, 100.0);
   m.raytrace_range = p.number("raytrace_range", m.raytrace_range, 0.0, 100.0);
   m.clear_tolerance = p.number("clear_tolerance", m.clear_tolerance, 0.0, 1.0);
+  m.static_refine_range = p.number("static_refine_range", m.static_refine_range, 0.0, 100.0);
+  m.small_obstacle_cells = p.integer("small_obstacle_cells", m.small_obstacle_cells, 0, 1000000);
   nav::TrackerConfig& t = n.tracker;
   t.max_vel_x = p.number("max_vel_x", t.max_vel_x, 0.01, 10.0);
   t.min_vel_x = p.number("min_vel_x", t.min_vel_x, 0.0, t.max_vel_x);

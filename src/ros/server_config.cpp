@@ -46,6 +46,8 @@ ServerConfig readServerConfig(ParamReader& p) {
   e.far = p.number("corridor_far", e.far, 0.5 * e.max_width, 100.0);
   e.enter_scans = p.integer("corridor_enter_scans", e.enter_scans, 1, 100000);
   e.exit_scans = p.integer("corridor_exit_scans", e.exit_scans, 1, 100000);
+  e.exit_width = p.number("corridor_exit_width", e.exit_width, e.max_width, 1000.0);
+  e.exit_wide_scans = p.integer("corridor_exit_wide_scans", e.exit_wide_scans, 1, 100000);
   e.ignored_beams = l.ignored_beams;
   e.side_sector_min = l.side_sector_min;
   e.side_sector_max = l.side_sector_max;

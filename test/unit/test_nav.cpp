@@ -103,6 +103,23 @@ TEST(Costmap, ASeenObstacleIsAsNearAsItsReturn) {
   EXPECT_FALSE(cm.lethal(c));
 }
 
+TEST(Costmap, AStaticObstacleNearTheRobotIsWhereTheLaserSeesIt) {
+  // A desk's leg on the map, one cell; it really stands at its cell's corner. Seen from 0.7 m,
+  // its return makes lethal a cell that the map alone would not; once the robot is farther
+  // than static_refine_range, the map alone holds it again.
+  Grid m = emptyMap(6, 4);
+  block(&m, 2.0, 2.0, 2.05, 2.05);  // the cell with centre (2.025, 2.025)
+  Costmap cm(m, CostmapConfig{});
+  Cell c;
+  cm.toCell({1.72, 2.03}, &c);  // centre (1.725, 2.025): 0.30 m from the leg's cell centre
+  EXPECT_FALSE(cm.lethal(c));
+  cm.updateFromScan({1.5, 2.0}, {1.3, 2.0}, {{2.001, 2.001}}, {true});
+  EXPECT_EQ(cm.markedCells(), 0) << "not an obstacle the map lacks";
+  EXPECT_TRUE(cm.lethal(c)) << "0.277 m from the return, less half a cell: within the radius";
+  cm.updateFromScan({4.7, 2.0}, {4.5, 2.0}, {{5.5, 2.0}}, {false});
+  EXPECT_FALSE(cm.lethal(c));
+}
+
 TEST(Costmap, AnObstacleBesideTheRobotStaysMarked) {
   // A table seen from afar, then passed 0.28 m from the robot's centre: its near edge stays in
   // the obstacle layer (clearing the footprint clears the robot's own disc, 0.27 m, only), or

@@ -89,12 +89,18 @@ void sideDistances(const Scan& scan, int ignored_beams, double sector_min, doubl
                    double* right);
 
 struct CorridorEndConfig {
-  double max_width = 2.0;  // m: the side walls nearer than this in sum: in a corridor
-  double far = 1.0;        // m: both farther than this (or gone) after being in it: the end; at
-                           //   least max_width / 2, so that no pose in a corridor looks like its end
-  int enter_scans = 30;    // scans in a row between two walls: in the corridor (3 s at 0.1 m/s,
-                           //   longer than a doorway's posts take to pass)
-  int exit_scans = 3;      // scans in a row with both far after that: the end
+  double max_width = 2.0;    // m: the side walls nearer than this in sum: in a corridor
+  double far = 1.0;          // m: both farther than this (or gone) after being in it: the end; at
+                             //   least max_width / 2, so that no pose in a corridor looks like its end
+  double exit_width = 2.5;   // m: or the two sides farther than this in sum for exit_wide_scans:
+                             //   a robot turned towards one side at the mouth keeps the corner of
+                             //   the entry wall in view on the other
+  int enter_scans = 30;      // scans in a row between two walls: in the corridor (3 s at 0.1 m/s,
+                             //   longer than a doorway's posts take to pass)
+  int exit_scans = 3;        // scans in a row with both far after that: the end
+  int exit_wide_scans = 15;  // scans in a row wider than exit_width after that: the end too
+                             //   (1.5 s at 0.1 m/s: an angled robot measures a wide corridor's
+                             //   mouth that wide up to 10 cm before its end)
   int ignored_beams = 20;
   double side_sector_min = 1.0;
   double side_sector_max = 1.8;
@@ -111,7 +117,7 @@ class CorridorEndDetector {
 
  private:
   CorridorEndConfig config_;
-  int near_count_ = 0, far_count_ = 0;
+  int near_count_ = 0, far_count_ = 0, wide_count_ = 0;
   bool in_corridor_ = false, done_ = false;
 };
 

@@ -17,12 +17,15 @@ struct Cell {
 };
 
 struct CostmapConfig {
-  double robot_radius = 0.27;      // cells closer than this to an obstacle are lethal
-  double inflation_radius = 0.55;  // cost decays to zero at this distance
-  double cost_scaling = 5.0;       // 1/m: how fast the cost falls beyond the robot's radius
-  double obstacle_range = 2.5;     // m: laser hits nearer than this are marked
-  double raytrace_range = 3.0;     // m: beams clear the cells they cross up to this far,
-  double clear_tolerance = 0.02;   // m:   a mark when they pass this near where it was seen
+  double robot_radius = 0.27;        // cells closer than this to an obstacle are lethal
+  double inflation_radius = 0.55;    // cost decays to zero at this distance
+  double cost_scaling = 5.0;         // 1/m: how fast the cost falls beyond the robot's radius
+  double obstacle_range = 2.5;       // m: laser hits nearer than this are marked
+  double raytrace_range = 3.0;       // m: beams clear the cells they cross up to this far,
+  double clear_tolerance = 0.02;     // m:   a mark when they pass this near where it was seen
+  double static_refine_range = 1.0;  // m: returns on the static map's small obstacles this near
+                                     //   the robot are marked too, at the very return;
+  int small_obstacle_cells = 16;     //   small: at most this many cells (8-connected)
 };
 
 class Costmap {
@@ -61,6 +64,8 @@ class Costmap {
   /// robot_radius are cleared, as costmap_2d clears the footprint (no wider: an obstacle the
   /// robot passes close by must keep its near edge).
   void updateFromScan(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& ends, const std::vector<bool>& is_hit);
+  /// The obstacle layer's marks off the static map's obstacles (those on them, near the robot,
+  /// are not counted).
   int markedCells() const;
 
  private:
@@ -73,6 +78,8 @@ class Costmap {
   std::vector<float> clearance_;         // static and obstacle layers
   std::vector<uint8_t> marked_;          // obstacle layer
   std::vector<Vec2> mark_point_;         // where the latest return in each marked cell was
+  std::vector<size_t> static_marks_;     // the marks on static cells (marked_ 2), near the robot
+  std::vector<uint8_t> near_small_;      // within two cells of a small static obstacle only
 };
 
 /// A laser scan as beam end points in the map frame, for Costmap::updateFromScan, given the
