@@ -125,7 +125,7 @@ class LockstepParticipant {
   /// that the simulator can wait for its connection to it), and one message went out.
   void publishes(const std::string& resolved_topic);
   void sent(const std::string& resolved_topic);
-  /// A message on `topic`, counted by countOwn, may have just gone out by value (actionlib's
+  /// A message on `topic`, counted by libraryOutput, may have just gone out by value (actionlib's
   /// cancel): the next report waits for it a moment (50 ms at most) before counting.
   void expectOwn(const std::string& resolved_topic);
   /// The simulator's topics whose messages give this node a turn at that instant.
