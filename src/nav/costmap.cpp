@@ -165,8 +165,9 @@ void Costmap::updateFromScan(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& e
       for (double t = 0.0; t < clear_len;) {
         const size_t k = index({cx, cy});
         // A mark goes only when the beam passes where it was seen: one that crosses its cell
-        // beside the return (grazing a table's edge) says nothing about it.
-        if (marked_[k]) {
+        // beside the return (grazing a table's edge) says nothing about it. (A mark on the
+        // map's own obstacle, 2, goes only with distance: the obstacle is there anyway.)
+        if (marked_[k] == 1) {
           const Vec2 q = mark_point_[k] - sensor;
           const double along = q.x * dir.x + q.y * dir.y, off = std::abs(q.x * dir.y - q.y * dir.x);
           if (along < clear_len && off <= config_.clear_tolerance) marked_[k] = 0, changed = true;
@@ -189,18 +190,19 @@ void Costmap::updateFromScan(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& e
     // below). A wall's cells err less, and its returns' noise would narrow a tight passage.
     const bool on_static = static_clearance_[index(c)] <= 1.5 * map_.resolution;
     if (on_static && (!near_small_[index(c)] || norm(ends[i] - robot) > config_.static_refine_range)) continue;
-    if (on_static && marked_[index(c)] != 2) static_marks_.push_back(index(c));
+    if (on_static && marked_[index(c)] == 0) static_marks_.push_back(index(c));
     changed |= marked_[index(c)] == 0;
     marked_[index(c)] = on_static ? 2 : 1;
     mark_point_[index(c)] = ends[i];
   }
+  // static_marks_ holds exactly the cells marked 2: they go only here.
   for (size_t k = 0; k < static_marks_.size();) {
     const size_t i = static_marks_[k];
-    if (marked_[i] == 2 && norm(mark_point_[i] - robot) <= config_.static_refine_range) {
+    if (norm(mark_point_[i] - robot) <= config_.static_refine_range) {
       ++k;
       continue;
     }
-    if (marked_[i] == 2) marked_[i] = 0, changed = true;
+    marked_[i] = 0, changed = true;
     static_marks_[k] = static_marks_.back();
     static_marks_.pop_back();
   }
@@ -211,7 +213,7 @@ void Costmap::updateFromScan(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& e
   for (int dy = -reach; dy <= reach; ++dy)
     for (int dx = -reach; dx <= reach; ++dx) {
       const Cell c{rc.x + dx, rc.y + dy};
-      if (contains(c) && norm(toWorld(c) - robot) <= config_.robot_radius && marked_[index(c)])
+      if (contains(c) && norm(toWorld(c) - robot) <= config_.robot_radius && marked_[index(c)] == 1)
         marked_[index(c)] = 0, changed = true;
     }
   if (changed) recomputeClearance();

@@ -78,7 +78,7 @@ class Costmap {
   std::vector<float> clearance_;         // static and obstacle layers
   std::vector<uint8_t> marked_;          // obstacle layer
   std::vector<Vec2> mark_point_;         // where the latest return in each marked cell was
-  std::vector<size_t> static_marks_;     // the marks on static cells (marked_ 2), near the robot
+  std::vector<size_t> static_marks_;     // exactly the cells marked 2 (on static obstacles, near the robot)
   std::vector<uint8_t> near_small_;      // within two cells of a small static obstacle only
 };
 
