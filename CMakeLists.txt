@@ -66,7 +66,7 @@ include_directories(include ${catkin_INCLUDE_DIRS})
 
 # The one place where core value types become messages and back.
 add_library(assignment1_ros_conversions src/ros/conversions.cpp)
-target_link_libraries(assignment1_ros_conversions ${catkin_LIBRARIES} opencv_core)
+target_link_libraries(assignment1_ros_conversions assignment1_mission ${catkin_LIBRARIES} opencv_core)
 add_dependencies(assignment1_ros_conversions ${PROJECT_NAME}_generate_messages_cpp)
 
 # Each node's ROS side as a library, so that sim_stack can host several in one process.
@@ -79,13 +79,14 @@ add_library(assignment1_lockstep_participant src/ros/lockstep_participant.cpp)
 target_link_libraries(assignment1_lockstep_participant ${catkin_LIBRARIES})
 add_dependencies(assignment1_lockstep_participant ${PROJECT_NAME}_generate_messages_cpp)
 
-add_library(assignment1_move_base_lite_node src/nodes/move_base_lite.cpp src/ros/move_base_lite_config.cpp)
+add_library(assignment1_move_base_lite_node src/nodes/move_base_lite.cpp src/ros/move_base_lite_config.cpp
+  src/ros/goal_sender_watch.cpp)
 target_link_libraries(assignment1_move_base_lite_node assignment1_lockstep_participant assignment1_nav
   assignment1_ros_conversions ${catkin_LIBRARIES})
 add_dependencies(assignment1_move_base_lite_node ${PROJECT_NAME}_generate_messages_cpp)
 
 add_library(assignment1_server_node src/nodes/mission_server.cpp src/nodes/mission_server_pictures.cpp
-  src/ros/server_config.cpp src/ros/server_tuning.cpp)
+  src/ros/server_config.cpp src/ros/server_tuning.cpp src/ros/mission_events.cpp)
 target_link_libraries(assignment1_server_node assignment1_lockstep_participant assignment1_mission
   assignment1_ros_conversions opencv_imgcodecs ${catkin_LIBRARIES})
 add_dependencies(assignment1_server_node ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
@@ -161,7 +162,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_self_filter test/unit/test_self_filter.cpp test/unit/main.cpp)
   target_link_libraries(test_self_filter assignment1_nav assignment1_sim)
   target_compile_definitions(test_self_filter PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
-  catkin_add_gtest(test_conversions test/unit/test_conversions.cpp test/unit/main.cpp)
+  catkin_add_gtest(test_conversions test/unit/test_conversions.cpp test/unit/test_mission_events.cpp
+    src/ros/mission_events.cpp test/unit/main.cpp)
   target_link_libraries(test_conversions assignment1_ros_conversions)
   # Live tuning: the .cfg's defaults are the C++ ones (no master needed).
   catkin_add_gtest(test_tuning test/unit/test_tuning.cpp src/ros/server_tuning.cpp test/unit/main.cpp)

@@ -8,28 +8,15 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include <algorithm>
-#include <cmath>
-#include <cstdlib>
-
 #include "assignment1/ros/conversions.h"
 #include "assignment1/ros/server_tuning.h"
+#include "assignment1/ros/sim_clock_stall.h"
 
 namespace assignment1 {
 
 namespace {
 
 double now() { return ros::Time::now().toSec(); }
-
-// The goal as the seed's client sends it and its server reads it: Pose_B's yaw in degrees, the
-// law as an int8 flag (0 or 1; anything else is refused, not taken as true).
-std::string toMissionGoal(const InfoGoal& goal, mission::MissionGoal* g) {
-  *g = {goal.pose_B_x, goal.pose_B_y, goal.pose_B_yaw * kPi / 180.0, goal.motion_control_law != 0};
-  if (goal.motion_control_law != 0 && goal.motion_control_law != 1)
-    return "Invalid goal: motion_control_law is " + std::to_string(int(goal.motion_control_law)) +
-           "; it is a flag: 0 (move_base only) or 1 (the corridor law first)";
-  return mission::Mission::goalProblem(*g);
-}
 
 }  // namespace
 
@@ -63,8 +50,7 @@ MissionServer::MissionServer(const ServerConfig& config, const ros::NodeHandle& 
   const std::string mb = cfg_.move_base_action;
   lockstep_.libraryInput<move_base_msgs::MoveBaseActionFeedback>(move_base_nh_, mb + "/feedback");
   lockstep_.libraryInput<move_base_msgs::MoveBaseActionResult>(move_base_nh_, mb + "/result", [this] {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (accepting_) lockstep_.turnSoon();  // the next stage starts at once, not at the next period
+    if (events_.isOpen()) lockstep_.turnSoon();  // the next stage starts at once, not at the next period
   });
   lockstep_.libraryOutput<move_base_msgs::MoveBaseActionGoal>(nh_, mb + "/goal");
   lockstep_.libraryOutput<actionlib_msgs::GoalID>(nh_, mb + "/cancel");
@@ -127,36 +113,24 @@ void MissionServer::watchClock() {
 
 void MissionServer::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   const std::string why = ros_conversions::scanProblem(*msg, tf_);
-  Event e(Event::Kind::kScan, 0);
+  MissionEvent e(MissionEvent::Kind::kScan);
   if (!why.empty()) {
     // Dropped before any algorithm sees it; the mission counts it, to say why if it runs short.
     ROS_WARN_THROTTLE(5.0, "dropping a scan on %s: %s", scan_sub_.getTopic().c_str(), why.c_str());
-    e.kind = Event::Kind::kRejectedScan;
+    e.kind = MissionEvent::Kind::kRejectedScan;
     e.text = why;
   }
   e.scan = msg;
-  push(std::move(e));
+  events_.push(std::move(e));
 }
 
 void MissionServer::onPlan(const std::string& topic, const nav_msgs::Path::ConstPtr& msg) {
-  Event e(Event::Kind::kPlan, 0);
-  if (!msg->poses.empty() && msg->header.frame_id != cfg_.global_frame) {
-    // The robot's position in move_base's feedback is in the global frame: another frame's
-    // plan cannot be measured against it (the distance lines fall back to the straight line).
-    ROS_WARN_THROTTLE(10.0, "ignoring the plan on %s: it is in '%s', not in '%s'", topic.c_str(),
-                      msg->header.frame_id.c_str(), cfg_.global_frame.c_str());
-  } else {
-    for (const geometry_msgs::PoseStamped& p : msg->poses) {
-      const Vec2 v{p.pose.position.x, p.pose.position.y};
-      if (!std::isfinite(v.x) || !std::isfinite(v.y)) {
-        ROS_WARN_THROTTLE(10.0, "ignoring a plan on %s with a non-finite position", topic.c_str());
-        e.plan.clear();
-        break;
-      }
-      e.plan.push_back(v);
-    }
-  }
-  push(std::move(e));
+  MissionEvent e(MissionEvent::Kind::kPlan);
+  // The robot's position in move_base's feedback is in the global frame: a plan that cannot be
+  // measured against it leaves the distance lines to the straight line.
+  if (const std::string why = ros_conversions::fromPathMsg(*msg, cfg_.global_frame, &e.plan); !why.empty())
+    ROS_WARN_THROTTLE(10.0, "ignoring the plan on %s: %s", topic.c_str(), why.c_str());
+  events_.push(std::move(e));
 }
 
 void MissionServer::onTuning(ServerTuningConfig& config, uint32_t level) {
@@ -170,13 +144,13 @@ void MissionServer::onTuning(ServerTuningConfig& config, uint32_t level) {
   } else if (!changes.empty()) {
     ROS_INFO("live tuning: %s", changes.c_str());
   }
-  Event e(Event::Kind::kTuning, 0);
+  MissionEvent e(MissionEvent::Kind::kTuning);
   {
     std::lock_guard<std::mutex> lock(mutex_);
     live_ = withTuning(live_, config);
     e.tuning = std::make_shared<const mission::MissionConfig>(live_);
   }
-  push(std::move(e));  // a running goal takes it at its next event (in lockstep: its next turn)
+  events_.push(std::move(e));  // a running goal takes it at its next event (in lockstep: its next turn)
 }
 
 void MissionServer::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
@@ -205,15 +179,6 @@ void MissionServer::recordPath(double stamp) {
   path_.add(ros_conversions::toPose2D(t.transform));
 }
 
-void MissionServer::push(Event event) {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (!accepting_) return;
-    events_.push_back(std::move(event));
-  }
-  events_cv_.notify_all();
-}
-
 bool MissionServer::locateLaser(const std::string& frame, double stamp, Pose2D* laser, std::string* why) {
   try {
     const geometry_msgs::TransformStamped t =
@@ -233,28 +198,23 @@ void MissionServer::sendMoveBaseGoal(const Pose2D& pose_b) {
   goal.target_pose.header.frame_id = cfg_.global_frame;
   goal.target_pose.header.stamp = ros::Time::now();
   goal.target_pose.pose = ros_conversions::toPoseMsg(pose_b);
-  unsigned id;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    id = ++move_base_goal_;
-  }
-  // The callbacks may run after this goal is over, even in the next mission's time: they
-  // only queue events, stamped with the goal they belong to, and the goal's thread drops
-  // those of an older goal.
+  // The callbacks may run after this goal is over, even in the next mission's time: they only
+  // queue events, stamped with the goal they belong to (the goal's thread drops an older one's).
+  const unsigned id = events_.newMoveBaseGoal();
   move_base_->sendGoal(
       goal,
       [this, id](const actionlib::SimpleClientGoalState& state, const move_base_msgs::MoveBaseResultConstPtr&) {
-        Event e(Event::Kind::kMoveBaseDone, id);
+        MissionEvent e(MissionEvent::Kind::kMoveBaseDone, id);
         e.succeeded = state == actionlib::SimpleClientGoalState::SUCCEEDED;
         e.state = state.toString();
         e.text = state.getText();
-        push(std::move(e));
+        events_.push(std::move(e));
       },
       MoveBaseClient::SimpleActiveCallback(),
       [this, id](const move_base_msgs::MoveBaseFeedbackConstPtr& f) {
-        Event e(Event::Kind::kMoveBaseFeedback, id);
+        MissionEvent e(MissionEvent::Kind::kMoveBaseFeedback, id);
         e.robot = {f->base_position.pose.position.x, f->base_position.pose.position.y};
-        push(std::move(e));
+        events_.push(std::move(e));
       });
 }
 
@@ -288,11 +248,7 @@ bool MissionServer::apply(const mission::Mission::Step& step) {
 
 void MissionServer::endTurn(double next) {
   if (next <= 0.0) lockstep_.wakeOn({});
-  if (in_turn_)
-    lockstep_.finishTurn(turn_time_, next);
-  else
-    lockstep_.schedule(next);
-  in_turn_ = false;
+  lockstep_.endTurn(next);
 }
 
 void MissionServer::finish(const mission::Mission::Step& step) {
@@ -306,11 +262,8 @@ void MissionServer::finish(const mission::Mission::Step& step) {
     goal_server_->setAborted(InfoResult(), step.text);
     return;
   }
-  InfoResult result;
   for (size_t i = 0; i < step.tables.size(); ++i) {
     const mission::Table& t = step.tables[i];
-    result.obstacles_positions_x.push_back(float(t.position.x));
-    result.obstacles_positions_y.push_back(float(t.position.y));
     ROS_INFO("table %zu at (%.3f, %.3f) in %s, radius %.3f m", i + 1, t.position.x, t.position.y,
              cfg_.mission.result_frame.c_str(), t.radius);
   }
@@ -320,7 +273,7 @@ void MissionServer::finish(const mission::Mission::Step& step) {
   // when it went out: the pictures took some of it).
   const ros::WallDuration left = last_feedback_ + ros::WallDuration(cfg_.feedback_grace) - ros::WallTime::now();
   if (left > ros::WallDuration(0)) left.sleep();
-  goal_server_->setSucceeded(result, step.text);
+  goal_server_->setSucceeded(ros_conversions::toInfoResult(step.tables), step.text);
 }
 
 void MissionServer::execute(ActionServer* server, const InfoGoalConstPtr& goal) {
@@ -328,7 +281,7 @@ void MissionServer::execute(ActionServer* server, const InfoGoalConstPtr& goal) 
   // finishes this goal (its destructor joins this thread).
   goal_server_ = server;
   mission::MissionGoal g;
-  if (std::string why = toMissionGoal(*goal, &g); !why.empty()) {
+  if (std::string why = ros_conversions::toMissionGoal(*goal, &g); !why.empty()) {
     ROS_WARN("%s", why.c_str());
     goal_server_->setAborted(InfoResult(), why);
     return;
@@ -337,11 +290,10 @@ void MissionServer::execute(ActionServer* server, const InfoGoalConstPtr& goal) 
            g.motion_control_law ? "on" : "off");
   path_.clear();
   pose_b_ = {g.x, g.y, g.yaw};
+  events_.open();
   mission::MissionConfig config;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    events_.clear();
-    accepting_ = true;
     config = live_;  // with every change so far; later ones come through the queue
   }
   law_mode_ = config.law.mode;
@@ -359,81 +311,66 @@ void MissionServer::execute(ActionServer* server, const InfoGoalConstPtr& goal) 
   bool over = apply(mission.start(g, now()));
   wake();
   if (!over) lockstep_.schedule(now() + cfg_.lockstep_period);
-  ros::Time last_time = ros::Time::now();
-  ros::WallTime last_time_change = ros::WallTime::now();
+  SimClockStall clock(cfg_.clock_stall_timeout);
   while (!over) {
-    std::deque<Event> events;
-    if (lockstep_.enabled()) {
-      in_turn_ = lockstep_.waitTurn(&turn_time_, ros::WallDuration(0.02));
-      if (in_turn_) {
-        std::lock_guard<std::mutex> lock(mutex_);
-        events.swap(events_);
-      }
-    } else {
-      std::unique_lock<std::mutex> lock(mutex_);
-      events_cv_.wait_for(lock, std::chrono::milliseconds(20), [this] { return !events_.empty(); });
-      events.swap(events_);
-    }
-    // The latest plan first: a plan and move_base's feedback come on separate connections, so
-    // their order within one turn's events is chance; a plan applies from the turn it came in.
-    for (auto it = events.rbegin(); it != events.rend(); ++it)
-      if (it->kind == Event::Kind::kPlan) {
-        mission.onPlan(it->plan);
-        break;
-      }
-    for (const Event& e : events) {
-      if (over) break;
-      const bool from_move_base = e.kind == Event::Kind::kMoveBaseFeedback || e.kind == Event::Kind::kMoveBaseDone;
-      if (from_move_base && e.move_base_goal != move_base_goal_) continue;  // an older goal's
-      switch (e.kind) {
-        case Event::Kind::kScan:
-          if (cfg_.plot_in_map) recordPath(e.scan->header.stamp.toSec());
-          over = apply(mission.onScan(ros_conversions::toScan(*e.scan), e.scan->header.frame_id, now()));
-          break;
-        case Event::Kind::kRejectedScan:
-          over = apply(mission.onRejectedScan(e.text, now()));
-          break;
-        case Event::Kind::kMoveBaseFeedback:
-          over = apply(mission.onMoveBaseFeedback(e.robot, now()));
-          break;
-        case Event::Kind::kMoveBaseDone:
-          over = apply(mission.onMoveBaseDone(e.succeeded, e.state, e.text, now()));
-          break;
-        case Event::Kind::kPlan:
-          break;  // applied above
-        case Event::Kind::kTuning:
-          mission.setLawConfig(e.tuning->law);
-          mission.setDetectorConfig(e.tuning->detector);
-          law_mode_ = e.tuning->law.mode;
-          detector_mode_ = e.tuning->detector.mode;
-          break;
-      }
-    }
+    if (!lockstep_.enabled())
+      over = dispatch(events_.take(std::chrono::milliseconds(20)), mission);
+    else if (lockstep_.waitTurn(ros::WallDuration(0.02)))
+      over = dispatch(events_.take(), mission);
     if (over) break;
-    // Sim time that stands still (a dead simulator) would keep every limit from firing.
-    const ros::WallTime wall = ros::WallTime::now();
-    if (const ros::Time t = ros::Time::now(); t != last_time) {
-      last_time = t;
-      last_time_change = wall;
-    }
-    const bool stalled = cfg_.clock_stall_timeout > 0.0 && ros::Time::isSimTime() &&
-                         (wall - last_time_change).toSec() > cfg_.clock_stall_timeout;
     if (goal_server_->isPreemptRequested() || !ros::ok())
       over = apply(mission.cancel());
-    else if (stalled)
+    else if (clock.stalled())
       over = apply(mission.onClockStalled(cfg_.clock_stall_timeout));
-    else if (in_turn_ || !lockstep_.enabled())
+    else if (lockstep_.inTurn() || !lockstep_.enabled())
       over = apply(mission.tick(now(), move_base_->isServerConnected()));
-    if (!over && in_turn_) {
+    if (!over && lockstep_.inTurn()) {
       wake();
-      endTurn(turn_time_ + cfg_.lockstep_period);
+      endTurn(lockstep_.turnTime() + cfg_.lockstep_period);
     }
   }
   endTurn(0.0);
-  std::lock_guard<std::mutex> lock(mutex_);
-  accepting_ = false;
-  events_.clear();
-  ++move_base_goal_;  // whatever move_base still says of this goal's move_base goal is stale
+  events_.close();
+}
+
+bool MissionServer::dispatch(std::deque<MissionEvent> events, mission::Mission& mission) {
+  using Kind = MissionEvent::Kind;
+  // The latest plan first: a plan and move_base's feedback come on separate connections, so
+  // their order within one turn's events is chance; a plan applies from the turn it came in.
+  for (auto it = events.rbegin(); it != events.rend(); ++it)
+    if (it->kind == Kind::kPlan) {
+      mission.onPlan(it->plan);
+      break;
+    }
+  for (const MissionEvent& e : events) {
+    if (events_.isStale(e)) continue;  // of an older move_base goal
+    bool over = false;
+    switch (e.kind) {
+      case Kind::kScan:
+        if (cfg_.plot_in_map) recordPath(e.scan->header.stamp.toSec());
+        over = apply(mission.onScan(ros_conversions::toScan(*e.scan), e.scan->header.frame_id, now()));
+        break;
+      case Kind::kRejectedScan:
+        over = apply(mission.onRejectedScan(e.text, now()));
+        break;
+      case Kind::kMoveBaseFeedback:
+        over = apply(mission.onMoveBaseFeedback(e.robot, now()));
+        break;
+      case Kind::kMoveBaseDone:
+        over = apply(mission.onMoveBaseDone(e.succeeded, e.state, e.text, now()));
+        break;
+      case Kind::kPlan:
+        break;  // applied above
+      case Kind::kTuning:
+        mission.setLawConfig(e.tuning->law);
+        mission.setDetectorConfig(e.tuning->detector);
+        law_mode_ = e.tuning->law.mode;
+        detector_mode_ = e.tuning->detector.mode;
+        break;
+    }
+    if (over) return true;
+  }
+  return false;
 }
 
 }  // namespace assignment1

@@ -15,7 +15,6 @@
 #include <sensor_msgs/LaserScan.h>
 #include <tf2_ros/buffer.h>
 
-#include <condition_variable>
 #include <deque>
 #include <memory>
 #include <mutex>
@@ -26,6 +25,7 @@
 #include "assignment1/mission/cluster_plot.h"
 #include "assignment1/mission/mission.h"
 #include "assignment1/ros/lockstep_participant.h"
+#include "assignment1/ros/mission_events.h"
 #include "assignment1/ros/server_config.h"
 #include "assignment1/ros/tf_feed.h"
 
@@ -50,20 +50,6 @@ class MissionServer {
   using ActionServer = actionlib::SimpleActionServer<InfoAction>;
   using MoveBaseClient = actionlib::SimpleActionClient<move_base_msgs::MoveBaseAction>;
 
-  // What the callbacks hand to the goal's thread, in the order they came.
-  struct Event {
-    enum class Kind { kScan, kRejectedScan, kMoveBaseFeedback, kMoveBaseDone, kPlan, kTuning };
-    Event(Kind k, unsigned id) : kind(k), move_base_goal(id) {}
-    Kind kind;
-    unsigned move_base_goal;  // the move_base goal a move_base event belongs to
-    sensor_msgs::LaserScan::ConstPtr scan;
-    Vec2 robot;
-    std::vector<Vec2> plan;
-    bool succeeded = false;
-    std::string state, text;                               // move_base's state and text; why a scan was rejected
-    std::shared_ptr<const mission::MissionConfig> tuning;  // live tuning: the law and detector to use
-  };
-
   std::unique_ptr<ActionServer> makeActionServer();
   /// Restarts the action server after sim time went back, once no goal runs.
   void watchClock();
@@ -72,7 +58,6 @@ class MissionServer {
   void onPlan(const std::string& topic, const nav_msgs::Path::ConstPtr& msg);
   /// dynamic_reconfigure's callback, on a thread of its own: it only hands the change over.
   void onTuning(ServerTuningConfig& config, uint32_t level);
-  void push(Event event);
   /// Carries out one step of the mission; true when the goal is over.
   bool apply(const mission::Mission::Step& step);
   void sendMoveBaseGoal(const Pose2D& pose_b);
@@ -86,21 +71,18 @@ class MissionServer {
   bool locateLaser(const std::string& frame, double stamp, Pose2D* laser, std::string* why);
   /// Lockstep: ends the goal thread's turn, if it is in one, asking for the next at >= `next`.
   void endTurn(double next);
+  /// Hands one turn's (or, paced, one wait's) events to `mission`; true when the goal is over.
+  bool dispatch(std::deque<MissionEvent> events, mission::Mission& mission);
 
   ServerConfig cfg_;
   // What the callbacks share with the goal's thread: declared before the action client and
   // server, whose threads use it, so that it outlives them.
-  std::mutex mutex_;
-  std::condition_variable events_cv_;
-  std::deque<Event> events_;
-  bool accepting_ = false;       // a goal is running: queue what comes
-  unsigned move_base_goal_ = 0;  // our latest move_base goal; events of older ones are dropped
+  MissionEvents events_;
+  std::mutex mutex_;  // guards live_ and map_
 
   ros::NodeHandle nh_, pnh_;
   ros::CallbackQueue move_base_queue_;  // move_base's news on a queue and thread of their own
   LockstepParticipant lockstep_;        //   (declared first: lockstep_ subscribes on it)
-  bool in_turn_ = false;                // the goal thread is in a lockstep turn, at turn_time_
-  double turn_time_ = 0.0;
   tf2_ros::Buffer tf_;
   std::unique_ptr<TfFeed> listener_;  // on nh_'s queue, served by one thread (lockstep counts)
   ros::NodeHandle move_base_nh_;

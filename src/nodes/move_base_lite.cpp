@@ -2,12 +2,8 @@
 
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Path.h>
-#include <ros/network.h>
-#include <tf2/LinearMath/Matrix3x3.h>
-#include <tf2/LinearMath/Quaternion.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 #include <tf2_msgs/TFMessage.h>
-#include <xmlrpcpp/XmlRpcClient.h>
 #include <boost/make_shared.hpp>
 
 #include <algorithm>
@@ -20,22 +16,8 @@
 
 namespace assignment1 {
 
-namespace {
-
 using move_base_msgs::MoveBaseGoal;
 using move_base_msgs::MoveBaseGoalConstPtr;
-
-// move_base's own test: finite, not near zero length, and a rotation about the vertical only.
-bool isPlanarQuaternion(const geometry_msgs::Quaternion& q) {
-  if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z) || !std::isfinite(q.w)) return false;
-  tf2::Quaternion t(q.x, q.y, q.z, q.w);
-  if (t.length2() < 1e-6) return false;
-  t.normalize();
-  const tf2::Vector3 up = tf2::Matrix3x3(t) * tf2::Vector3(0, 0, 1);
-  return std::abs(up.z() - 1.0) < 1e-3;
-}
-
-}  // namespace
 
 MoveBaseLite::MoveBaseLite(MoveBaseLiteConfig config, const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
     : cfg_(withLockstepResolved(std::move(config), nh)),
@@ -55,15 +37,7 @@ MoveBaseLite::MoveBaseLite(MoveBaseLiteConfig config, const ros::NodeHandle& nh,
   odom_sub_ = lockstep_.subscribe(nh_, "odom", 1, &MoveBaseLite::onOdom, this);
   collisions_sub_ = lockstep_.subscribe(nh_, "collisions", 1, &MoveBaseLite::onCollisions, this);
   simple_goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &MoveBaseLite::onSimpleGoal, this);
-  goal_sender_sub_ =
-      nh_.subscribe("move_base/goal", 10, &MoveBaseLite::onGoalSent, this, ros::TransportHints().tcpNoDelay());
-  if (cfg_.sender_check_period > 0.0) {
-    ros::NodeHandle sender_nh(nh_);
-    sender_nh.setCallbackQueue(&sender_queue_);
-    sender_timer_ = sender_nh.createWallTimer(ros::WallDuration(cfg_.sender_check_period),
-                                              [this](const ros::WallTimerEvent&) { checkSender(); });
-    sender_spinner_.start();
-  }
+  sender_ = std::make_unique<GoalSenderWatch>(nh_, "move_base/goal", cfg_.sender_check_period);
   // The action server's topics: a goal actionlib took (it refuses some, e.g. one older than the
   // last cancel) gets a turn at once; so does a cancel while a goal runs.
   lockstep_.libraryInput<move_base_msgs::MoveBaseActionGoal>(nh_, "move_base/goal", [this] {
@@ -85,18 +59,12 @@ MoveBaseLite::MoveBaseLite(MoveBaseLiteConfig config, const ros::NodeHandle& nh,
 bool MoveBaseLite::waitTurn() {
   if (!lockstep_.enabled()) return true;
   while (ros::ok())
-    if (lockstep_.waitTurn(&turn_time_, ros::WallDuration(0.5))) return in_turn_ = true;
+    if (lockstep_.waitTurn(ros::WallDuration(0.5))) return true;
   return false;
 }
 
-void MoveBaseLite::endTurn(double next) {
-  if (in_turn_) lockstep_.finishTurn(turn_time_, next);
-  in_turn_ = false;
-}
-
 MoveBaseLite::~MoveBaseLite() {
-  sender_timer_.stop();
-  sender_spinner_.stop();
+  sender_.reset();
   server_->shutdown();  // the goal's thread (which ends at shutdown) first, then the members
   publishStop();
 }
@@ -181,16 +149,10 @@ bool MoveBaseLite::robotPose(Pose2D* pose, std::string* why) {
 void MoveBaseLite::publishStop() { lockstep_.publish(cmd_pub_, ros_conversions::toTwistMsg(Twist{})); }
 
 void MoveBaseLite::publishPlan(const std::vector<Vec2>& path) {
-  nav_msgs::Path msg;
-  msg.header.stamp = ros::Time::now();
-  msg.header.frame_id = cfg_.global_frame;
-  for (const Vec2& p : path) {
-    geometry_msgs::PoseStamped s;
-    s.header = msg.header;
-    s.pose = ros_conversions::toPoseMsg({p.x, p.y, 0.0});
-    msg.poses.push_back(s);
-  }
-  lockstep_.publish(plan_pub_, msg);
+  std_msgs::Header header;
+  header.stamp = ros::Time::now();
+  header.frame_id = cfg_.global_frame;
+  lockstep_.publish(plan_pub_, ros_conversions::toPathMsg(path, header));
 }
 
 void MoveBaseLite::abort(const std::string& why) {
@@ -200,14 +162,7 @@ void MoveBaseLite::abort(const std::string& why) {
 }
 
 std::string MoveBaseLite::accept(const MoveBaseGoal& goal, Pose2D* target) {
-  if (!isPlanarQuaternion(goal.target_pose.pose.orientation))
-    return "Aborting on goal because it was sent with an invalid quaternion";
-  if (!std::isfinite(goal.target_pose.pose.position.x) || !std::isfinite(goal.target_pose.pose.position.y))
-    return "Aborting on goal because its position is not a finite number";
-  // tf2 would warn at every try for a whole second before failing on an empty frame.
-  if (goal.target_pose.header.frame_id.empty())
-    return "Aborting on goal because its target_pose has an empty frame_id (it should name a frame such as '" +
-           cfg_.global_frame + "')";
+  if (std::string why = ros_conversions::moveBaseGoalProblem(goal, cfg_.global_frame); !why.empty()) return why;
   geometry_msgs::PoseStamped in_map;
   try {
     // In lockstep the data is in before the turn, and sim time stands still: no wait.
@@ -252,67 +207,24 @@ void MoveBaseLite::publishFeedback(const Pose2D& pose, const ros::Time& now) {
   server_->publishFeedback(feedback);
 }
 
-void MoveBaseLite::onGoalSent(const ros::MessageEvent<move_base_msgs::MoveBaseActionGoal const>& event) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  latest_goal_sender_ = event.getPublisherName();
-}
-
-std::string MoveBaseLite::latestGoalSender() {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return latest_goal_sender_;
-}
-
-bool MoveBaseLite::leftTheGraph(const std::string& sender) {
-  if (!ros::master::check()) return false;  // no master to ask: assume nothing
-  // The master keeps a node that was killed registered: ask the node itself, as rosnode ping.
-  XmlRpc::XmlRpcValue args, result, payload;
-  args[0] = ros::this_node::getName();
-  args[1] = sender;
-  if (!ros::master::execute("lookupNode", args, result, payload, false)) return true;  // unregistered
-  std::string host;
-  uint32_t port = 0;
-  if (!ros::network::splitURI(std::string(payload), host, port)) return false;
-  XmlRpc::XmlRpcClient node(host.c_str(), int(port), "/");
-  XmlRpc::XmlRpcValue ping, answer;
-  ping[0] = ros::this_node::getName();
-  const bool alive = node.execute("getPid", ping, answer);
-  node.close();
-  return !alive;
-}
-
-void MoveBaseLite::checkSender() {
-  std::string sender;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (!goal_running_) return;
-    sender = latest_goal_sender_;
-  }
-  if (sender.empty() || sender == ros::this_node::getName()) return;  // an RViz goal is our own
-  if (!leftTheGraph(sender)) return;
-  std::lock_guard<std::mutex> lock(mutex_);
-  gone_sender_ = sender;
-}
-
 void MoveBaseLite::execute(const MoveBaseGoalConstPtr& first) {
   // Lockstep: all of a goal's work happens in this node's turns, the last one ends with the goal.
   struct LastTurn {
-    MoveBaseLite* self;
-    ~LastTurn() { self->endTurn(0.0); }
-  } last_turn{this};
+    LockstepParticipant* lockstep;
+    ~LastTurn() { lockstep->endTurn(0.0); }
+  } last_turn{&lockstep_};
   if (!waitTurn()) return;
   Pose2D target;
   if (std::string why = accept(*first, &target); !why.empty()) return abort(why);
-  // A robot must not drive on for a node that is gone. The goal being run is the latest one
-  // received (a newer one preempts it), so its sender is the node that published that one;
-  // checkSender pings it on its own thread.
+  // A robot must not drive on for a node that is gone (sender_ pings it while the goal runs).
   struct Running {
     MoveBaseLite* self;
     explicit Running(MoveBaseLite* s) : self(s) { set(true); }
     ~Running() { set(false); }
     void set(bool on) {
+      self->sender_->setRunning(on);
       std::lock_guard<std::mutex> lock(self->mutex_);
       self->goal_running_ = on;
-      self->gone_sender_.clear();
     }
   } running(this);
   if (!waitForMap()) return;
@@ -326,7 +238,7 @@ void MoveBaseLite::execute(const MoveBaseGoalConstPtr& first) {
   for (bool first_cycle = true; ros::ok(); first_cycle = false) {
     if (!first_cycle) {
       if (lockstep_.enabled()) {
-        endTurn(turn_time_ + dt);
+        lockstep_.endTurn(lockstep_.turnTime() + dt);
         if (!waitTurn()) break;
       } else {
         rate.sleep();
@@ -344,15 +256,8 @@ void MoveBaseLite::execute(const MoveBaseGoalConstPtr& first) {
       navigator.setGoal(target, ros::Time::now().toSec());
       collisions_at_start = collisionCount();
     }
-    {
-      std::string gone;
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (gone_sender_ == latest_goal_sender_) gone = gone_sender_;  // not a newer goal's sender
-      }
-      if (!gone.empty())
-        return abort("The node that sent this goal (" + gone + ") left the ROS graph: the goal was dropped");
-    }
+    if (const std::string gone = sender_->goneSender(); !gone.empty())
+      return abort("The node that sent this goal (" + gone + ") left the ROS graph: the goal was dropped");
     const ros::Time now = ros::Time::now();
     nav::Navigator::Step step;
     Pose2D pose;

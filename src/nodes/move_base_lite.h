@@ -23,6 +23,7 @@
 
 #include "assignment1/nav/costmap.h"
 #include "assignment1/nav/navigator.h"
+#include "assignment1/ros/goal_sender_watch.h"
 #include "assignment1/ros/lockstep_participant.h"
 #include "assignment1/ros/move_base_lite_config.h"
 #include "assignment1/ros/tf_feed.h"
@@ -47,13 +48,6 @@ class MoveBaseLite {
   void onOdom(const nav_msgs::Odometry::ConstPtr& msg);
   void onCollisions(const std_msgs::UInt32::ConstPtr& msg);
   void onSimpleGoal(const geometry_msgs::PoseStamped::ConstPtr& msg);
-  /// Who sent each goal (actionlib does not say): the node that published it on move_base/goal.
-  void onGoalSent(const ros::MessageEvent<move_base_msgs::MoveBaseActionGoal const>& event);
-  std::string latestGoalSender();
-  /// Whether `sender` has left the ROS graph (false when the master cannot be asked).
-  static bool leftTheGraph(const std::string& sender);
-  /// On its own thread (a ping can block): notes a goal sender that has left the graph.
-  void checkSender();
 
   /// Folds the newest scan into the obstacle layer, once tf knows where the laser was.
   void updateCostmap(const Pose2D& robot);
@@ -65,8 +59,6 @@ class MoveBaseLite {
 
   /// Lockstep: waits for this node's next turn (false at shutdown); a no-op otherwise.
   bool waitTurn();
-  /// Lockstep: ends the current turn, if any, asking for the next at >= `next` (0: none).
-  void endTurn(double next);
 
   // ---- one goal, from acceptance to its end ----
   void execute(const move_base_msgs::MoveBaseGoalConstPtr& first);
@@ -80,16 +72,12 @@ class MoveBaseLite {
   MoveBaseLiteConfig cfg_;
   ros::NodeHandle nh_, pnh_;
   LockstepParticipant lockstep_;
-  bool in_turn_ = false;  // the goal's thread is in a lockstep turn, at turn_time_
-  double turn_time_ = 0.0;
   tf2_ros::Buffer tf_;
   std::unique_ptr<TfFeed> listener_;  // on nh_'s queue, served by one thread (lockstep counts)
   std::unique_ptr<Server> server_;    // made once its topics are declared to lockstep
   ros::Publisher cmd_pub_, plan_pub_, goal_pub_, own_goal_pub_;
-  ros::Subscriber map_sub_, scan_sub_, odom_sub_, collisions_sub_, simple_goal_sub_, goal_sender_sub_;
-  ros::CallbackQueue sender_queue_;  // checkSender's own queue and thread
-  ros::AsyncSpinner sender_spinner_{1, &sender_queue_};
-  ros::WallTimer sender_timer_;
+  ros::Subscriber map_sub_, scan_sub_, odom_sub_, collisions_sub_, simple_goal_sub_;
+  std::unique_ptr<GoalSenderWatch> sender_;
 
   std::mutex mutex_;  // guards what the callbacks write and the control loop reads
   std::unique_ptr<nav::Costmap> costmap_;
@@ -97,9 +85,7 @@ class MoveBaseLite {
   ros::Time last_scan_time_;
   Twist measured_;
   uint32_t collisions_ = 0;
-  std::string latest_goal_sender_;
-  std::string gone_sender_;      // a sender checkSender found gone
-  bool goal_running_ = false;    // checkSender only pings while a goal runs
+  bool goal_running_ = false;    // a cancel gets a turn while a goal runs
   std::vector<Vec2> beam_ends_;  // scratch for updateCostmap
   std::vector<bool> beam_hits_;
 };

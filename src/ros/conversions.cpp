@@ -1,6 +1,7 @@
 #include "assignment1/ros/conversions.h"
 
 #include <cv_bridge/cv_bridge.h>
+#include <tf2/LinearMath/Matrix3x3.h>
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2/utils.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
@@ -164,6 +165,76 @@ visualization_msgs::MarkerArray toTableMarkers(const std::vector<mission::Table>
     markers.markers.push_back(m);
   }
   return markers;
+}
+
+std::string toMissionGoal(const InfoGoal& goal, mission::MissionGoal* g) {
+  *g = {goal.pose_B_x, goal.pose_B_y, goal.pose_B_yaw * kPi / 180.0, goal.motion_control_law != 0};
+  if (goal.motion_control_law != 0 && goal.motion_control_law != 1)
+    return "Invalid goal: motion_control_law is " + std::to_string(int(goal.motion_control_law)) +
+           "; it is a flag: 0 (move_base only) or 1 (the corridor law first)";
+  return mission::Mission::goalProblem(*g);
+}
+
+InfoResult toInfoResult(const std::vector<mission::Table>& tables) {
+  InfoResult result;
+  for (const mission::Table& t : tables) {
+    result.obstacles_positions_x.push_back(float(t.position.x));
+    result.obstacles_positions_y.push_back(float(t.position.y));
+  }
+  return result;
+}
+
+std::string fromPathMsg(const nav_msgs::Path& m, const std::string& frame, std::vector<Vec2>* plan) {
+  plan->clear();
+  // A position in another frame cannot be measured against the robot's in `frame`.
+  if (!m.poses.empty() && m.header.frame_id != frame)
+    return "it is in '" + m.header.frame_id + "', not in '" + frame + "'";
+  for (const geometry_msgs::PoseStamped& p : m.poses) {
+    const Vec2 v{p.pose.position.x, p.pose.position.y};
+    if (!std::isfinite(v.x) || !std::isfinite(v.y)) {
+      plan->clear();
+      return "a position is not finite";
+    }
+    plan->push_back(v);
+  }
+  return "";
+}
+
+nav_msgs::Path toPathMsg(const std::vector<Vec2>& path, const std_msgs::Header& header) {
+  nav_msgs::Path m;
+  m.header = header;
+  for (const Vec2& p : path) {
+    geometry_msgs::PoseStamped s;
+    s.header = header;
+    s.pose = toPoseMsg({p.x, p.y, 0.0});
+    m.poses.push_back(s);
+  }
+  return m;
+}
+
+namespace {
+
+bool isPlanarQuaternion(const geometry_msgs::Quaternion& q) {
+  if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z) || !std::isfinite(q.w)) return false;
+  tf2::Quaternion t(q.x, q.y, q.z, q.w);
+  if (t.length2() < 1e-6) return false;
+  t.normalize();
+  const tf2::Vector3 up = tf2::Matrix3x3(t) * tf2::Vector3(0, 0, 1);
+  return std::abs(up.z() - 1.0) < 1e-3;
+}
+
+}  // namespace
+
+std::string moveBaseGoalProblem(const move_base_msgs::MoveBaseGoal& goal, const std::string& global_frame) {
+  if (!isPlanarQuaternion(goal.target_pose.pose.orientation))
+    return "Aborting on goal because it was sent with an invalid quaternion";
+  if (!std::isfinite(goal.target_pose.pose.position.x) || !std::isfinite(goal.target_pose.pose.position.y))
+    return "Aborting on goal because its position is not a finite number";
+  // tf2 would warn at every try for a whole second before failing on an empty frame.
+  if (goal.target_pose.header.frame_id.empty())
+    return "Aborting on goal because its target_pose has an empty frame_id (it should name a frame such as '" +
+           global_frame + "')";
+  return "";
 }
 
 }  // namespace assignment1::ros_conversions

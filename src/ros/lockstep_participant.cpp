@@ -171,7 +171,8 @@ std::string LockstepParticipant::missingData(const LockstepTick& tick) const {
   return "";
 }
 
-bool LockstepParticipant::waitTurn(double* now, ros::WallDuration timeout) {
+bool LockstepParticipant::waitTurn(ros::WallDuration timeout) {
+  in_turn_ = false;
   if (!enabled_) return false;
   const ros::WallTime deadline = ros::WallTime::now() + timeout;
   std::unique_lock<std::mutex> lock(mutex_);
@@ -198,7 +199,8 @@ bool LockstepParticipant::waitTurn(double* now, ros::WallDuration timeout) {
     }
     const std::string missing = missingData(*turn_);
     if (missing.empty()) {
-      *now = turn_->stamp.toSec();
+      turn_time_ = turn_->stamp.toSec();
+      in_turn_ = true;
       turn_.reset();
       soon_ = false;
       turn_wait_complaint_ = no_turn_since_ = ros::WallTime();
@@ -215,6 +217,12 @@ bool LockstepParticipant::waitTurn(double* now, ros::WallDuration timeout) {
     cv_.wait_for(lock, std::chrono::microseconds(100));
   }
   return false;
+}
+
+void LockstepParticipant::endTurn(double next) {
+  if (!in_turn_) return schedule(next);
+  in_turn_ = false;
+  finishTurn(turn_time_, next);
 }
 
 void LockstepParticipant::finishTurn(double now, double next) {

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "assignment1/ros/conversions.h"
 
@@ -153,6 +154,86 @@ TEST(Conversions, PictureBecomesABgr8ImageWithItsHeader) {
   EXPECT_EQ(m->data[2], 30);
   EXPECT_EQ(m->data[15], 1);
   EXPECT_EQ(m->data[17], 3);
+}
+
+TEST(Conversions, InfoGoalTakesTheYawInDegreesAndTheLawAsAFlag) {
+  InfoGoal goal;
+  goal.pose_B_x = 11.0;
+  goal.pose_B_y = -0.5;
+  goal.pose_B_yaw = -45.0;
+  goal.motion_control_law = 1;
+  mission::MissionGoal g;
+  EXPECT_EQ(toMissionGoal(goal, &g), "");
+  EXPECT_DOUBLE_EQ(g.x, 11.0);
+  EXPECT_DOUBLE_EQ(g.y, -0.5);
+  EXPECT_NEAR(g.yaw, -kPi / 4, 1e-12);
+  EXPECT_TRUE(g.motion_control_law);
+  goal.motion_control_law = 0;
+  EXPECT_EQ(toMissionGoal(goal, &g), "");
+  EXPECT_FALSE(g.motion_control_law);
+  goal.motion_control_law = 2;  // not taken as true, as the seed's server did
+  EXPECT_NE(toMissionGoal(goal, &g).find("motion_control_law is 2"), std::string::npos);
+  goal.motion_control_law = 1;
+  goal.pose_B_x = std::nan("");
+  EXPECT_NE(toMissionGoal(goal, &g), "");  // the mission's own checks
+}
+
+TEST(Conversions, InfoResultListsTheTablesInOrder) {
+  std::vector<mission::Table> tables(2);
+  tables[0].position = {1.5, -2.0};
+  tables[1].position = {0.25, 3.0};
+  const InfoResult r = toInfoResult(tables);
+  ASSERT_EQ(r.obstacles_positions_x.size(), 2u);
+  ASSERT_EQ(r.obstacles_positions_y.size(), 2u);
+  EXPECT_FLOAT_EQ(r.obstacles_positions_x[0], 1.5f);
+  EXPECT_FLOAT_EQ(r.obstacles_positions_y[0], -2.0f);
+  EXPECT_FLOAT_EQ(r.obstacles_positions_x[1], 0.25f);
+  EXPECT_FLOAT_EQ(r.obstacles_positions_y[1], 3.0f);
+  EXPECT_TRUE(toInfoResult({}).obstacles_positions_x.empty());
+}
+
+TEST(Conversions, PathRoundTripsAndForeignOrNonFinitePlansAreRefused) {
+  std_msgs::Header header;
+  header.frame_id = "map";
+  header.stamp = ros::Time(12.5);
+  const std::vector<Vec2> path{{0.0, 0.0}, {1.0, 0.5}, {2.0, -0.25}};
+  nav_msgs::Path m = toPathMsg(path, header);
+  ASSERT_EQ(m.poses.size(), 3u);
+  EXPECT_EQ(m.poses[1].header.frame_id, "map");
+  EXPECT_EQ(m.poses[1].header.stamp, ros::Time(12.5));
+  EXPECT_DOUBLE_EQ(m.poses[2].pose.orientation.w, 1.0);
+  std::vector<Vec2> plan;
+  EXPECT_EQ(fromPathMsg(m, "map", &plan), "");
+  ASSERT_EQ(plan.size(), 3u);
+  EXPECT_DOUBLE_EQ(plan[2].x, 2.0);
+  EXPECT_DOUBLE_EQ(plan[2].y, -0.25);
+  EXPECT_EQ(fromPathMsg(m, "odom", &plan), "it is in 'map', not in 'odom'");
+  EXPECT_TRUE(plan.empty());
+  m.poses[1].pose.position.y = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(fromPathMsg(m, "map", &plan), "a position is not finite");
+  EXPECT_TRUE(plan.empty());
+  nav_msgs::Path empty;
+  empty.header.frame_id = "odom";  // an empty plan says "no plan" in any frame
+  EXPECT_EQ(fromPathMsg(empty, "map", &plan), "");
+  EXPECT_TRUE(plan.empty());
+}
+
+TEST(Conversions, MoveBaseGoalProblemAsMoveBaseRefuses) {
+  move_base_msgs::MoveBaseGoal goal;
+  goal.target_pose.header.frame_id = "map";
+  goal.target_pose.pose = toPoseMsg({1.0, 2.0, 0.5});
+  EXPECT_EQ(moveBaseGoalProblem(goal, "map"), "");
+  move_base_msgs::MoveBaseGoal bad = goal;
+  bad.target_pose.pose.orientation = geometry_msgs::Quaternion();  // all zero
+  EXPECT_NE(moveBaseGoalProblem(bad, "map").find("invalid quaternion"), std::string::npos);
+  bad.target_pose.pose.orientation.x = 1.0;  // upside down: not about the vertical
+  EXPECT_NE(moveBaseGoalProblem(bad, "map").find("invalid quaternion"), std::string::npos);
+  bad = goal;
+  bad.target_pose.pose.position.x = std::nan("");
+  EXPECT_NE(moveBaseGoalProblem(bad, "map").find("not a finite number"), std::string::npos);
+  bad = goal;
+  bad.target_pose.header.frame_id = "";
+  EXPECT_NE(moveBaseGoalProblem(bad, "map").find("such as 'map'"), std::string::npos);
 }
 
 }  // namespace

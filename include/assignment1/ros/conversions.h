@@ -6,7 +6,9 @@
 #include <geometry_msgs/Quaternion.h>
 #include <geometry_msgs/Transform.h>
 #include <geometry_msgs/Twist.h>
+#include <move_base_msgs/MoveBaseAction.h>
 #include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Path.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/LaserScan.h>
 #include <std_msgs/Header.h>
@@ -16,6 +18,7 @@
 #include <opencv2/core.hpp>
 
 #include "assignment1/CorridorLawTerms.h"
+#include "assignment1/InfoAction.h"
 #include "assignment1/common/geometry.h"
 #include "assignment1/common/grid.h"
 #include "assignment1/common/scan.h"
@@ -65,5 +68,22 @@ sensor_msgs::ImagePtr toImageMsg(const cv::Mat& bgr, const std_msgs::Header& hea
 /// its position, in `header`'s frame.
 visualization_msgs::MarkerArray toTableMarkers(const std::vector<mission::Table>& tables, const Pose2D& to_frame,
                                                const std_msgs::Header& header, double default_radius);
+
+/// Info's goal as the seed's client sends it and its server reads it: Pose_B's yaw in degrees,
+/// the law as an int8 flag, 0 or 1 (anything else is refused, not taken as true). Returns why the
+/// goal is refused ("" when it is taken), with the mission's own checks.
+std::string toMissionGoal(const InfoGoal& goal, mission::MissionGoal* g);
+/// The tables' positions, in the order found, as Info's result.
+InfoResult toInfoResult(const std::vector<mission::Table>& tables);
+
+/// A plan's positions into `plan`; or, with `plan` left empty, why it cannot be used: another
+/// frame than `frame` (an empty plan may be in any), or a position that is not finite.
+std::string fromPathMsg(const nav_msgs::Path& m, const std::string& frame, std::vector<Vec2>* plan);
+/// The path's positions as poses (yaw 0), each with `header`.
+nav_msgs::Path toPathMsg(const std::vector<Vec2>& path, const std_msgs::Header& header);
+/// Why move_base refuses the goal before it looks at tf ("" when it does not): a quaternion that
+/// is not finite, near zero or not about the vertical (move_base's test), a position that is
+/// not finite, an empty frame (`global_frame` is named as the example).
+std::string moveBaseGoalProblem(const move_base_msgs::MoveBaseGoal& goal, const std::string& global_frame);
 
 }  // namespace assignment1::ros_conversions

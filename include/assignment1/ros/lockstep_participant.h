@@ -139,11 +139,15 @@ class LockstepParticipant {
   /// Outside a turn: the next turn at sim time >= `next` (0: none), and reports.
   void schedule(double next);
 
+  // The turns, taken by one thread of the node's (its goal's): only that thread calls these.
   /// Blocks until this node's turn: /clock has reached it and the simulator's data of that
   /// instant is in. Returns false after `timeout` of wall time without one, or at shutdown.
-  bool waitTurn(double* now, ros::WallDuration timeout);
-  /// Ends the turn at `now` (from waitTurn), asking for the next one at >= `next` (0: none).
-  void finishTurn(double now, double next);
+  bool waitTurn(ros::WallDuration timeout);
+  /// In a turn that waitTurn gave, at sim time turnTime().
+  bool inTurn() const { return in_turn_; }
+  double turnTime() const { return turn_time_; }
+  /// Ends the turn if in one, else reports as schedule() does; the next turn at >= `next` (0: none).
+  void endTurn(double next);
 
  private:
   /// Counts the messages of `topic` this node handles, per publisher, by a second subscription
@@ -178,6 +182,7 @@ class LockstepParticipant {
   /// What of the turn's instant has not come in yet ("" when all has).
   std::string missingData(const LockstepTick& tick) const;
   void report();  // with mutex_ held
+  void finishTurn(double now, double next);
 
   const bool enabled_;
   const std::string name_;
@@ -198,6 +203,8 @@ class LockstepParticipant {
   ros::WallTime turn_wait_complaint_;       // when a wait is worth a(nother) warning
   ros::WallTime no_turn_since_;             // waitTurn has seen no turn since
   double done_ = -1.0, next_ = 0.0;
+  bool in_turn_ = false;  // the turn-taking thread's own, as turn_time_
+  double turn_time_ = 0.0;
   std::vector<std::string> wake_;
   std::map<std::string, uint64_t> sent_;
   std::set<std::string> inputs_;
