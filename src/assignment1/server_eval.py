@@ -1,0 +1,554 @@
+"""Any Info.action server evaluated over generated worlds, one mission at a time on a fresh ROS
+master: the simulator and move_base_lite (TIAGo's interface, simulation.launch, paced by the wall
+clock at a real-time factor), then the server's command, the seed's goal, and the mission scored
+as the in-process evaluation scores it.
+
+`run_mission` is the whole of one mission and `mission_tasks` lists an evaluation's missions, so
+that any executor can map them (evaluation.py a thread pool; a Dask cluster just as well): both
+are top-level, take and return plain data, and read no state of this module. Every process a
+mission starts carries a token in its environment and goes when the mission ends, however it
+ends; its ROS home is a temporary folder, removed with it.
+
+The goal side of a mission runs in a child process (`python3 -m assignment1.server_eval --probe`):
+rospy holds one node per process, and each mission has its own master."""
+import json
+import math
+import os
+import queue
+import re
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+import uuid
+
+from assignment1.feedback import expected, is_progress
+from assignment1.scoring import TrueTable, score_tables
+
+# What a mission may be told; any other key of `options` is refused (a typo would go unseen).
+DEFAULTS = {
+    "law": 1,                # the goal's motion_control_law flag: the seed's default goal drives the law
+    "action": "info",        # where the server serves Info, as the seed's client looks for it
+    "result_frame": "auto",  # the result's frame: auto = the server's <action>/result_frame, else base_link
+    "server_timeout": 30.0,  # s of wall time for the action server to come up after the command starts
+    "accept_timeout": 10.0,  # s of wall time for the goal to become active
+    "time_limit": 300.0,     # s of sim time from the goal to its result
+    "wall_limit": 0.0,       # s of wall time from the command's start; 0: the server's, the accept's and
+                             # twice the time limit's share at the rtf, plus 30 s
+    "sim_timeout": 60.0,     # s of wall time for the simulator and move_base to come up
+    "grace": 5.0,            # s between TERM and KILL at the end
+    "bin_dir": "",           # where generate_world and evaluate_worlds are; empty: rospack finds them
+}
+DEFAULT_FRAME = "base_link"  # a server that names no frame: the robot's, as the assignment and this server
+
+RUN_COLUMNS = ["seed", "start", "start_x", "start_y", "start_yaw_deg", "corridor_width", "corridor_length",
+               "bends_deg", "tables", "tables_in_view", "state", "collisions", "corridor_done", "corridor_s", "sim_s",
+               "found", "missed", "false", "found_out_of_view", "max_error", "text",
+               "server", "host", "reason", "feedback_ok", "law", "result_frame", "wall_s", "rtf", "achieved_rtf", "mission_wall_s"]
+TABLE_COLUMNS = ["seed", "start", "table", "radius", "in_view", "range_from_pose_b", "wall_gap", "table_gap", "found",
+                 "error", "fitted_radius", "server", "host"]
+SIM_TOPICS = ("/clock", "/scan", "/move_base/status")  # up: the simulator and move_base_lite serve
+
+
+def mission_tasks(servers, first_seed, worlds, starts):
+    """The missions of an evaluation, (server command, seed, start index), server by server, then
+    seed, then start: the order of the rows, whatever order an executor runs them in."""
+    return [(cmd, seed, k) for cmd in servers for seed in range(first_seed, first_seed + worlds)
+            for k in range(starts)]
+
+
+def run_mission(server_cmd, seed, start_index, rtf, options=None, cancel=None):
+    """One mission of `server_cmd` (a shell command that starts an Info action server) on world
+    `seed` from start `start_index` (0 the world's, the others the in-process evaluation's draws
+    in the start box), the simulator paced at `rtf` (> 0: a foreign server takes no part in
+    lockstep). `options`: keys of DEFAULTS. `cancel`: a threading.Event that ends it early (Ctrl-C).
+
+    Returns plain data: {"run": a row of RUN_COLUMNS, "tables": rows of TABLE_COLUMNS,
+    "host": the machine that ran it, "server": server_cmd}. A mission that fails is a row too:
+    its state (the goal's end, or NO_SERVER, EXITED, NOT_ACCEPTED, NO_RESULT, LOST, NO_SIMULATION,
+    INTERRUPTED, ERROR) and its reason."""
+    opts = dict(DEFAULTS)
+    unknown = set(options or {}) - set(DEFAULTS)
+    if unknown:
+        raise ValueError("unknown mission options: %s" % ", ".join(sorted(unknown)))
+    opts.update(options or {})
+    if not rtf > 0:
+        raise ValueError("rtf must be > 0, got %r" % (rtf,))
+    host = socket.gethostname()
+    began = time.time()
+    tmp = tempfile.mkdtemp(prefix="assignment1_server_eval_")
+    token = uuid.uuid4().hex
+    procs = []
+    world = truth_run = None
+    truth_tables = []
+    try:
+        world, truth_run, truth_tables = world_truth(seed, start_index, tmp, opts["bin_dir"])
+        outcome = _mission(server_cmd, world, truth_run, rtf, opts, tmp, token, procs, cancel)
+    except Exception as e:  # a world that cannot be made, a missing executable: this row says so
+        outcome = _failed("ERROR", "the evaluation failed: %s" % (str(e).strip().splitlines() or [type(e).__name__])[-1])
+    finally:
+        stop_all(procs, token, opts["grace"])
+        shutil.rmtree(tmp, ignore_errors=True)
+    outcome["mission_wall_s"] = time.time() - began
+    return _rows(server_cmd, host, seed, start_index, rtf, opts, world, truth_run, truth_tables, outcome)
+
+
+# ---- the world and its truth ----
+
+def _executable(name, bin_dir):
+    if bin_dir and os.access(os.path.join(bin_dir, name), os.X_OK):
+        return os.path.join(bin_dir, name)
+    import roslib.packages
+    found = roslib.packages.find_node("assignment1", name)
+    if not found:
+        raise RuntimeError("cannot find the %s executable: build the package and source devel/setup.bash" % name)
+    return found[0]
+
+
+def world_truth(seed, start_index, folder, bin_dir=""):
+    """The world file of `seed` (written into `folder`) and the truth the in-process evaluation
+    holds for it: its run row up to tables_in_view (the start pose, as evaluate_worlds draws it,
+    to 1 mm and 0.1 deg) and its tables' rows (radius, in clear view from Pose_B, range and gaps),
+    read from `evaluate_worlds` run on that seed (a second or so of CPU)."""
+    import csv
+    import yaml
+    path = os.path.join(folder, "world_%d.yaml" % seed)
+    gen = subprocess.run([_executable("generate_world", bin_dir), "--seed", str(seed), "--out", path],
+                         capture_output=True, text=True)
+    if gen.returncode != 0:
+        raise RuntimeError("seed %d: %s" % (seed, gen.stderr.strip() or "generate_world exited %d" % gen.returncode))
+    truth_dir = os.path.join(folder, "truth")
+    os.makedirs(truth_dir)
+    ev = subprocess.run([_executable("evaluate_worlds", bin_dir), "--out", truth_dir, "--first-seed", str(seed),
+                         "--worlds", "1", "--starts", str(start_index + 1), "--jobs", "1"],
+                        capture_output=True, text=True)
+    if ev.returncode != 0:
+        raise RuntimeError("evaluate_worlds exited %d: %s" % (ev.returncode, ev.stderr.strip()))
+    with open(os.path.join(truth_dir, "runs.csv"), newline="") as f:
+        run = next((r for r in csv.DictReader(f) if r["start"] == str(start_index)), None)
+    with open(os.path.join(truth_dir, "tables.csv"), newline="") as f:
+        tables = [r for r in csv.DictReader(f) if r["start"] == str(start_index) and r["table"] != "-1"]
+    if run is None:
+        raise RuntimeError("evaluate_worlds gave no row for seed %d start %d" % (seed, start_index))
+    with open(path) as f:
+        world = yaml.safe_load(f)
+    world["path"] = path
+    cylinders = world.get("cylinders") or []
+    if len(cylinders) != len(tables) or any(abs(float(t["radius"]) - c["radius"]) > 1e-3
+                                            for t, c in zip(tables, cylinders)):
+        raise RuntimeError("seed %d: the world file's tables are not evaluate_worlds' tables" % seed)
+    keep = RUN_COLUMNS[:RUN_COLUMNS.index("tables_in_view") + 1]
+    return world, {k: run[k] for k in keep}, [{k: t[k] for k in TABLE_COLUMNS[:8]} for t in tables]
+
+
+# ---- one mission ----
+
+def _failed(state, reason, **more):
+    return dict({"state": state, "reason": reason, "text": "", "obstacles": [], "feedback": []}, **more)
+
+
+def _free_port():
+    """A TCP port free at this instant (the kernel's pick): another mission's or anyone's master
+    cannot hold it; the launch is retried on another if someone takes it in between."""
+    with socket.socket() as s:
+        s.bind(("", 0))
+        return s.getsockname()[1]
+
+
+def _spawn(args, env, folder, name):
+    """A process in a session of its own, its output in `folder`/name.out and .err."""
+    out = open(os.path.join(folder, name + ".out"), "wb")
+    err = open(os.path.join(folder, name + ".err"), "wb")
+    try:
+        return subprocess.Popen(args, env=env, stdin=subprocess.DEVNULL, stdout=out, stderr=err,
+                                start_new_session=True)
+    finally:
+        out.close()
+        err.close()
+
+
+def last_line(path):
+    """The last non-empty line of a log, without terminal colours; empty if none."""
+    try:
+        with open(path, "rb") as f:
+            f.seek(max(0, os.path.getsize(path) - 8192))
+            text = f.read().decode("utf-8", "replace")
+    except OSError:
+        return ""
+    lines = [re.sub(r"\x1b\[[0-9;]*m", "", l).strip() for l in text.splitlines()]
+    lines = [l for l in lines if l]
+    return lines[-1][:300] if lines else ""
+
+
+def _master_pid_is_ours(uri, token):
+    """The master's pid, if the master at `uri` answers; and whether it is ours (its environment
+    holds the token): roslaunch uses a master it finds on its port instead of starting one."""
+    import rosgraph
+    pid = rosgraph.Master("/evaluate", master_uri=uri).getPid()
+    return pid, token.encode() in _environ(pid)
+
+
+def _start_simulation(world, truth_run, rtf, opts, tmp, env, token, procs, cancel):
+    """roslaunch simulation.launch on a free port, until the simulator and move_base serve:
+    (its process, None) or (None, the failed outcome)."""
+    import rosgraph
+    why = ""
+    for attempt in range(3):
+        port = _free_port()
+        uri = "http://localhost:%d" % port
+        env["ROS_MASTER_URI"] = uri
+        name = "roslaunch%d" % attempt
+        launch = _spawn(["roslaunch", "-p", str(port), "assignment1", "simulation.launch", "world:=" + world["path"],
+                         "rtf:=%g" % rtf, "lockstep:=false", "output:=log", "start_x:=" + truth_run["start_x"],
+                         "start_y:=" + truth_run["start_y"], "start_yaw_deg:=" + truth_run["start_yaw_deg"]],
+                        env, tmp, name)
+        procs.append(launch)
+        deadline, ours = time.time() + opts["sim_timeout"], None
+        while time.time() < deadline:
+            if cancel is not None and cancel.is_set():
+                return None, _failed("INTERRUPTED", "interrupted")
+            if launch.poll() is not None:
+                break
+            try:
+                if ours is None:
+                    pid, ours = _master_pid_is_ours(uri, token)
+                    if not ours:
+                        why = "port %d: a master not started by this mission answers there" % port
+                        break
+                state = rosgraph.Master("/evaluate", master_uri=uri).getSystemState()
+                if all(any(t == topic and nodes for t, nodes in state[0]) for topic in SIM_TOPICS):
+                    return launch, None
+            except Exception:  # not up yet
+                pass
+            time.sleep(0.2)
+        else:
+            return None, _failed("NO_SIMULATION", "the simulation did not come up within %g s (%s)" %
+                                 (opts["sim_timeout"], last_line(os.path.join(tmp, name + ".err")) or
+                                  last_line(os.path.join(tmp, name + ".out")) or "no output"))
+        stop_all([launch], token, opts["grace"])  # on a taken port: another port
+        if launch.returncode is not None and not why:
+            why = "roslaunch exited with code %d: %s" % (launch.returncode,
+                                                        last_line(os.path.join(tmp, name + ".err")) or
+                                                        last_line(os.path.join(tmp, name + ".out")))
+    return None, _failed("NO_SIMULATION", "the simulation did not start: %s" % why)
+
+
+def _mission(server_cmd, world, truth_run, rtf, opts, tmp, token, procs, cancel):
+    env = dict(os.environ, ROS_HOME=tmp, ROS_LOG_DIR=os.path.join(tmp, "log"), ASSIGNMENT1_EVAL_TOKEN=token)
+    env.pop("ROS_NAMESPACE", None)
+    launch, failed = _start_simulation(world, truth_run, rtf, opts, tmp, env, token, procs, cancel)
+    if failed:
+        return failed
+    started = time.time()
+    wall_limit = opts["wall_limit"] or (opts["server_timeout"] + opts["accept_timeout"] +
+                                        2.0 * opts["time_limit"] / rtf + 30.0)
+    server = _spawn(["bash", "-c", server_cmd], env, tmp, "server")
+    procs.append(server)
+    pose_b = world["mission"]["pose_b"]
+    probe_args = {"action": opts["action"], "x": pose_b[0], "y": pose_b[1], "yaw_deg": math.degrees(pose_b[2]),
+                  "law": int(opts["law"]), "server_timeout": opts["server_timeout"],
+                  "accept_timeout": opts["accept_timeout"], "time_limit": opts["time_limit"],
+                  "result_frame": opts["result_frame"]}
+    probe = subprocess.Popen([sys.executable, "-m", "assignment1.server_eval", "--probe", json.dumps(probe_args)],
+                             env=env, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                             stderr=open(os.path.join(tmp, "probe.err"), "wb"), start_new_session=True)
+    procs.append(probe)
+    events = queue.Queue()
+
+    def read():
+        for line in probe.stdout:
+            try:
+                events.put(json.loads(line))
+            except ValueError:
+                pass
+        events.put(None)
+
+    threading.Thread(target=read, daemon=True).start()
+    feedback, probe_done = [], False
+
+    def terminal(ev):
+        if ev["event"] == "feedback":
+            feedback.append((ev["t"], ev["text"]))
+            return None
+        if ev["event"] in ("server_ready", "accepted"):
+            return None
+        return ev
+
+    while True:
+        if cancel is not None and cancel.is_set():
+            return _failed("INTERRUPTED", "interrupted", feedback=feedback)
+        try:
+            ev = events.get(timeout=0.2)
+        except queue.Empty:
+            ev = False
+        if ev is None:
+            probe_done = True
+        elif ev:
+            end = terminal(ev)
+            if end is not None:
+                return _outcome(end, feedback, opts)
+        if server.poll() is not None:
+            end = _drain(events, terminal, 1.0)  # a result sent just before it went
+            if end is not None:
+                return _outcome(end, feedback, opts)
+            code = server.returncode
+            what = "code %d" % code if code >= 0 else "signal %d" % -code
+            line = last_line(os.path.join(tmp, "server.err"))
+            return _failed("EXITED", "the server exited with %s before the result%s" %
+                           (what, ": " + line if line else ""), feedback=feedback)
+        if launch.poll() is not None:
+            return _failed("NO_SIMULATION", "the simulation stopped during the mission (roslaunch exited with %d)" %
+                           launch.returncode, feedback=feedback)
+        if probe_done and probe.poll() is not None:
+            return _failed("ERROR", "the evaluation's goal client exited with %d: %s" %
+                           (probe.returncode, last_line(os.path.join(tmp, "probe.err"))), feedback=feedback)
+        if time.time() - started > wall_limit:
+            return _failed("NO_RESULT", "no result within %.0f s of wall time" % wall_limit, feedback=feedback)
+
+
+def _drain(events, terminal, seconds):
+    deadline = time.time() + seconds
+    while time.time() < deadline:
+        try:
+            ev = events.get(timeout=0.05)
+        except queue.Empty:
+            continue
+        if ev is None:
+            return None
+        end = terminal(ev)
+        if end is not None:
+            return end
+    return None
+
+
+def _outcome(ev, feedback, opts):
+    """The probe's last event as an outcome."""
+    kind = ev["event"]
+    more = {k: ev[k] for k in ("collisions", "sim_s", "wall_s", "frame") if k in ev}
+    if kind == "no_server":  # no goal went out: no mission time
+        return _failed("NO_SERVER", "no Info action server at /%s within %g s" % (opts["action"], opts["server_timeout"]),
+                       collisions=ev.get("collisions"))
+    if kind == "not_accepted":
+        return _failed("NOT_ACCEPTED", "the server did not accept the goal within %g s" % opts["accept_timeout"],
+                       feedback=feedback, **more)
+    if kind == "time_limit":
+        return _failed("NO_RESULT", "no result within %g s of sim time" % opts["time_limit"], feedback=feedback, **more)
+    if kind == "lost":
+        return _failed("LOST", "the server's node went away before the result", feedback=feedback, **more)
+    if kind == "result":
+        reason = ev.get("tf_error", "")
+        if not reason and ev["state"] != "SUCCEEDED":
+            reason = "the server ended the goal %s%s" % (ev["state"], ": " + ev["text"] if ev["text"] else "")
+        return dict(more, state=ev["state"], reason=reason, text=ev["text"], obstacles=ev["obstacles"],
+                    feedback=feedback)
+    return _failed("ERROR", "the goal client said %s" % kind, feedback=feedback)
+
+
+def _rows(server_cmd, host, seed, start_index, rtf, opts, world, truth_run, truth_tables, o):
+    """The run row and the table rows, scored as eval::scoreTables (one to one within 0.10 m)."""
+    run = {k: "" for k in RUN_COLUMNS}
+    run.update(truth_run or {"seed": str(seed), "start": str(start_index)})
+    tables = []
+    reported = [tuple(p) for p in o.get("obstacles", [])]
+    truth = [TrueTable(tuple(c["center"]), t["in_view"] == "1")
+             for c, t in zip((world or {}).get("cylinders") or [], truth_tables)]
+    score = score_tables(reported, truth)
+    pose_b = world["mission"]["pose_b"] if world else None
+    for j, (t, row) in enumerate(zip(truth, truth_tables)):
+        m = score.match[j]
+        tables.append(dict(row, found=int(m >= 0), server=server_cmd, host=host, fitted_radius="",
+                           error="%.5f" % math.hypot(reported[m][0] - t.center[0], reported[m][1] - t.center[1])
+                           if m >= 0 else ""))
+    for i, p in enumerate(reported):
+        if score.is_false[i]:
+            tables.append({"seed": seed, "start": start_index, "table": -1, "radius": "", "in_view": 0,
+                           "range_from_pose_b": "%.4f" % math.hypot(p[0] - pose_b[0], p[1] - pose_b[1]),
+                           "wall_gap": "", "table_gap": "", "found": 0, "error": "", "fitted_radius": "",
+                           "server": server_cmd, "host": host})
+    law = int(opts["law"])
+    lines = [text for _, text in o.get("feedback", [])]
+    fixed = [l for l in lines if not is_progress(l)]
+    it = iter(fixed)
+    feedback_ok = all(any(l == want for l in it) for want in expected(law))  # in order, as a subsequence
+    corridor = next((t for t, text in o.get("feedback", []) if text == expected(1)[1]), None)
+    sim_s, wall_s = o.get("sim_s"), o.get("wall_s")
+    run.update({
+        "state": o["state"], "collisions": o.get("collisions", ""), "corridor_done": int(corridor is not None),
+        "corridor_s": "%.1f" % corridor if corridor is not None else "", "sim_s": "%.1f" % sim_s if sim_s else "",
+        "found": score.found, "missed": score.missed, "false": score.false_tables,
+        "found_out_of_view": score.found_uncounted, "max_error": "%.4f" % score.max_error, "text": o.get("text", ""),
+        "server": server_cmd, "host": host, "reason": o["reason"], "feedback_ok": int(feedback_ok), "law": law,
+        "result_frame": o.get("frame", ""), "wall_s": "%.1f" % wall_s if wall_s else "", "rtf": "%g" % rtf,
+        "achieved_rtf": "%.2f" % (sim_s / wall_s) if sim_s and wall_s else "",
+        "mission_wall_s": "%.1f" % o["mission_wall_s"]})
+    return {"run": run, "tables": tables, "host": host, "server": server_cmd}
+
+
+# ---- ending every process ----
+
+def _environ(pid):
+    try:
+        with open("/proc/%d/environ" % pid, "rb") as f:
+            return f.read()
+    except OSError:
+        return b""
+
+
+def _alive(pid):
+    try:
+        with open("/proc/%d/stat" % pid) as f:
+            return f.read().rsplit(")", 1)[1].split()[0] != "Z"
+    except (OSError, IndexError):
+        return False
+
+
+def processes_with(token):
+    """The live processes whose environment holds `token`: every process a mission started,
+    whichever session or parent it ended up in (roslaunch starts each node in a session of its own)."""
+    needle = ("ASSIGNMENT1_EVAL_TOKEN=" + token).encode()
+    pids = []
+    for name in os.listdir("/proc"):
+        if name.isdigit() and int(name) != os.getpid() and needle in _environ(int(name)) and _alive(int(name)):
+            pids.append(int(name))
+    return pids
+
+
+def stop_all(procs, token, grace):
+    """TERM for every process of the mission (its sessions and what holds its token), KILL for
+    what is left after `grace` seconds; then reap our own children."""
+    def signal_all(sig):
+        for p in procs:
+            if p.poll() is None:
+                try:
+                    os.killpg(p.pid, sig)
+                except OSError:
+                    pass
+        for pid in processes_with(token):
+            try:
+                os.kill(pid, sig)
+            except OSError:
+                pass
+
+    signal_all(signal.SIGTERM)
+    deadline = time.time() + grace
+    while time.time() < deadline and (any(p.poll() is None for p in procs) or processes_with(token)):
+        time.sleep(0.1)
+    for _ in range(3):
+        if not processes_with(token) and all(p.poll() is not None for p in procs):
+            break
+        signal_all(signal.SIGKILL)
+        time.sleep(0.2)
+    for p in procs:
+        try:
+            p.wait(timeout=2.0)
+        except subprocess.TimeoutExpired:
+            pass
+        if p.stdout:
+            p.stdout.close()
+
+
+# ---- the goal client, in a process of its own on the mission's master ----
+
+def _probe(args):
+    """Waits for the action server, sends the seed's goal, and prints one JSON line per event:
+    server_ready, accepted, feedback; then the last: no_server, not_accepted, time_limit, lost or
+    result (state, text, the tables in map, the collision count, sim and wall time)."""
+    import PyKDL
+    import rospy
+    import tf2_ros
+    from actionlib_msgs.msg import GoalStatus
+    from std_msgs.msg import UInt32
+
+    from assignment1.goal_client import GoalClient
+    from assignment1.msg import InfoAction, InfoActionResult, InfoGoal
+
+    def emit(event, **data):
+        sys.stdout.write(json.dumps(dict(data, event=event)) + "\n")
+        sys.stdout.flush()
+
+    rospy.init_node("evaluate_client", anonymous=True, disable_signals=True)
+    collisions, results = [], []
+    rospy.Subscriber("/simulator/collisions", UInt32, lambda m: collisions.append(m.data), queue_size=10)
+    action = "/" + args["action"].strip("/")
+    rospy.Subscriber(action + "/result", InfoActionResult, results.append, queue_size=10)
+    tf = tf2_ros.Buffer(cache_time=rospy.Duration(60.0))
+    tf2_ros.TransformListener(tf)
+    client = GoalClient(action, InfoAction)
+    t0 = time.time()
+
+    def times():
+        return {"collisions": collisions[-1] if collisions else None, "sim_s": rospy.get_time() - sim0,
+                "wall_s": time.time() - wall0}
+
+    sim0, wall0 = rospy.get_time(), t0
+    if not client.wait_for_server(args["server_timeout"]):
+        return emit("no_server", **times())
+    client.wait_for_publishers(max(t0 + args["server_timeout"] - time.time(), 1.0))  # else a first line may go
+    emit("server_ready")
+    done, active = threading.Event(), threading.Event()
+
+    def on_active():
+        active.set()
+        emit("accepted")
+
+    sim0, wall0 = rospy.get_time(), time.time()
+    client.send_goal(InfoGoal(pose_B_x=args["x"], pose_B_y=args["y"], pose_B_yaw=args["yaw_deg"],
+                              motion_control_law=args["law"]),
+                     done_cb=lambda state, result: done.set(), active_cb=on_active,
+                     feedback_cb=lambda fb: emit("feedback", t=rospy.get_time() - sim0, text=fb.status))
+    while not done.wait(0.1):
+        if not active.is_set() and time.time() - wall0 > args["accept_timeout"]:
+            client.cancel_goal()
+            return emit("not_accepted", **times())
+        if rospy.get_time() - sim0 > args["time_limit"]:
+            client.cancel_goal()
+            return emit("time_limit", **times())
+        if not client.server_alive():
+            return emit("lost", **times())
+    end = times()
+    names = {getattr(GoalStatus, n): n for n in ("PENDING", "ACTIVE", "PREEMPTED", "SUCCEEDED", "ABORTED",
+                                                 "REJECTED", "RECALLED", "LOST")}
+    result = client.get_result()
+    frame = args["result_frame"]
+    if frame == "auto":
+        frame = rospy.get_param(action + "/result_frame", DEFAULT_FRAME)
+    frame = frame.lstrip("/")
+    points = list(zip(result.obstacles_positions_x, result.obstacles_positions_y)) if result else []
+    out = dict(end, state=names.get(client.get_state(), "UNKNOWN"), text=client.get_goal_status_text(), frame=frame)
+    if frame != "map" and points:
+        stamp = results[-1].header.stamp if results else rospy.Time.now()  # the result's time, as the server stamped it
+        t, why = None, ""
+        deadline = time.time() + 3.0
+        while t is None and time.time() < deadline:
+            try:
+                t = tf.lookup_transform("map", frame, stamp).transform
+            except tf2_ros.TransformException as e:
+                why = str(e)
+                time.sleep(0.05)
+        if t is None:
+            out["tf_error"] = "no transform from %s to map at the result's time: %s" % (frame, why)
+            points = []
+        else:
+            move = PyKDL.Frame(PyKDL.Rotation.Quaternion(t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w),
+                               PyKDL.Vector(t.translation.x, t.translation.y, t.translation.z))
+            points = [(p.x(), p.y()) for p in (move * PyKDL.Vector(x, y, 0.0) for x, y in points)]
+    time.sleep(0.2)  # a collision counted as it ended comes on its latched topic
+    out["collisions"] = collisions[-1] if collisions else None
+    emit("result", obstacles=[[round(x, 5), round(y, 5)] for x, y in points], **out)
+
+
+if __name__ == "__main__" and len(sys.argv) == 3 and sys.argv[1] == "--probe":
+    code = 0
+    try:
+        _probe(json.loads(sys.argv[2]))
+    except BaseException:
+        import traceback
+        traceback.print_exc()
+        code = 1
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(code)  # at once: rospy's orderly shutdown talks to a master that may be going
