@@ -7,7 +7,14 @@ thread per core) on the same worlds and starts, then this script writes, per met
 runs.csv and tables.csv, and for all of them summary.txt, summary.json and evaluation.png
 (needs python3-matplotlib: `tools/install_deps --evaluation`). With --nodes K, the first K
 worlds also run on the nodes (`roslaunch mission.launch rtf:=0`, in lockstep), and the summary
-says whether they agree with the in-process runs."""
+says whether they agree with the in-process runs.
+
+  rosrun assignment1 evaluate --server "rosrun assignment1 assignment1_server" --worlds 3 --rtf 5 --out eval/
+
+With --server CMD (repeatable), each world x start is a mission of CMD instead, any command that
+starts an Info action server at /info: a fresh master, the simulator and move_base_lite paced at
+--rtf, CMD, the seed's goal (assignment1.server_eval); per server the same files, and a
+side-by-side summary of the servers."""
 import argparse
 import csv
 import json
@@ -15,13 +22,16 @@ import math
 import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 
 from assignment1.cli import OneLineParser
 from assignment1.scoring import TrueTable, score_tables
+from assignment1 import server_eval
 
 METHODS = {"default": ("centering", "circle_fit"), "report": ("report", "report")}
 TARGETS = "targets for the default methods: success 100 %, 0 collisions, recall 1.0, precision 1.0, p95 error <= 2 cm"
@@ -64,31 +74,38 @@ def read_csv(path):
         return list(csv.DictReader(f))
 
 
+def count(value):
+    """An integer column; empty (not known, e.g. no simulator to count collisions) counts 0."""
+    return int(value) if value not in ("", None) else 0
+
+
 def summarize(runs, tables):
+    """The figures of runs.csv and tables.csv rows (as read back, strings), whichever way they ran:
+    in-process, or a server's missions (whose failures are grouped by their `reason`)."""
     n = len(runs)
     ok = sum(r["state"] == "SUCCEEDED" for r in runs)
-    in_view = sum(int(r["tables_in_view"]) for r in runs)
-    found = sum(int(r["found"]) for r in runs)
-    true_reports = found + sum(int(r["found_out_of_view"]) for r in runs)
-    false = sum(int(r["false"]) for r in runs)
+    in_view = sum(count(r["tables_in_view"]) for r in runs)
+    found = sum(count(r["found"]) for r in runs)
+    true_reports = found + sum(count(r["found_out_of_view"]) for r in runs)
+    false = sum(count(r["false"]) for r in runs)
     errors = [float(t["error"]) for t in tables if t["found"] == "1" and t["in_view"] == "1"]
     failures = {}
     for r in runs:
         if r["state"] != "SUCCEEDED":
-            reason = re.sub(r"[-0-9.]+", "N", r["text"])[:90]
+            reason = re.sub(r"[-0-9.]+", "N", r.get("reason") or r["text"])[:90]
             failures[reason] = failures.get(reason, 0) + 1
     return {
         "runs": n,
         "success_rate": ok / n if n else float("nan"),
-        "collisions": sum(int(r["collisions"]) for r in runs),
-        "runs_with_collisions": sum(int(r["collisions"]) > 0 for r in runs),
+        "collisions": sum(count(r["collisions"]) for r in runs),
+        "runs_with_collisions": sum(count(r["collisions"]) > 0 for r in runs),
         "recall": found / in_view if in_view else float("nan"),
         "precision": true_reports / (true_reports + false) if true_reports + false else float("nan"),
         "false_tables": false,
         "error_p50_m": percentile(errors, 50),
         "error_p95_m": percentile(errors, 95),
         "error_max_m": max(errors) if errors else float("nan"),
-        "sim_time_p50_s": percentile([float(r["sim_s"]) for r in runs], 50),
+        "sim_time_p50_s": percentile([float(r["sim_s"]) for r in runs if r["sim_s"]], 50),
         "failures": dict(sorted(failures.items(), key=lambda kv: -kv[1])),
     }
 
@@ -112,7 +129,9 @@ def label_axes(ax, xlabel, ylabel, title, grid="both"):
     ax.grid(alpha=0.3, axis=grid)
 
 
-def plot(out, results):
+def plot(out, results, detail=None):
+    """evaluation.png in `out`: results is {label: (runs, tables)}; `detail` the label whose
+    centre errors the middle panel shows (default: "default", else the first)."""
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -126,14 +145,15 @@ def plot(out, results):
     for (label, (runs, _)), marker, dx in zip(results.items(), "o^", (-0.004, 0.004)):
         for good, colour in ((True, "tab:green"), (False, "tab:red")):
             pts = [(float(r["corridor_width"]) + dx, sum(abs(float(b)) for b in r["bends_deg"].split()))
-                   for r in runs if (r["state"] == "SUCCEEDED" and r["collisions"] == "0") == good]
+                   for r in runs if r["corridor_width"] and (r["state"] == "SUCCEEDED" and r["collisions"] == "0") == good]
             if pts:
                 ax.scatter(*zip(*pts), c=colour, marker=marker, s=22, alpha=0.7,
                            label="%s: %s (%d)" % (label, "succeeded" if good else "failed", len(pts)))
     label_axes(ax, "corridor clear width [m]", "sum of |bends| [deg]", "Missions: success without collision, per world")
 
     ax = axes[1]
-    runs, tables = results["default"] if "default" in results else next(iter(results.values()))
+    detail = detail or ("default" if "default" in results else next(iter(results)))
+    runs, tables = results[detail]
     found = [t for t in tables if t["found"] == "1" and t["in_view"] == "1"]
     if found:
         sc = ax.scatter([float(t["range_from_pose_b"]) for t in found], [1000 * float(t["error"]) for t in found],
@@ -141,7 +161,7 @@ def plot(out, results):
         fig.colorbar(sc, ax=ax, label="table radius [m]")
     ax.axhline(20, color="tab:red", ls="--", lw=1, label="target: 20 mm")
     label_axes(ax, "range from Pose_B [m]", "centre error [mm]",
-               "Tables in clear view, found: centre error (default methods)")
+               "Tables in clear view, found: centre error (%s)" % ("default methods" if detail == "default" else detail))
 
     ax = axes[2]
     bands = [(0.10, 0.15), (0.15, 0.20), (0.20, 0.25), (0.25, 0.30), (0.30, 0.35), (0.35, 0.401)]
@@ -220,6 +240,125 @@ def compare_on_nodes(out, first_seed, count, runs, tables):
         ["  " + line for _, line in done]
 
 
+def write_csv(path, columns, rows):
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, columns, extrasaction="ignore")
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: "" if r.get(k) is None else r[k] for k in columns})
+
+
+def server_extras(runs):
+    """What only a server's missions have: the feedback check, wall time, the pace achieved."""
+    rtfs = [float(r["achieved_rtf"]) for r in runs if r["achieved_rtf"]]
+    walls = [float(r["mission_wall_s"]) for r in runs if r["mission_wall_s"]]
+    return {
+        "feedback_ok": sum(r["feedback_ok"] == "1" for r in runs),
+        "achieved_rtf_p50": percentile(rtfs, 50),
+        "achieved_rtf_min": min(rtfs) if rtfs else float("nan"),
+        "mission_wall_p50_s": percentile(walls, 50),
+        "mission_wall_s": sum(walls),
+        "hosts": sorted({r["host"] for r in runs}),
+    }
+
+
+SIDE_BY_SIDE = [("runs", "%d", "runs"), ("succeeded", "%.1f %%", "success_rate", 100), ("collisions", "%d", "collisions"),
+                ("recall", "%.3f", "recall"), ("precision", "%.3f", "precision"), ("false tables", "%d", "false_tables"),
+                ("centre error p95 [mm]", "%.1f", "error_p95_m", 1000), ("centre error max [mm]", "%.1f", "error_max_m", 1000),
+                ("feedback in order", "%d", "feedback_ok"), ("sim time p50 [s]", "%.1f", "sim_time_p50_s"),
+                ("achieved rtf p50", "%.2f", "achieved_rtf_p50"), ("achieved rtf min", "%.2f", "achieved_rtf_min"),
+                ("mission wall time p50 [s]", "%.1f", "mission_wall_p50_s")]
+
+
+def side_by_side(labels, report):
+    """One column per server, one line per figure."""
+    rows = [["", *labels]]
+    for name, fmt, key, *scale in SIDE_BY_SIDE:
+        rows.append([name] + [fmt % (report[l][key] * (scale[0] if scale else 1)) for l in labels])
+    widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
+    return ["  ".join(c.ljust(w) if i == 0 else c.rjust(w) for i, (c, w) in enumerate(zip(r, widths))).rstrip()
+            for r in rows]
+
+
+def write_server_results(out, servers, results, rtf):
+    """runs.csv, tables.csv and evaluation.png per server (folders server1, server2, ... in the
+    order of `servers`), summary.txt and summary.json for all: `results` are run_mission's
+    dicts, from any executor, in any order. Returns the summary's lines."""
+    report, lines, labels = {}, [], []
+    for i, cmd in enumerate(servers, 1):
+        label = "server%d" % i
+        labels.append(label)
+        mine = sorted((r for r in results if r["server"] == cmd),
+                      key=lambda r: (int(r["run"]["seed"]), int(r["run"]["start"])))
+        folder = os.path.join(out, label)
+        os.makedirs(folder, exist_ok=True)
+        write_csv(os.path.join(folder, "runs.csv"), server_eval.RUN_COLUMNS, [r["run"] for r in mine])
+        write_csv(os.path.join(folder, "tables.csv"), server_eval.TABLE_COLUMNS, [t for r in mine for t in r["tables"]])
+        runs, tables = read_csv(os.path.join(folder, "runs.csv")), read_csv(os.path.join(folder, "tables.csv"))
+        report[label] = dict(summarize(runs, tables), server=cmd, **server_extras(runs))
+        e = report[label]
+        lines += summary_lines("%s (%s) at rtf %g" % (label, cmd, rtf), report[label])
+        lines.append("  feedback: the six lines in order in %d of %d runs; achieved rtf p50 %.2f, min %.2f; "
+                     "a mission %.0f s of wall time (p50) from launch to the end" %
+                     (e["feedback_ok"], e["runs"], e["achieved_rtf_p50"], e["achieved_rtf_min"], e["mission_wall_p50_s"]))
+        plot(folder, {label: (runs, tables)})
+    if len(servers) > 1:
+        lines += ["", "side by side:"] + ["  " + l for l in side_by_side(labels, report)]
+        lines += ["  %s: %s" % (l, cmd) for l, cmd in zip(labels, servers)]
+    with open(os.path.join(out, "summary.txt"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    with open(os.path.join(out, "summary.json"), "w") as f:
+        json.dump(report, f, indent=2)
+    return lines
+
+
+def interrupted(signum, frame):
+    """SIGTERM as Ctrl-C: the missions end their processes either way."""
+    raise KeyboardInterrupt
+
+
+def evaluate_servers(a):
+    """--server: every mission of every server through a local thread pool, then the files."""
+    import concurrent.futures
+    servers = a.server
+    tasks = server_eval.mission_tasks(servers, a.first_seed, a.worlds, a.starts)
+    options = {"law": a.law, "action": a.action, "result_frame": a.result_frame, "server_timeout": a.server_timeout,
+               "accept_timeout": a.accept_timeout, "time_limit": a.time_limit, "bin_dir": SCRIPT_DIR or ""}
+    jobs = a.jobs or max(1, (os.cpu_count() or 1) // 2)  # a mission at rtf 5 takes about half a core
+    os.makedirs(a.out, exist_ok=True)
+    print("evaluate: %d server(s) on %d worlds x %d starts at rtf %g, %d at a time" %
+          (len(servers), a.worlds, a.starts, a.rtf, jobs), file=sys.stderr)
+    cancel = threading.Event()
+    previous = signal.signal(signal.SIGTERM, interrupted)
+    pool = concurrent.futures.ThreadPoolExecutor(max_workers=jobs)
+    started, results = time.time(), []
+    try:
+        futures = [pool.submit(server_eval.run_mission, cmd, seed, k, a.rtf, options, cancel) for cmd, seed, k in tasks]
+        for f in concurrent.futures.as_completed(futures):
+            r = f.result()
+            results.append(r)
+            run = r["run"]
+            print("evaluate: [%d/%d] server%d seed %s start %s: %s%s (%s s)" %
+                  (len(results), len(tasks), servers.index(r["server"]) + 1, run["seed"], run["start"], run["state"],
+                   ": " + run["reason"] if run["reason"] else "", run["mission_wall_s"]), file=sys.stderr)
+    except KeyboardInterrupt:
+        cancel.set()
+        print("evaluate: interrupted: ending the running missions and their processes", file=sys.stderr)
+        pool.shutdown(wait=True, cancel_futures=True)
+        return 130
+    finally:
+        pool.shutdown(wait=True)
+        signal.signal(signal.SIGTERM, previous)
+    lines = write_server_results(a.out, servers, results, a.rtf)
+    lines.append("worlds: seeds %d-%d, %d start(s) each, %d missions in %.0f s of wall time, %d at a time" %
+                 (a.first_seed, a.first_seed + a.worlds - 1, a.starts, len(tasks), time.time() - started, jobs))
+    with open(os.path.join(a.out, "summary.txt"), "a") as f:
+        f.write(lines[-1] + "\n")
+    print("\n".join(lines))
+    print("written: %s (runs.csv, tables.csv and evaluation.png per server), summary.txt, summary.json" % a.out)
+    return 0
+
+
 def main(script=None):
     """The command; `script`: its path, where the package's executables may stand beside it."""
     global SCRIPT_DIR
@@ -230,13 +369,52 @@ def main(script=None):
     p.add_argument("--first-seed", type=int, default=20000, help="worlds are seeds FIRST_SEED.. (default 20000)")
     p.add_argument("--worlds", type=int, default=200, help="generated worlds (default 200)")
     p.add_argument("--starts", type=int, default=1, help="starts per world: the world's, then random in the box")
-    p.add_argument("--methods", default="default,report", help="default (centering, circle_fit), report, or both")
-    p.add_argument("--jobs", type=int, default=0, help="threads (default: one per core)")
+    p.add_argument("--methods", help="default (centering, circle_fit), report, or both (default: both)")
+    p.add_argument("--jobs", type=int, default=0,
+                   help="threads (default: one per core; with --server one per two cores)")
     p.add_argument("--nodes", type=int, default=0, metavar="K", help="also run the first K worlds on the nodes")
+    g = p.add_argument_group("evaluating a server of your own (doc/evaluation.md)")
+    g.add_argument("--server", action="append", metavar="CMD",
+                   help="a command that starts an Info action server (repeatable): each mission runs it")
+    g.add_argument("--rtf", type=float, help="the simulator's real-time factor, > 0 (default 1)")
+    g.add_argument("--law", type=int, choices=(0, 1),
+                   help="the goal's motion_control_law flag (default 1: the corridor law, then move_base)")
+    g.add_argument("--action", help="the action's name (default info, as the seed's client)")
+    g.add_argument("--result-frame",
+                   help="the frame of the result's positions: auto (default) the server's <action>/result_frame "
+                        "parameter, else base_link; or a frame name")
+    g.add_argument("--server-timeout", type=float, metavar="SEC",
+                   help="wall time for the action server to come up after CMD starts (default 30)")
+    g.add_argument("--accept-timeout", type=float, metavar="SEC",
+                   help="wall time for the goal to become active (default 10)")
+    g.add_argument("--time-limit", type=float, metavar="SEC",
+                   help="sim time from the goal to its result (default 300; a wall-time backstop follows from it)")
     a = p.parse_args()
     if a.worlds < 1 or a.starts < 1 or a.first_seed < 0 or a.jobs < 0 or a.nodes < 0 or a.nodes > a.worlds:
         fail("--worlds and --starts must be >= 1, --first-seed, --jobs >= 0, --nodes from 0 to --worlds")
-    methods = [m.strip() for m in a.methods.split(",") if m.strip()]
+    server_options = {"rtf": 1.0, "law": 1, "action": "info", "result_frame": "auto", "server_timeout": 30.0,
+                      "accept_timeout": 10.0, "time_limit": 300.0}
+    given = [k for k in server_options if getattr(a, k) is not None]
+    for k in server_options:
+        setattr(a, k, server_options[k] if getattr(a, k) is None else getattr(a, k))
+    if a.server is not None:
+        if any(not cmd.strip() for cmd in a.server):
+            fail("--server needs a command, got an empty one")
+        if len(set(a.server)) != len(a.server):
+            fail("--server: the same command is given twice")
+        if not (a.rtf > 0 and math.isfinite(a.rtf)):
+            fail("--rtf must be a finite number > 0, got %g: a server of your own takes no part in lockstep" % a.rtf)
+        if a.nodes or a.methods:
+            fail("--nodes and --methods are for the in-process evaluation, not with --server")
+        if not (a.server_timeout > 0 and a.accept_timeout > 0 and a.time_limit > 0):
+            fail("--server-timeout, --accept-timeout and --time-limit must be > 0")
+        if not a.action.strip("/") or not a.result_frame.strip("/"):
+            fail("--action and --result-frame must not be empty")
+        return evaluate_servers(a)
+    if given:
+        fail("--%s is for --server only (the in-process evaluation has no clock, server or goal to set)" %
+             given[0].replace("_", "-"))
+    methods = [m.strip() for m in (a.methods or "default,report").split(",") if m.strip()]
     if not methods or any(m not in METHODS for m in methods):
         fail("--methods takes default and/or report, not %r" % a.methods)
     os.makedirs(a.out, exist_ok=True)
