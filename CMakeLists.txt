@@ -194,6 +194,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/reconfigure.test)
   add_rostest(test/ros/tiago_code.test)
   add_rostest(test/ros/map_file.test)
+  add_rostest(test/ros/server_eval.test)
   # The .cfg's ranges are readServerConfig's: each bound accepted, just past it refused.
   add_rostest_gtest(test_tuning_ranges test/ros/tuning_ranges.test test/ros/test_tuning_ranges.cpp)
   target_include_directories(test_tuning_ranges PRIVATE src/nodes)
