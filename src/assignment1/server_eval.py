@@ -11,6 +11,7 @@ ends; its ROS home is a temporary folder, removed with it.
 
 The goal side of a mission runs in a child process (`python3 -m assignment1.server_eval --probe`):
 rospy holds one node per process, and each mission has its own master."""
+import errno
 import json
 import math
 import os
@@ -25,6 +26,7 @@ import tempfile
 import threading
 import time
 import uuid
+import xmlrpc.client
 
 from assignment1.feedback import expected, is_progress
 from assignment1.scoring import TrueTable, score_tables
@@ -152,11 +154,33 @@ def _failed(state, reason, **more):
 
 
 def _free_port():
-    """A TCP port free at this instant (the kernel's pick): another mission's or anyone's master
-    cannot hold it; the launch is retried on another if someone takes it in between."""
-    with socket.socket() as s:
-        s.bind(("", 0))
-        return s.getsockname()[1]
+    """A TCP port free at this instant on IPv4 and IPv6 (the kernel's pick): another mission's or
+    anyone's master cannot hold it; the launch is retried on another if someone takes it in between."""
+    while True:
+        with socket.socket() as s:
+            s.bind(("", 0))
+            port = s.getsockname()[1]
+            try:
+                with socket.socket(socket.AF_INET6) as s6:
+                    s6.setsockopt(socket.IPPROTO_IPV6, socket.IPV6_V6ONLY, 1)
+                    s6.bind(("::", port))
+            except OSError as e:
+                if e.errno == errno.EADDRINUSE:
+                    continue  # a listener on the other family: localhost could reach it instead
+            return port
+
+
+class _Transport(xmlrpc.client.Transport):
+    """XML-RPC with a timeout: what listens on a port may never answer."""
+
+    def make_connection(self, host):
+        conn = super().make_connection(host)
+        conn.timeout = 5.0
+        return conn
+
+
+def _master(uri):
+    return xmlrpc.client.ServerProxy(uri, transport=_Transport())
 
 
 def _spawn(args, env, folder, name):
@@ -164,11 +188,20 @@ def _spawn(args, env, folder, name):
     out = open(os.path.join(folder, name + ".out"), "wb")
     err = open(os.path.join(folder, name + ".err"), "wb")
     try:
-        return subprocess.Popen(args, env=env, stdin=subprocess.DEVNULL, stdout=out, stderr=err,
+        return subprocess.Popen(_with_parent(args), env=env, stdin=subprocess.DEVNULL, stdout=out, stderr=err,
                                 start_new_session=True)
     finally:
         out.close()
         err.close()
+
+
+def _with_parent(args):
+    """`args` behind util-linux's setpriv, where it is: SIGTERM to the process when the thread that
+    started it goes (the mission's, alive until it has ended the mission's processes itself), so
+    that an evaluation killed outright leaves no launch behind (roslaunch ends its nodes on
+    SIGTERM). Without setpriv the token sweep at the end is all there is."""
+    setpriv = shutil.which("setpriv")
+    return [setpriv, "--pdeathsig", "TERM", "--"] + list(args) if setpriv else list(args)
 
 
 def last_line(path):
@@ -187,15 +220,15 @@ def last_line(path):
 def _master_pid_is_ours(uri, token):
     """The master's pid, if the master at `uri` answers; and whether it is ours (its environment
     holds the token): roslaunch uses a master it finds on its port instead of starting one."""
-    import rosgraph
-    pid = rosgraph.Master("/evaluate", master_uri=uri).getPid()
+    code, _, pid = _master(uri).getPid("/evaluate")
+    if code != 1:
+        raise RuntimeError("getPid: %d" % code)
     return pid, token.encode() in _environ(pid)
 
 
 def _start_simulation(world, truth_run, rtf, opts, tmp, env, token, procs, cancel):
     """roslaunch simulation.launch on a free port, until the simulator and move_base serve:
     (its process, None) or (None, the failed outcome)."""
-    import rosgraph
     why = ""
     for attempt in range(3):
         port = _free_port()
@@ -219,9 +252,12 @@ def _start_simulation(world, truth_run, rtf, opts, tmp, env, token, procs, cance
                     if not ours:
                         why = "port %d: a master not started by this mission answers there" % port
                         break
-                state = rosgraph.Master("/evaluate", master_uri=uri).getSystemState()
-                if all(any(t == topic and nodes for t, nodes in state[0]) for topic in SIM_TOPICS):
+                code, _, state = _master(uri).getSystemState("/evaluate")
+                if code == 1 and all(any(t == topic and nodes for t, nodes in state[0]) for topic in SIM_TOPICS):
                     return launch, None
+            except socket.timeout:  # something listens there and does not answer
+                why = "port %d: something else listens there" % port
+                break
             except Exception:  # not up yet
                 pass
             time.sleep(0.2)
@@ -253,9 +289,11 @@ def _mission(server_cmd, world, truth_run, rtf, opts, tmp, token, procs, cancel)
                   "law": int(opts["law"]), "server_timeout": opts["server_timeout"],
                   "accept_timeout": opts["accept_timeout"], "time_limit": opts["time_limit"],
                   "result_frame": opts["result_frame"]}
-    probe = subprocess.Popen([sys.executable, "-m", "assignment1.server_eval", "--probe", json.dumps(probe_args)],
-                             env=env, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
-                             stderr=open(os.path.join(tmp, "probe.err"), "wb"), start_new_session=True)
+    with open(os.path.join(tmp, "probe.err"), "wb") as err:
+        probe = subprocess.Popen(_with_parent([sys.executable, "-m", "assignment1.server_eval", "--probe",
+                                               json.dumps(probe_args)]),
+                                 env=env, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=err,
+                                 start_new_session=True)
     procs.append(probe)
     events = queue.Queue()
 
