@@ -1,0 +1,499 @@
+"""Where the evaluation's missions run: on this machine (a thread pool, or `evaluate_worlds`'s own
+threads) or on a Dask distributed cluster (Debian's python3-distributed), and the in-process
+evaluation split into Dask tasks.
+
+    runner = make_runner(scheduler="tcp://HOST:8786")   # or workers=N (a local cluster), or neither
+    with runner:
+        run_inprocess(evaluator, 20000, 200, 2, "centering", "circle_fit", "eval/default", runner)
+        runner.check_workers(server_cmd="rosrun my_pkg my_server")
+        rows = runner.map(one_mission, [(cmd, seed, start, rtf, options), ...], errors="return", with_host=True)
+
+`map` runs a picklable top-level function over a list of tasks (each a tuple of its positional
+arguments) and returns the results in task order. On a cluster, every worker is checked first
+(`check_workers`): the host, this package's version (package.xml's and, from a git checkout, its
+commit) and the executables the missions need; a worker with other code or without them is
+refused with one line that names it. doc/distributed.md says how to start a cluster."""
+import concurrent.futures
+import functools
+import hashlib
+import logging
+import os
+import shlex
+import shutil
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+
+PACKAGE = "assignment1"
+EVALUATOR = "evaluate_worlds"
+RUNS_CSV, TABLES_CSV = "runs.csv", "tables.csv"
+
+
+class ClusterError(RuntimeError):
+    """A cluster that cannot run the evaluation, a refused worker, or a task that failed where the
+    caller asked to stop: its text is one line that says what and where."""
+
+
+class TaskFailed:
+    """The result of a task that raised, or whose worker was lost too often, with errors="return"."""
+
+    def __init__(self, host, reason):
+        self.host, self.reason = host, reason
+
+    def __repr__(self):
+        return "TaskFailed(%r, %r)" % (self.host, self.reason)
+
+    def __str__(self):
+        return "on %s: %s" % (self.host, self.reason)
+
+
+def one_line(text):
+    return " ".join(str(text).split())
+
+
+# ---------------------------------------------------------------------------------------------
+# What a machine has: this package's version and executables (run on every worker, and here).
+
+def _git(folder, *args):
+    try:
+        p = subprocess.run(["git", "-C", folder] + list(args), capture_output=True, timeout=30)
+    except (OSError, subprocess.TimeoutExpired):
+        return None
+    return p.stdout if p.returncode == 0 else None
+
+
+def package_root():
+    """The package's source folder as rospack finds it (the workspace sourced in this environment),
+    else the one this module sits in (src/assignment1 of a checkout); None if neither."""
+    try:
+        import rospkg
+        return rospkg.RosPack().get_path(PACKAGE)
+    except Exception:  # no ROS environment, or the package is not on ROS_PACKAGE_PATH
+        here = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+        return here if os.path.isfile(os.path.join(here, "package.xml")) else None
+
+
+def package_version(root=None):
+    """{"version": package.xml's version, "commit": the checkout's commit or None}. A checkout with
+    uncommitted changes to tracked files gets "+dirty." and a digest of `git diff HEAD`, so that two
+    machines count as the same code only if their changes are the same too."""
+    root = root or package_root()
+    if root is None:
+        return {"version": None, "commit": None}
+    xml = os.path.realpath(os.path.join(root, "package.xml"))
+    version = None
+    try:
+        import xml.etree.ElementTree as ET
+        version = ET.parse(xml).getroot().findtext("version")
+    except (OSError, Exception):  # no readable package.xml: the version stays unknown
+        pass
+    # The workspace's package folder is links into the checkout: git runs where package.xml is.
+    checkout = os.path.dirname(xml)
+    head = _git(checkout, "rev-parse", "HEAD")
+    commit = head.decode().strip() if head else None
+    if commit:
+        status = _git(checkout, "status", "--porcelain", "--untracked-files=no")
+        if status:
+            diff = _git(checkout, "diff", "HEAD") or b""
+            commit += "+dirty." + hashlib.sha1(diff).hexdigest()[:10]
+    return {"version": version, "commit": commit}
+
+
+def find_evaluator(hint=None):
+    """evaluate_worlds as this environment's ROS finds it (rospack: the sourced workspace), else
+    `hint` if it is an executable here; None if neither."""
+    try:
+        import roslib.packages
+        found = roslib.packages.find_node(PACKAGE, EVALUATOR)
+    except Exception:  # no ROS environment at all, or no such package
+        found = []
+    if found:
+        return found[0]
+    return hint if hint and os.access(hint, os.X_OK) else None
+
+
+def command_missing(cmd):
+    """What this machine lacks to run the command `cmd` (a string or a list of words): None if
+    nothing. `rosrun PKG NODE`: the package (rospack find) and its node; `roslaunch PKG FILE`: the
+    package and the launch file; anything else: its first word on PATH (after VAR=value words)."""
+    words = shlex.split(cmd) if isinstance(cmd, str) else list(cmd)
+    while words and "=" in words[0] and not words[0].startswith(("/", ".")):
+        words = words[1:]
+    if not words:
+        return "an empty server command"
+    if words[0] in ("rosrun", "roslaunch") and len(words) >= 3 and not words[1].startswith("-"):
+        pkg, name = words[1], words[2]
+        try:
+            import rospkg
+            rospkg.RosPack().get_path(pkg)
+        except Exception:
+            return "the package %s (rospack find %s fails: source the workspace that has it)" % (pkg, pkg)
+        import roslib.packages
+        if words[0] == "rosrun":
+            if not roslib.packages.find_node(pkg, name):
+                return "the node %s of package %s (rosrun %s %s finds no executable)" % (name, pkg, pkg, name)
+        elif not (os.path.isfile(name) or roslib.packages.find_resource(pkg, name)):
+            return "the launch file %s of package %s" % (name, pkg)
+        return None
+    if shutil.which(words[0]) is None and not (os.path.sep in words[0] and os.access(words[0], os.X_OK)):
+        return "the command %s (not on PATH)" % words[0]
+    return None
+
+
+def worker_report(server_cmd=None, evaluator_hint=None):
+    """What this machine has (run on every worker by check_workers): a dict with its host, the
+    package's root, version and commit, the evaluator's path and, in `missing`, what it lacks."""
+    root = package_root()
+    report = {"host": socket.gethostname(), "pid": os.getpid(), "root": root}
+    report.update(package_version(root))
+    report["evaluator"] = find_evaluator(evaluator_hint)
+    missing = []
+    if root is None:
+        missing.append("the package %s (rospack find %s fails: source its workspace's devel/setup.bash)" %
+                       (PACKAGE, PACKAGE))
+    if report["evaluator"] is None:
+        missing.append("the %s executable (build the package in the workspace the worker has sourced)" % EVALUATOR)
+    if server_cmd:
+        lacks = command_missing(server_cmd)
+        if lacks:
+            missing.append(lacks)
+    report["missing"] = missing
+    return report
+
+
+def describe(version):
+    return "%s %s%s" % (PACKAGE, version.get("version"),
+                        " at commit " + version["commit"][:12] + version["commit"][40:] if version.get("commit") else
+                        " (no git commit)")
+
+
+def refusal(report, expect):
+    """Why a worker with `report` cannot run tasks for a client whose package is `expect`: None if it can."""
+    if report["missing"]:
+        return "lacks " + "; and ".join(report["missing"])
+    if report.get("version") != expect.get("version"):
+        return "has %s, this machine %s" % (describe(report), describe(expect))
+    if report.get("commit") and expect.get("commit") and report["commit"] != expect["commit"]:
+        return "has other code: %s, this machine %s" % (describe(report), describe(expect))
+    return None
+
+
+@functools.lru_cache(maxsize=None)
+def _own_refusal(expect_items, server_cmd):
+    expect = dict(expect_items)
+    return refusal(worker_report(server_cmd, expect.get("evaluator")), expect)
+
+
+def _call(fn, args, expect=None, server_cmd=None):
+    """One task on a worker: (host, result) or a TaskFailed. With `expect` (on a cluster) the worker
+    checks itself once first, for workers that joined after check_workers."""
+    host = socket.gethostname()
+    if expect is not None:
+        why = _own_refusal(tuple(sorted(expect.items())), server_cmd)
+        if why:
+            return TaskFailed(host, "worker refused: " + why)
+    try:
+        return host, fn(*args) if isinstance(args, tuple) else fn(args)
+    except Exception as e:  # noqa: BLE001 - the caller decides: a failed row or the end of the run
+        return TaskFailed(host, "%s: %s" % (type(e).__name__, one_line(e)))
+
+
+# ---------------------------------------------------------------------------------------------
+# Runners.
+
+class _Progress:
+    def __init__(self, label, total, log):
+        self.label, self.total, self.log, self.done = label, total, log, 0
+        self.step, self.last = max(1, total // 10), time.time()
+
+    def tick(self):
+        self.done += 1
+        if self.log and (self.done % self.step == 0 or self.done == self.total or time.time() - self.last > 30):
+            self.last = time.time()
+            print("cluster: %d of %d %s" % (self.done, self.total, self.label), file=self.log, flush=True)
+
+
+class Runner:
+    """map() over tasks, in task order; a context manager that closes what it started."""
+    distributed = False
+
+    def __init__(self, log=sys.stderr):
+        self.log = log
+        self.checked = {}  # server command (None: the in-process missions) -> what its check passed with
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def close(self):
+        pass
+
+    def check_workers(self, server_cmd=None, evaluator_hint=None):
+        raise NotImplementedError
+
+    def _run(self, fn, tasks, expect, server_cmd, progress):
+        raise NotImplementedError
+
+    def map(self, fn, tasks, errors="raise", with_host=False, label="tasks", server_cmd=None):
+        """fn(*task) for every task (a tuple of arguments; anything else is one argument), results in
+        task order. `errors`: "raise" - the first failed task raises ClusterError, one line naming
+        its host and reason; "return" - its result is a TaskFailed. `with_host`: each result is
+        (host, result). `server_cmd`: what the late-joining workers check they can run too."""
+        if errors not in ("raise", "return"):
+            raise ValueError("errors is 'raise' or 'return', not %r" % errors)
+        tasks = list(tasks)
+        if not tasks:
+            return []
+        if isinstance(server_cmd, list):
+            server_cmd = tuple(server_cmd)  # a key of the checks' record
+        if self.distributed and server_cmd not in self.checked:
+            self.check_workers(server_cmd)
+        expect = self.checked[server_cmd] if self.distributed else None
+        out = []
+        for r in self._run(fn, tasks, expect, server_cmd, _Progress(label, len(tasks), self.log)):
+            if isinstance(r, TaskFailed):
+                if errors == "raise":
+                    self._cancel()
+                    raise ClusterError("a task failed %s" % r)
+                out.append((r.host, r) if with_host else r)
+            else:
+                out.append(r if with_host else r[1])
+        return out
+
+    def _cancel(self):
+        pass
+
+
+class LocalRunner(Runner):
+    """This machine: a pool of `jobs` threads (default one per core); the in-process evaluation is
+    one evaluate_worlds run on as many threads, as before."""
+
+    def __init__(self, jobs=0, log=sys.stderr):
+        super().__init__(log)
+        self.jobs = jobs or os.cpu_count() or 1
+
+    def check_workers(self, server_cmd=None, evaluator_hint=None):
+        """The same check on this machine: a ClusterError if it lacks what the missions need."""
+        r = worker_report(server_cmd, evaluator_hint)
+        if r["missing"]:
+            raise ClusterError("this machine (%s) lacks %s" % (r["host"], "; and ".join(r["missing"])))
+        return [r]
+
+    def _run(self, fn, tasks, expect, server_cmd, progress):
+        with concurrent.futures.ThreadPoolExecutor(max_workers=self.jobs) as pool:
+            futures = [pool.submit(_call, fn, t) for t in tasks]
+            for f in concurrent.futures.as_completed(futures):
+                progress.tick()
+            return [f.result() for f in futures]
+
+
+class DaskRunner(Runner):
+    """A Dask distributed cluster: `scheduler` "tcp://HOST:PORT" (a running scheduler and its
+    workers), or `workers` N: a local cluster of N worker processes on 127.0.0.1, one thread each
+    (each mission uses a core). Losing a worker mid-task, Dask runs the task again elsewhere (up
+    to distributed.scheduler.allowed-failures times, 3 by default)."""
+    distributed = True
+
+    def __init__(self, scheduler=None, workers=0, connect_timeout=20, join_timeout=60, log=sys.stderr):
+        super().__init__(log)
+        if bool(scheduler) == bool(workers):
+            raise ValueError("give a scheduler address or a number of local workers, not both or neither")
+        try:
+            import distributed
+        except ImportError:
+            raise ClusterError("Dask distributed is not installed here: apt-get install python3-distributed "
+                               "(tools/install_deps installs it)")
+        self._distributed, self.cluster, self.client = distributed, None, None
+        self._futures = []
+        try:
+            if workers:
+                self.cluster = distributed.LocalCluster(
+                    n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
+                    dashboard_address=None, silence_logs=logging.ERROR)
+                self.client = distributed.Client(self.cluster, set_as_default=False)
+                self.address = self.cluster.scheduler_address
+            else:
+                self.address = scheduler
+                try:
+                    self.client = distributed.Client(scheduler, timeout=connect_timeout, set_as_default=False)
+                except (OSError, TimeoutError) as e:
+                    raise ClusterError("cannot reach the Dask scheduler at %s: %s" % (scheduler, one_line(e)))
+                try:
+                    self.client.wait_for_workers(1, timeout=join_timeout)
+                except (TimeoutError, getattr(distributed, "TimeoutError", TimeoutError), OSError):
+                    raise ClusterError("no worker joined the Dask scheduler at %s in %d s (start some with "
+                                       "`dask worker %s --nthreads 1`)" % (scheduler, join_timeout, scheduler))
+        except BaseException:
+            self.close()
+            raise
+
+    def close(self):
+        self._cancel()
+        if self.client is not None:
+            self.client.close()
+            self.client = None
+        if self.cluster is not None:
+            self.cluster.close()
+            self.cluster = None
+
+    def _cancel(self):
+        if self._futures and self.client is not None:
+            self.client.cancel(self._futures)
+        self._futures = []
+
+    def workers(self):
+        return sorted(self.client.scheduler_info()["workers"])
+
+    def check_workers(self, server_cmd=None, evaluator_hint=None):
+        """Runs worker_report on every worker: ClusterError with one line naming the first worker
+        refused (its host and what it lacks or has other), else one line on the log and the reports."""
+        if isinstance(server_cmd, list):
+            server_cmd = tuple(server_cmd)
+        expect = package_version()
+        replies = self.client.run(worker_report, server_cmd, evaluator_hint, on_error="return")
+        if not replies:
+            raise ClusterError("the Dask scheduler at %s has no worker" % self.address)
+        reports, refused = [], []
+        for addr in sorted(replies):
+            r = replies[addr]
+            if isinstance(r, BaseException):
+                why = "cannot run this package's check (%s: %s): the worker's environment needs the workspace " \
+                      "sourced (devel/setup.bash) and python3-distributed" % (type(r).__name__, one_line(r))
+                refused.append("worker %s: %s" % (addr, why))
+                continue
+            r["address"] = addr
+            reports.append(r)
+            why = refusal(r, expect)
+            if why:
+                refused.append("worker %s on host %s %s" % (addr, r["host"], why))
+        if refused:
+            more = " (and %d more workers refused)" % (len(refused) - 1) if len(refused) > 1 else ""
+            raise ClusterError(refused[0] + more)
+        hosts = {}
+        for r in reports:
+            hosts[r["host"]] = hosts.get(r["host"], 0) + 1
+        if self.log:
+            print("cluster: %d workers at %s (%s), all with %s and %s%s" %
+                  (len(reports), self.address, ", ".join("%s: %d" % kv for kv in sorted(hosts.items())),
+                   describe(expect), EVALUATOR, " and the server command" if server_cmd else ""),
+                  file=self.log, flush=True)
+        self.checked[server_cmd] = dict(expect, evaluator=evaluator_hint)
+        return reports
+
+    def _run(self, fn, tasks, expect, server_cmd, progress):
+        # pure=False: two equal tasks (the same mission twice) are two runs, not one shared result.
+        self._futures = [self.client.submit(_call, fn, t, expect, server_cmd, pure=False) for t in tasks]
+        index = {f.key: i for i, f in enumerate(self._futures)}
+        results = [None] * len(tasks)
+        for f in self._distributed.as_completed(self._futures, loop=self.client.loop):
+            i = index[f.key]
+            if f.status == "finished":
+                results[i] = f.result()
+            else:  # the task's workers died too often (KilledWorker), or it was cancelled
+                try:
+                    e = f.exception()
+                except BaseException as cancelled:  # noqa: BLE001 - a cancelled future raises here
+                    e = cancelled
+                results[i] = TaskFailed("?", "%s: %s" % (type(e).__name__, one_line(e)))
+            progress.tick()
+            if isinstance(results[i], TaskFailed) and results[i].reason.startswith("worker refused"):
+                self._cancel()
+                raise ClusterError("a worker joined after the check and was refused: on %s" %
+                                   results[i].reason.replace("worker refused: ", results[i].host + ": ", 1))
+        self._futures = []
+        return results
+
+
+def make_runner(scheduler=None, workers=0, jobs=0, log=sys.stderr):
+    """The runner for the command line's options: --scheduler ADDR, --workers N, or neither (this
+    machine, `jobs` threads)."""
+    if scheduler and workers:
+        raise ClusterError("--scheduler and --workers exclude each other")
+    if workers < 0:
+        raise ClusterError("--workers wants a number >= 1")
+    if scheduler or workers:
+        return DaskRunner(scheduler=scheduler, workers=workers, log=log)
+    return LocalRunner(jobs=jobs, log=log)
+
+
+# ---------------------------------------------------------------------------------------------
+# The in-process evaluation as tasks.
+
+def evaluate_chunk(evaluator_hint, first_seed, worlds, starts, law, detector, control_law=True):
+    """evaluate_worlds on seeds first_seed.. (`worlds` of them, every start each), one thread, in
+    a temporary folder of the machine it runs on: {"header": (runs', tables' header lines), "runs",
+    "tables": their rows as written, "stderr": its lines but the progress}."""
+    evaluator = find_evaluator(evaluator_hint)
+    if evaluator is None:
+        raise RuntimeError("no %s executable on %s" % (EVALUATOR, socket.gethostname()))
+    with tempfile.TemporaryDirectory(prefix="evaluate_chunk_") as out:
+        cmd = [evaluator, "--out", out, "--first-seed", str(first_seed), "--worlds", str(worlds),
+               "--starts", str(starts), "--law", law, "--detector", detector, "--jobs", "1"]
+        if not control_law:
+            cmd.append("--no-control-law")
+        p = subprocess.run(cmd, capture_output=True, text=True)
+        messages = [l for l in p.stderr.splitlines() if l.strip() and not l.endswith(" runs")]
+        if p.returncode != 0:
+            raise RuntimeError("%s exited with %d on seeds %d-%d: %s" % (
+                EVALUATOR, p.returncode, first_seed, first_seed + worlds - 1, " | ".join(messages[-3:])))
+        texts = []
+        for name in (RUNS_CSV, TABLES_CSV):
+            with open(os.path.join(out, name), newline="") as f:
+                texts.append(f.read())
+    heads = [t.split("\n", 1)[0] + "\n" for t in texts]
+    rows = [t.split("\n", 1)[1] if "\n" in t else "" for t in texts]
+    return {"header": heads, "runs": rows[0], "tables": rows[1], "stderr": messages}
+
+
+def seed_chunks(first_seed, worlds, worlds_per_task=1):
+    """(first seed, number of worlds) per task, in seed order."""
+    k = max(1, worlds_per_task)
+    return [(first_seed + i, min(k, worlds - i)) for i in range(0, worlds, k)]
+
+
+def merge_chunks(chunks):
+    """The runs.csv and tables.csv texts of chunks in seed order, as one evaluate_worlds run writes
+    them: one header, then every run's rows in (seed, start) order."""
+    heads = {tuple(c["header"]) for c in chunks}
+    if len(heads) != 1:
+        raise ClusterError("the chunks' CSV headers differ (workers with other code?): %s" % sorted(heads))
+    (runs_head, tables_head), = heads
+    return (runs_head + "".join(c["runs"] for c in chunks), tables_head + "".join(c["tables"] for c in chunks))
+
+
+def run_inprocess(evaluator, first_seed, worlds, starts, law, detector, out_folder, runner, control_law=True,
+                  worlds_per_task=1):
+    """The in-process missions of seeds first_seed.. x starts into out_folder's runs.csv and
+    tables.csv, exactly as `evaluate_worlds` writes them, whichever runner: a LocalRunner runs
+    `evaluator` once on its threads; a DaskRunner sends each world (`worlds_per_task` of them) with
+    all its starts as one task, and merges the rows in seed order. Returns {"tasks", "hosts": {host:
+    tasks run}}; raises ClusterError (one line) if the evaluator fails or a task does."""
+    os.makedirs(out_folder, exist_ok=True)
+    if not runner.distributed:
+        cmd = [evaluator, "--out", out_folder, "--first-seed", str(first_seed), "--worlds", str(worlds),
+               "--starts", str(starts), "--law", law, "--detector", detector, "--jobs", str(runner.jobs)]
+        if not control_law:
+            cmd.append("--no-control-law")
+        rc = subprocess.run(cmd).returncode
+        if rc != 0:
+            raise ClusterError("%s exited with %d" % (EVALUATOR, rc))
+        return {"tasks": 1, "hosts": {socket.gethostname(): 1}}
+    runner.check_workers(evaluator_hint=evaluator)
+    tasks = [(evaluator, s, n, starts, law, detector, control_law) for s, n in seed_chunks(first_seed, worlds,
+                                                                                          worlds_per_task)]
+    done = runner.map(evaluate_chunk, tasks, errors="raise", with_host=True,
+                      label="worlds" if worlds_per_task == 1 else "tasks of %d worlds" % worlds_per_task)
+    hosts = {}
+    for host, chunk in done:
+        hosts[host] = hosts.get(host, 0) + 1
+        for line in chunk["stderr"]:  # e.g. a seed the generator cannot make, as evaluate_worlds says it
+            print(line, file=sys.stderr)
+    runs, tables = merge_chunks([chunk for _, chunk in done])
+    for name, text in ((RUNS_CSV, runs), (TABLES_CSV, tables)):
+        with open(os.path.join(out_folder, name), "w", newline="") as f:
+            f.write(text)
+    return {"tasks": len(tasks), "hosts": hosts}
