@@ -361,8 +361,10 @@ class DaskRunner(Runner):
         for addr in sorted(replies):
             r = replies[addr]
             if isinstance(r, BaseException):
-                why = "cannot run this package's check (%s: %s): the worker's environment needs the workspace " \
-                      "sourced (devel/setup.bash) and python3-distributed" % (type(r).__name__, one_line(r))
+                # A worker that cannot import this module sends its error wrapped: Exception("ModuleNotFoundError(...)").
+                text = one_line(r) if type(r) is Exception else "%s: %s" % (type(r).__name__, one_line(r))
+                why = "cannot run this package's check (%s): the worker's environment needs the workspace " \
+                      "sourced (devel/setup.bash) and python3-distributed" % text
                 refused.append("worker %s: %s" % (addr, why))
                 continue
             r["address"] = addr

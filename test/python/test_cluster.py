@@ -1,0 +1,149 @@
+"""assignment1.cluster: the in-process evaluation on a local Dask cluster of 2 workers (loopback)
+gives the CSV files of a plain evaluate_worlds run byte for byte, map keeps the task order and
+reports a failed task, the worker check refuses what it should, and no worker process is left
+after the cluster closes. Needs the package built (evaluate_worlds in the devel space) and
+python3-distributed."""
+import os
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+import cloudpickle
+
+from assignment1 import cluster
+
+# The workers cannot import this file (test/python is not on their path): its functions go by value.
+cloudpickle.register_pickle_by_value(sys.modules[__name__])
+
+FIRST_SEED, WORLDS, STARTS = 20000, 4, 2
+
+
+def square_or_fail(x):
+    if x == 3:
+        raise ValueError("task %d fails on purpose" % x)
+    time.sleep(0.05 * (5 - x))  # the later tasks finish first: the order must still be the tasks'
+    return x * x
+
+
+def pid():
+    return os.getpid()
+
+
+def alive(p):
+    try:
+        os.kill(p, 0)
+    except ProcessLookupError:
+        return False
+    return True
+
+
+class DaskClusterTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.evaluator = cluster.find_evaluator()
+        if cls.evaluator is None:
+            raise AssertionError("no evaluate_worlds: build the package and source the workspace's devel/setup.bash")
+        cls.tmp = tempfile.TemporaryDirectory(prefix="test_cluster_")
+        cls.runner = cluster.make_runner(workers=2, log=None)
+        cls.worker_pids = sorted(cls.runner.client.run(pid).values())
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.runner.close()
+        cls.tmp.cleanup()
+
+    def test_a_cluster_of_two_local_workers(self):
+        self.assertEqual(len(self.runner.workers()), 2)
+        self.assertTrue(all(w.startswith("tcp://127.0.0.1:") for w in self.runner.workers()), self.runner.workers())
+        self.assertEqual(len(set(self.worker_pids)), 2)
+        self.assertNotIn(os.getpid(), self.worker_pids)
+
+    def test_inprocess_evaluation_equals_a_plain_run(self):
+        plain = os.path.join(self.tmp.name, "plain")
+        os.makedirs(plain)
+        subprocess.run([self.evaluator, "--out", plain, "--first-seed", str(FIRST_SEED), "--worlds", str(WORLDS),
+                        "--starts", str(STARTS), "--jobs", "2"], check=True, stderr=subprocess.DEVNULL)
+        dask_out = os.path.join(self.tmp.name, "dask")
+        info = cluster.run_inprocess(self.evaluator, FIRST_SEED, WORLDS, STARTS, "centering", "circle_fit", dask_out,
+                                     self.runner)
+        self.assertEqual(info["tasks"], WORLDS)  # one task per world
+        for name, rows in (("runs.csv", WORLDS * STARTS), ("tables.csv", None)):
+            with open(os.path.join(plain, name)) as f:
+                expected = f.read()
+            with open(os.path.join(dask_out, name)) as f:
+                got = f.read()
+            lines = expected.splitlines()
+            if rows is not None:
+                self.assertEqual(len(lines), 1 + rows)
+            self.assertGreater(len(lines), WORLDS)
+            # Every column is deterministic (sim time, not wall time): the files are the same bytes.
+            self.assertEqual(got, expected, name)
+
+    def test_map_keeps_the_task_order_and_reports_a_failed_task(self):
+        got = self.runner.map(square_or_fail, [(x,) for x in range(5)], errors="return", with_host=True)
+        self.assertEqual([r for _, r in got if not isinstance(r, cluster.TaskFailed)], [0, 1, 4, 16])
+        host, failed = got[3]
+        self.assertIsInstance(failed, cluster.TaskFailed)
+        self.assertIn("ValueError: task 3 fails on purpose", failed.reason)
+        self.assertTrue(host)
+        with self.assertRaises(cluster.ClusterError) as e:
+            self.runner.map(square_or_fail, [(x,) for x in range(5)])
+        self.assertIn("task 3 fails on purpose", str(e.exception))
+        self.assertEqual(len(str(e.exception).splitlines()), 1)
+
+    def test_the_workers_check_refuses_a_missing_server_command(self):
+        reports = self.runner.check_workers(server_cmd="rosrun assignment1 evaluate_worlds --help")
+        self.assertEqual(len(reports), 2)
+        self.assertEqual({r["evaluator"] for r in reports}, {self.evaluator})
+        with self.assertRaises(cluster.ClusterError) as e:
+            self.runner.check_workers(server_cmd="rosrun assignment1 no_such_node")
+        self.assertIn("lacks the node no_such_node of package assignment1", str(e.exception))
+        self.assertIn("127.0.0.1", str(e.exception))
+
+    def test_z_no_worker_process_is_left_after_close(self):  # "z": the last test of the class, it closes it
+        self.runner.close()
+        deadline = time.time() + 20
+        while any(alive(p) for p in self.worker_pids) and time.time() < deadline:
+            time.sleep(0.2)
+        self.assertEqual([p for p in self.worker_pids if alive(p)], [])
+
+
+class CheckTest(unittest.TestCase):
+    def test_refusal(self):
+        here = {"version": "0.1.0", "commit": "a" * 40}
+        ok = dict(here, missing=[], host="h")
+        self.assertIsNone(cluster.refusal(ok, here))
+        self.assertIsNone(cluster.refusal(dict(ok, commit=None), here))  # no checkout there: the version only
+        self.assertIn("has other code", cluster.refusal(dict(ok, commit="b" * 40), here))
+        self.assertIn("0.0.9", cluster.refusal(dict(ok, version="0.0.9"), here))
+        self.assertIn("lacks the evaluate_worlds executable",
+                      cluster.refusal(dict(ok, missing=["the evaluate_worlds executable (build it)"]), here))
+
+    def test_this_package_has_a_version(self):
+        v = cluster.package_version()
+        with open(os.path.join(cluster.package_root(), "package.xml")) as f:
+            self.assertIn("<version>%s</version>" % v["version"], f.read())
+
+    def test_command_missing(self):
+        self.assertIsNone(cluster.command_missing("rosrun assignment1 evaluate_worlds"))
+        self.assertIsNone(cluster.command_missing(["env", "X=1"]))
+        self.assertIn("nosuchpkg", cluster.command_missing("rosrun nosuchpkg node"))
+        self.assertIn("no_such_command", cluster.command_missing("A=1 no_such_command --x"))
+
+    def test_chunks_cover_the_seeds_in_order(self):
+        self.assertEqual(cluster.seed_chunks(10, 5, 2), [(10, 2), (12, 2), (14, 1)])
+        self.assertEqual(cluster.seed_chunks(10, 3), [(10, 1), (11, 1), (12, 1)])
+
+    def test_local_runner_order_and_failure(self):
+        with cluster.LocalRunner(jobs=2, log=None) as r:
+            got = r.map(square_or_fail, [(x,) for x in range(5)], errors="return")
+            self.assertEqual([g for g in got if not isinstance(g, cluster.TaskFailed)], [0, 1, 4, 16])
+            self.assertIsInstance(got[3], cluster.TaskFailed)
+            with self.assertRaises(cluster.ClusterError):
+                r.map(square_or_fail, [(3,)])
+
+
+if __name__ == "__main__":
+    unittest.main()
