@@ -62,4 +62,6 @@
   <test_depend>python3-yaml</test_depend>
   <!-- test/python: the Python package's unit tests (catkin_add_nosetests) -->
   <test_depend>python3-nose</test_depend>
+  <!-- Dask distributed (evaluate on a cluster, test_cluster.py): Debian's python3-distributed has
+       no rosdep key in rosdistro's rosdep/python.yaml, so tools/install_deps installs it -->
 </package>
