@@ -5,8 +5,9 @@ evaluation split into Dask tasks.
     runner = make_runner(scheduler="tcp://HOST:8786")   # or workers=N (a local cluster), or neither
     with runner:
         run_inprocess(evaluator, 20000, 200, 2, "centering", "circle_fit", "eval/default", runner)
-        runner.check_workers(server_cmd="rosrun my_pkg my_server")
-        rows = runner.map(one_mission, [(cmd, seed, start, rtf, options), ...], errors="return", with_host=True)
+        cancel = runner.cancel_event()
+        rows = runner.map(server_eval.run_mission, [(cmd, seed, k, rtf, options, cancel) for ...],
+                          errors="return", with_host=True, server_cmd=cmd, on_result=print_row, cancel=cancel)
 
 `map` runs a picklable top-level function over a list of tasks (each a tuple of its positional
 arguments) and returns the results in task order. On a cluster, every worker is checked first
@@ -142,9 +143,18 @@ def command_missing(cmd):
     return None
 
 
+def server_commands(server_cmd):
+    """None, one shell command or several (a list or tuple of them) as a tuple of commands (hashable:
+    a key of the checks' record)."""
+    if not server_cmd:
+        return ()
+    return (server_cmd,) if isinstance(server_cmd, str) else tuple(server_cmd)
+
+
 def worker_report(server_cmd=None, evaluator_hint=None):
     """What this machine has (run on every worker by check_workers): a dict with its host, the
-    package's root, version and commit, the evaluator's path and, in `missing`, what it lacks."""
+    package's root, version and commit, the evaluator's path and, in `missing`, what it lacks.
+    `server_cmd`: one or several server commands; for them the missions need generate_world too."""
     root = package_root()
     report = {"host": socket.gethostname(), "pid": os.getpid(), "root": root}
     report.update(package_version(root))
@@ -155,8 +165,13 @@ def worker_report(server_cmd=None, evaluator_hint=None):
                        (PACKAGE, PACKAGE))
     if report["evaluator"] is None:
         missing.append("the %s executable (build the package in the workspace the worker has sourced)" % EVALUATOR)
-    if server_cmd:
-        lacks = command_missing(server_cmd)
+    commands = server_commands(server_cmd)
+    if commands:
+        lacks = command_missing(["rosrun", PACKAGE, "generate_world"])
+        if lacks:
+            missing.append(lacks)
+    for cmd in commands:
+        lacks = command_missing(cmd)
         if lacks:
             missing.append(lacks)
     report["missing"] = missing
@@ -181,23 +196,57 @@ def refusal(report, expect):
 
 
 @functools.lru_cache(maxsize=None)
-def _own_refusal(expect_items, server_cmd):
+def _own_refusal(expect_items, commands):
     expect = dict(expect_items)
-    return refusal(worker_report(server_cmd, expect.get("evaluator")), expect)
+    return refusal(worker_report(commands, expect.get("evaluator")), expect)
 
 
-def _call(fn, args, expect=None, server_cmd=None):
+def _call(fn, args, expect=None, commands=()):
     """One task on a worker: (host, result) or a TaskFailed. With `expect` (on a cluster) the worker
     checks itself once first, for workers that joined after check_workers."""
     host = socket.gethostname()
     if expect is not None:
-        why = _own_refusal(tuple(sorted(expect.items())), server_cmd)
+        why = _own_refusal(tuple(sorted(expect.items())), commands)
         if why:
             return TaskFailed(host, "worker refused: " + why)
     try:
         return host, fn(*args) if isinstance(args, tuple) else fn(args)
     except Exception as e:  # noqa: BLE001 - the caller decides: a failed row or the end of the run
         return TaskFailed(host, "%s: %s" % (type(e).__name__, one_line(e)))
+
+
+class ClusterEvent:
+    """A threading.Event's set() and is_set() across a Dask cluster (a distributed.Event by name),
+    to pass in a task's arguments as its `cancel`: the client sets it on Ctrl-C, the tasks see it
+    within a second (is_set asks the scheduler at most once a second, then holds a True)."""
+
+    def __init__(self, name, client=None):
+        self.name, self._client, self._event, self._last, self._seen = name, client, None, 0.0, False
+
+    def __getstate__(self):
+        return {"name": self.name}
+
+    def __setstate__(self, state):
+        self.__init__(state["name"])
+
+    def _get(self):
+        if self._event is None:
+            import distributed
+            self._event = distributed.Event(self.name, client=self._client or distributed.get_client())
+        return self._event
+
+    def set(self):
+        self._get().set()
+        self._seen = True
+
+    def is_set(self):
+        if not self._seen and time.time() - self._last >= 1.0:
+            self._last = time.time()
+            try:
+                self._seen = bool(self._get().is_set())
+            except Exception:  # noqa: BLE001 - no scheduler any more: nothing can set it now
+                pass
+        return self._seen
 
 
 # ---------------------------------------------------------------------------------------------
@@ -221,7 +270,7 @@ class Runner:
 
     def __init__(self, log=sys.stderr):
         self.log = log
-        self.checked = {}  # server command (None: the in-process missions) -> what its check passed with
+        self.checked = {}  # server commands (() for the in-process missions) -> what their check passed with
 
     def __enter__(self):
         return self
@@ -235,37 +284,87 @@ class Runner:
     def check_workers(self, server_cmd=None, evaluator_hint=None):
         raise NotImplementedError
 
-    def _run(self, fn, tasks, expect, server_cmd, progress):
+    def cancel_event(self):
+        """An event with set() and is_set() that the tasks of this runner can be given (as
+        server_eval.run_mission's `cancel`) and the caller sets to end them early."""
         raise NotImplementedError
 
-    def map(self, fn, tasks, errors="raise", with_host=False, label="tasks", server_cmd=None):
+    def _submit(self, fn, tasks, expect, commands):
+        raise NotImplementedError
+
+    def _completed(self, handles):
+        raise NotImplementedError
+
+    def _outcome(self, handle):
+        raise NotImplementedError
+
+    def _cancel(self, handles):
+        pass
+
+    def _wait(self, handles, seconds):
+        pass
+
+    def map(self, fn, tasks, errors="raise", with_host=False, label="tasks", server_cmd=None, on_result=None,
+            cancel=None, grace=60.0):
         """fn(*task) for every task (a tuple of arguments; anything else is one argument), results in
-        task order. `errors`: "raise" - the first failed task raises ClusterError, one line naming
-        its host and reason; "return" - its result is a TaskFailed. `with_host`: each result is
-        (host, result). `server_cmd`: what the late-joining workers check they can run too."""
+        task order.
+          errors: "raise" - the first failed task raises ClusterError, one line naming its host and
+                  reason, and the others are cancelled; "return" - its result is a TaskFailed.
+          with_host: each result is (host, result).
+          server_cmd: the server command(s) the tasks run: the workers are checked for them (and
+                  late-joining workers check themselves).
+          on_result(index, host, result): called as each task ends, in the order they end.
+          cancel: the event (cancel_event()) the tasks were given: on Ctrl-C it is set, the tasks
+                  running get `grace` seconds to end (their results still go to on_result), the
+                  others are cancelled, and KeyboardInterrupt goes on up."""
         if errors not in ("raise", "return"):
             raise ValueError("errors is 'raise' or 'return', not %r" % errors)
         tasks = list(tasks)
         if not tasks:
             return []
-        if isinstance(server_cmd, list):
-            server_cmd = tuple(server_cmd)  # a key of the checks' record
-        if self.distributed and server_cmd not in self.checked:
-            self.check_workers(server_cmd)
-        expect = self.checked[server_cmd] if self.distributed else None
-        out = []
-        for r in self._run(fn, tasks, expect, server_cmd, _Progress(label, len(tasks), self.log)):
-            if isinstance(r, TaskFailed):
-                if errors == "raise":
-                    self._cancel()
-                    raise ClusterError("a task failed %s" % r)
-                out.append((r.host, r) if with_host else r)
-            else:
-                out.append(r if with_host else r[1])
-        return out
+        commands = server_commands(server_cmd)
+        if self.distributed and commands not in self.checked:
+            self.check_workers(commands)
+        expect = self.checked[commands] if self.distributed else None
+        progress = _Progress(label, len(tasks), self.log)
+        handles = self._submit(fn, tasks, expect, commands)
+        index = {id(h): i for i, h in enumerate(handles)}
+        results = [None] * len(tasks)
 
-    def _cancel(self):
-        pass
+        def take(h):
+            i = index[id(h)]
+            r = results[i] = self._outcome(h)
+            progress.tick()
+            if on_result is not None:
+                on_result(i, r.host if isinstance(r, TaskFailed) else r[0], r if isinstance(r, TaskFailed) else r[1])
+            return r
+
+        try:
+            for h in self._completed(handles):
+                r = take(h)
+                if isinstance(r, TaskFailed):
+                    if r.reason.startswith("worker refused: "):
+                        raise ClusterError("a worker that joined after the check %s %s" %
+                                           (r.host, r.reason[len("worker refused: "):]))
+                    if errors == "raise":
+                        raise ClusterError("a task failed %s" % r)
+        except KeyboardInterrupt:
+            if cancel is not None:
+                cancel.set()
+                self._wait(handles, grace)
+                for i, h in enumerate(handles):
+                    if results[i] is None and self._done(h):
+                        take(h)
+            self._cancel(handles)
+            raise
+        except BaseException:
+            self._cancel(handles)
+            raise
+        return [(r.host, r) if isinstance(r, TaskFailed) else r for r in results] if with_host else \
+            [r if isinstance(r, TaskFailed) else r[1] for r in results]
+
+    def _done(self, handle):
+        return handle.done()
 
 
 class LocalRunner(Runner):
@@ -275,20 +374,41 @@ class LocalRunner(Runner):
     def __init__(self, jobs=0, log=sys.stderr):
         super().__init__(log)
         self.jobs = jobs or os.cpu_count() or 1
+        self._pool = None
+
+    def close(self):
+        if self._pool is not None:
+            self._pool.shutdown(wait=True, cancel_futures=True)
+            self._pool = None
 
     def check_workers(self, server_cmd=None, evaluator_hint=None):
         """The same check on this machine: a ClusterError if it lacks what the missions need."""
-        r = worker_report(server_cmd, evaluator_hint)
+        r = worker_report(server_commands(server_cmd), evaluator_hint)
         if r["missing"]:
             raise ClusterError("this machine (%s) lacks %s" % (r["host"], "; and ".join(r["missing"])))
         return [r]
 
-    def _run(self, fn, tasks, expect, server_cmd, progress):
-        with concurrent.futures.ThreadPoolExecutor(max_workers=self.jobs) as pool:
-            futures = [pool.submit(_call, fn, t) for t in tasks]
-            for f in concurrent.futures.as_completed(futures):
-                progress.tick()
-            return [f.result() for f in futures]
+    def cancel_event(self):
+        import threading
+        return threading.Event()
+
+    def _submit(self, fn, tasks, expect, commands):
+        if self._pool is None:
+            self._pool = concurrent.futures.ThreadPoolExecutor(max_workers=self.jobs)
+        return [self._pool.submit(_call, fn, t) for t in tasks]
+
+    def _completed(self, handles):
+        return concurrent.futures.as_completed(handles)
+
+    def _outcome(self, handle):
+        return handle.result()  # _call returns a TaskFailed rather than raise
+
+    def _cancel(self, handles):
+        for h in handles:
+            h.cancel()
+
+    def _wait(self, handles, seconds):
+        concurrent.futures.wait(handles, timeout=seconds)
 
 
 class DaskRunner(Runner):
@@ -308,7 +428,6 @@ class DaskRunner(Runner):
             raise ClusterError("Dask distributed is not installed here: apt-get install python3-distributed "
                                "(tools/install_deps installs it)")
         self._distributed, self.cluster, self.client = distributed, None, None
-        self._futures = []
         try:
             if workers:
                 self.cluster = distributed.LocalCluster(
@@ -332,7 +451,6 @@ class DaskRunner(Runner):
             raise
 
     def close(self):
-        self._cancel()
         if self.client is not None:
             self.client.close()
             self.client = None
@@ -340,21 +458,19 @@ class DaskRunner(Runner):
             self.cluster.close()
             self.cluster = None
 
-    def _cancel(self):
-        if self._futures and self.client is not None:
-            self.client.cancel(self._futures)
-        self._futures = []
-
     def workers(self):
         return sorted(self.client.scheduler_info()["workers"])
+
+    def cancel_event(self):
+        import uuid
+        return ClusterEvent("assignment1-cancel-" + uuid.uuid4().hex, client=self.client)
 
     def check_workers(self, server_cmd=None, evaluator_hint=None):
         """Runs worker_report on every worker: ClusterError with one line naming the first worker
         refused (its host and what it lacks or has other), else one line on the log and the reports."""
-        if isinstance(server_cmd, list):
-            server_cmd = tuple(server_cmd)
+        commands = server_commands(server_cmd)
         expect = package_version()
-        replies = self.client.run(worker_report, server_cmd, evaluator_hint, on_error="return")
+        replies = self.client.run(worker_report, commands, evaluator_hint, on_error="return")
         if not replies:
             raise ClusterError("the Dask scheduler at %s has no worker" % self.address)
         reports, refused = [], []
@@ -381,33 +497,36 @@ class DaskRunner(Runner):
         if self.log:
             print("cluster: %d workers at %s (%s), all with %s and %s%s" %
                   (len(reports), self.address, ", ".join("%s: %d" % kv for kv in sorted(hosts.items())),
-                   describe(expect), EVALUATOR, " and the server command" if server_cmd else ""),
+                   describe(expect), EVALUATOR, " and the server command(s)" if commands else ""),
                   file=self.log, flush=True)
-        self.checked[server_cmd] = dict(expect, evaluator=evaluator_hint)
+        self.checked[commands] = dict(expect, evaluator=evaluator_hint)
         return reports
 
-    def _run(self, fn, tasks, expect, server_cmd, progress):
+    def _submit(self, fn, tasks, expect, commands):
         # pure=False: two equal tasks (the same mission twice) are two runs, not one shared result.
-        self._futures = [self.client.submit(_call, fn, t, expect, server_cmd, pure=False) for t in tasks]
-        index = {f.key: i for i, f in enumerate(self._futures)}
-        results = [None] * len(tasks)
-        for f in self._distributed.as_completed(self._futures, loop=self.client.loop):
-            i = index[f.key]
-            if f.status == "finished":
-                results[i] = f.result()
-            else:  # the task's workers died too often (KilledWorker), or it was cancelled
-                try:
-                    e = f.exception()
-                except BaseException as cancelled:  # noqa: BLE001 - a cancelled future raises here
-                    e = cancelled
-                results[i] = TaskFailed("?", "%s: %s" % (type(e).__name__, one_line(e)))
-            progress.tick()
-            if isinstance(results[i], TaskFailed) and results[i].reason.startswith("worker refused"):
-                self._cancel()
-                raise ClusterError("a worker joined after the check and was refused: on %s" %
-                                   results[i].reason.replace("worker refused: ", results[i].host + ": ", 1))
-        self._futures = []
-        return results
+        return [self.client.submit(_call, fn, t, expect, commands, pure=False) for t in tasks]
+
+    def _completed(self, handles):
+        return self._distributed.as_completed(handles, loop=self.client.loop)
+
+    def _outcome(self, f):
+        if f.status == "finished":
+            return f.result()
+        try:  # the task's workers died too often (KilledWorker), or it was cancelled
+            e = f.exception()
+        except BaseException as cancelled:  # noqa: BLE001 - a cancelled future raises here
+            e = cancelled
+        return TaskFailed("?", "%s: %s" % (type(e).__name__, one_line(e)))
+
+    def _cancel(self, handles):
+        if self.client is not None:
+            self.client.cancel([h for h in handles if not h.done()])
+
+    def _wait(self, handles, seconds):
+        # (distributed.wait would need a default client: this one is not, so that two runners can coexist)
+        deadline = time.time() + seconds
+        while time.time() < deadline and not all(h.done() for h in handles):
+            time.sleep(0.1)
 
 
 def make_runner(scheduler=None, workers=0, jobs=0, log=sys.stderr):

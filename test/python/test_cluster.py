@@ -7,6 +7,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 import unittest
 
@@ -29,6 +30,16 @@ def square_or_fail(x):
 
 def pid():
     return os.getpid()
+
+
+def until_cancelled(cancel, seconds):
+    """A long task that ends when `cancel` is set, as server_eval.run_mission does."""
+    end = time.time() + seconds
+    while time.time() < end:
+        if cancel.is_set():
+            return "cancelled"
+        time.sleep(0.05)
+    return "not cancelled in %g s" % seconds
 
 
 def alive(p):
@@ -92,6 +103,26 @@ class DaskClusterTest(unittest.TestCase):
             self.runner.map(square_or_fail, [(x,) for x in range(5)])
         self.assertIn("task 3 fails on purpose", str(e.exception))
         self.assertEqual(len(str(e.exception).splitlines()), 1)
+
+    def test_a_cancel_event_reaches_the_tasks(self):
+        cancel = self.runner.cancel_event()
+        threading.Timer(1.0, cancel.set).start()
+        started = time.time()
+        self.assertEqual(self.runner.map(until_cancelled, [(cancel, 30), (cancel, 30)]), ["cancelled", "cancelled"])
+        self.assertLess(time.time() - started, 15)
+
+    def test_ctrl_c_sets_the_event_and_lets_the_running_tasks_end(self):
+        cancel, seen = self.runner.cancel_event(), []
+
+        def on_result(i, host, result):  # Ctrl-C as the first task ends: the other still runs
+            seen.append((i, result))
+            if len(seen) == 1:
+                raise KeyboardInterrupt
+
+        with self.assertRaises(KeyboardInterrupt):
+            self.runner.map(until_cancelled, [(cancel, 0), (cancel, 30)], on_result=on_result, cancel=cancel)
+        self.assertTrue(cancel.is_set())
+        self.assertEqual(sorted(seen), [(0, "not cancelled in 0 s"), (1, "cancelled")])
 
     def test_the_workers_check_refuses_a_missing_server_command(self):
         reports = self.runner.check_workers(server_cmd="rosrun assignment1 evaluate_worlds --help")
