@@ -108,14 +108,15 @@ def server(a, out):
         print("== --server: skipped (this checkout has no assignment1.server_eval)")
         return
     missions = a.server_missions
-    print("== --server %r (assignment1.server_eval.run_mission), %d missions %d at a time (a thread pool), "
-          "seeds %d.., start 0" % (a.server, missions, a.server_jobs, a.first_seed))
+    print("== --server %r (assignment1.server_eval.run_mission), %d missions %d at a time (%s), seeds %d.., start 0" %
+          (a.server, missions, a.server_jobs, "a local Dask cluster" if a.server_dask else "a thread pool", a.first_seed))
     for rtf in a.rtf:
         others = Others()
         cpu0, t0 = children_cpu(), time.time()
-        with cluster.LocalRunner(jobs=a.server_jobs, log=None) as runner:
-            rows = runner.map(server_eval.run_mission,
-                              [(a.server, a.first_seed + i, 0, rtf, {}) for i in range(missions)], errors="return")
+        kw = {"workers": a.server_jobs} if a.server_dask else {"jobs": a.server_jobs}
+        with cluster.make_runner(log=None, **kw) as runner:
+            rows = runner.map(server_eval.run_mission, [(a.server, a.first_seed + i, 0, rtf, {}) for i in range(missions)],
+                              errors="return", server_cmd=a.server)
         wall, cpu = time.time() - t0, children_cpu() - cpu0
         runs = [r["run"] for r in rows if isinstance(r, dict)]
         states = {}
@@ -129,6 +130,9 @@ def server(a, out):
                ", ".join("%d %s" % (n, s) for s, n in sorted(states.items())),
                mission_wall[len(mission_wall) // 2] if mission_wall else float("nan"),
                "%.2f" % achieved[len(achieved) // 2] if achieved else "-", cpu / missions, others.text()))
+        failed = [r["reason"] for r in runs if r["state"] != "SUCCEEDED"] + [str(r) for r in rows if not isinstance(r, dict)]
+        if failed:
+            print("  a failure's reason: %s" % failed[0])
 
 
 def main():
@@ -137,10 +141,13 @@ def main():
     p.add_argument("--worlds", type=int, default=20)
     p.add_argument("--starts", type=int, default=2)
     p.add_argument("--workers", default="1,2", help="the local clusters' sizes (default 1,2)")
+    p.add_argument("--no-inprocess", action="store_true", help="only the server's missions")
     p.add_argument("--server", default="", help="also a server command's missions, e.g. 'rosrun assignment1 server'")
     p.add_argument("--rtf", default="1,3", help="the server missions' real-time factors (default 1,3)")
     p.add_argument("--server-missions", type=int, default=2, help="server missions per rtf (default 2)")
     p.add_argument("--server-jobs", type=int, default=2, help="server missions at a time (default 2)")
+    p.add_argument("--server-dask", action="store_true", help="the server's missions on a local Dask cluster of "
+                   "--server-jobs workers (default: a thread pool)")
     a = p.parse_args()
     a.workers = [int(w) for w in a.workers.split(",") if w]
     a.rtf = [float(r) for r in a.rtf.split(",") if r]
@@ -150,7 +157,8 @@ def main():
     out = tempfile.mkdtemp(prefix="bench_evaluate_")
     try:
         print("== machine: %s, %d cores; %s" % (socket.gethostname(), os.cpu_count() or 1, machine_line()))
-        inprocess(a, evaluator, out)
+        if not a.no_inprocess:
+            inprocess(a, evaluator, out)
         if a.server:
             server(a, out)
         print("== after: %s" % machine_line())

@@ -603,7 +603,8 @@ def run_inprocess(evaluator, first_seed, worlds, starts, law, detector, out_fold
         if rc != 0:
             raise ClusterError("%s exited with %d" % (EVALUATOR, rc))
         return {"tasks": 1, "hosts": {socket.gethostname(): 1}}
-    runner.check_workers(evaluator_hint=evaluator)
+    if () not in runner.checked:  # once a runner: evaluate's methods run one after the other on it
+        runner.check_workers(evaluator_hint=evaluator)
     tasks = [(evaluator, s, n, starts, law, detector, control_law) for s, n in seed_chunks(first_seed, worlds,
                                                                                           worlds_per_task)]
     done = runner.map(evaluate_chunk, tasks, errors="raise", with_host=True,
