@@ -21,10 +21,12 @@ import logging
 import os
 import shlex
 import shutil
+import signal
 import socket
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 
 PACKAGE = "assignment1"
@@ -389,7 +391,6 @@ class LocalRunner(Runner):
         return [r]
 
     def cancel_event(self):
-        import threading
         return threading.Event()
 
     def _submit(self, fn, tasks, expect, commands):
@@ -430,9 +431,22 @@ class DaskRunner(Runner):
         self._distributed, self.cluster, self.client = distributed, None, None
         try:
             if workers:
-                self.cluster = distributed.LocalCluster(
-                    n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
-                    dashboard_address=None, silence_logs=logging.ERROR)
+                # No dashboard (it needs bokeh), and the scheduler's HTTP server on a free loopback
+                # port (its default, 8787, may be another cluster's).
+                # The worker processes ignore SIGINT (they inherit it ignored): Ctrl-C in a terminal
+                # goes to the whole process group, and a worker that took it would stop its event
+                # loop with a mission running; the client alone handles it (map's `cancel`).
+                restore = None
+                if threading.current_thread() is threading.main_thread():
+                    restore = signal.signal(signal.SIGINT, signal.SIG_IGN)
+                try:
+                    self.cluster = distributed.LocalCluster(
+                        n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
+                        dashboard_address="127.0.0.1:0", scheduler_kwargs={"dashboard": False},
+                        silence_logs=logging.ERROR)
+                finally:
+                    if restore is not None:
+                        signal.signal(signal.SIGINT, restore)
                 self.client = distributed.Client(self.cluster, set_as_default=False)
                 self.address = self.cluster.scheduler_address
             else:

@@ -4,6 +4,7 @@ reports a failed task, the worker check refuses what it should, and no worker pr
 after the cluster closes. Needs the package built (evaluate_worlds in the devel space) and
 python3-distributed."""
 import os
+import signal
 import subprocess
 import sys
 import tempfile
@@ -139,6 +140,61 @@ class DaskClusterTest(unittest.TestCase):
         while any(alive(p) for p in self.worker_pids) and time.time() < deadline:
             time.sleep(0.2)
         self.assertEqual([p for p in self.worker_pids if alive(p)], [])
+
+
+CTRL_C_CHILD = """
+import os, signal, sys, time
+from assignment1 import cluster
+
+def until_cancelled(cancel, path):  # (in __main__: the workers get it by value)
+    end = time.time() + 60
+    while time.time() < end:
+        if cancel.is_set():
+            open(path, "w").write("ended")
+            return "cancelled"
+        time.sleep(0.05)
+    return "not cancelled"
+
+if __name__ == "__main__":
+    signal.signal(signal.SIGINT, signal.default_int_handler)  # as in a terminal, even if started in the background
+    with cluster.make_runner(workers=2, log=None) as runner:
+        cancel = runner.cancel_event()
+        print("workers", *runner.client.run(os.getpid).values(), flush=True)
+        try:
+            runner.map(until_cancelled, [(cancel, os.path.join(sys.argv[1], "task%d" % i)) for i in range(2)],
+                       cancel=cancel, on_result=lambda i, host, r: print("result", i, r, flush=True))
+        except KeyboardInterrupt:
+            print("interrupted", flush=True)
+    print("closed", flush=True)
+"""
+
+
+class CtrlCTest(unittest.TestCase):
+    def test_ctrl_c_to_the_process_group_ends_the_tasks_cleanly(self):
+        # A terminal's Ctrl-C goes to every process of the group, the local workers too: they must
+        # leave it to the client, which sets the cancel event and lets the running tasks end.
+        with tempfile.TemporaryDirectory(prefix="test_cluster_ctrl_c_") as tmp:
+            script = os.path.join(tmp, "child.py")
+            with open(script, "w") as f:
+                f.write(CTRL_C_CHILD)
+            child = subprocess.Popen([sys.executable, script, tmp], stdout=subprocess.PIPE, text=True,
+                                     start_new_session=True)
+            try:
+                workers = [int(p) for p in child.stdout.readline().split()[1:]]
+                self.assertEqual(len(workers), 2)
+                time.sleep(1.5)  # the tasks run
+                os.killpg(child.pid, signal.SIGINT)
+                out, _ = child.communicate(timeout=60)
+            finally:
+                if child.poll() is None:
+                    os.killpg(child.pid, signal.SIGKILL)
+            self.assertEqual(sorted(out.split("\n")[:-1]), ["closed", "interrupted", "result 0 cancelled",
+                                                             "result 1 cancelled"], out)
+            self.assertEqual(sorted(os.listdir(tmp)), ["child.py", "task0", "task1"])
+            deadline = time.time() + 20
+            while any(alive(p) for p in workers) and time.time() < deadline:
+                time.sleep(0.2)
+            self.assertEqual([p for p in workers if alive(p)], [])
 
 
 class CheckTest(unittest.TestCase):
