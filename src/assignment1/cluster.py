@@ -217,6 +217,17 @@ def _call(fn, args, expect=None, commands=()):
         return TaskFailed(host, "%s: %s" % (type(e).__name__, one_line(e)))
 
 
+def _call_pickled(payload, args, expect=None, commands=()):
+    """_call with the function as cloudpickle's bytes (DaskRunner's tasks)."""
+    import cloudpickle
+    try:
+        fn = cloudpickle.loads(payload)
+    except Exception as e:  # noqa: BLE001 - e.g. a module this worker cannot import
+        return TaskFailed(socket.gethostname(), "cannot load the task's function: %s: %s" % (type(e).__name__,
+                                                                                               one_line(e)))
+    return _call(fn, args, expect, commands)
+
+
 class ClusterEvent:
     """A threading.Event's set() and is_set() across a Dask cluster (a distributed.Event by name),
     to pass in a task's arguments as its `cancel`: the client sets it on Ctrl-C, the tasks see it
@@ -517,8 +528,13 @@ class DaskRunner(Runner):
         return reports
 
     def _submit(self, fn, tasks, expect, commands):
-        # pure=False: two equal tasks (the same mission twice) are two runs, not one shared result.
-        return [self.client.submit(_call, fn, t, expect, commands, pure=False) for t in tasks]
+        # The function through cloudpickle itself: Dask pickles a task's arguments by reference, so
+        # a function of a module the workers cannot import (registered with
+        # cloudpickle.register_pickle_by_value) would not reach them; an importable one still goes
+        # by reference. pure=False: two equal tasks (the same mission twice) are two runs.
+        import cloudpickle
+        payload = cloudpickle.dumps(fn)
+        return [self.client.submit(_call_pickled, payload, t, expect, commands, pure=False) for t in tasks]
 
     def _completed(self, handles):
         return self._distributed.as_completed(handles, loop=self.client.loop)
