@@ -14,7 +14,13 @@ says whether they agree with the in-process runs.
 With --server CMD (repeatable), each world x start is a mission of CMD instead, any command that
 starts an Info action server at /info: a fresh master, the simulator and move_base_lite paced at
 --rtf, CMD, the seed's goal (assignment1.server_eval); per server the same files, and a
-side-by-side summary of the servers."""
+side-by-side summary of the servers.
+
+  rosrun assignment1 evaluate --workers 2 ...   |   --scheduler tcp://HOST:8786 ...
+
+Either way, with --workers N (a local Dask cluster) or --scheduler ADDR (a running one), the
+missions go to Dask workers (assignment1.cluster, doc/distributed.md): the in-process runs.csv and
+tables.csv are the same bytes as a plain run's; a --server row names the host that ran it."""
 import argparse
 import csv
 import json
@@ -26,12 +32,11 @@ import signal
 import subprocess
 import sys
 import tempfile
-import threading
 import time
 
 from assignment1.cli import OneLineParser
 from assignment1.scoring import TrueTable, score_tables
-from assignment1 import server_eval
+from assignment1 import cluster, server_eval
 
 METHODS = {"default": ("centering", "circle_fit"), "report": ("report", "report")}
 TARGETS = "targets for the default methods: success 100 %, 0 collisions, recall 1.0, precision 1.0, p95 error <= 2 cm"
@@ -317,41 +322,48 @@ def interrupted(signum, frame):
     raise KeyboardInterrupt
 
 
-def evaluate_servers(a):
-    """--server: every mission of every server through a local thread pool, then the files."""
-    import concurrent.futures
+def evaluate_servers(a, runner):
+    """--server: every mission of every server through `runner` (a thread pool or Dask), then the files."""
     servers = a.server
     tasks = server_eval.mission_tasks(servers, a.first_seed, a.worlds, a.starts)
     options = {"law": a.law, "action": a.action, "result_frame": a.result_frame, "server_timeout": a.server_timeout,
-               "accept_timeout": a.accept_timeout, "time_limit": a.time_limit, "bin_dir": SCRIPT_DIR or ""}
-    jobs = a.jobs or max(1, (os.cpu_count() or 1) // 2)  # a mission at rtf 5 takes about half a core
+               "accept_timeout": a.accept_timeout, "time_limit": a.time_limit,
+               "bin_dir": "" if runner.distributed else SCRIPT_DIR or ""}  # a worker finds its own by rospack
     os.makedirs(a.out, exist_ok=True)
-    print("evaluate: %d server(s) on %d worlds x %d starts at rtf %g, %d at a time" %
-          (len(servers), a.worlds, a.starts, a.rtf, jobs), file=sys.stderr)
-    cancel = threading.Event()
+    where = ("%d at a time" % runner.jobs) if not runner.distributed else "on the Dask cluster's workers"
+    print("evaluate: %d server(s) on %d worlds x %d starts at rtf %g, %s" %
+          (len(servers), a.worlds, a.starts, a.rtf, where), file=sys.stderr)
+    cancel = runner.cancel_event()
+    done = [0]
+
+    def result_of(task, host, r):
+        if isinstance(r, cluster.TaskFailed):
+            cmd, seed, k = task
+            return server_eval.failed_result(cmd, seed, k, a.rtf, host, "the task failed: " + r.reason, options)
+        return r
+
+    def said(i, host, r):
+        run = result_of(tasks[i], host, r)["run"]
+        done[0] += 1
+        print("evaluate: [%d/%d] server%d seed %s start %s on %s: %s%s (%s s)" %
+              (done[0], len(tasks), servers.index(tasks[i][0]) + 1, run["seed"], run["start"], host, run["state"],
+               ": " + run["reason"] if run["reason"] else "", run["mission_wall_s"]), file=sys.stderr)
+
     previous = signal.signal(signal.SIGTERM, interrupted)
-    pool = concurrent.futures.ThreadPoolExecutor(max_workers=jobs)
-    started, results = time.time(), []
+    started = time.time()
     try:
-        futures = [pool.submit(server_eval.run_mission, cmd, seed, k, a.rtf, options, cancel) for cmd, seed, k in tasks]
-        for f in concurrent.futures.as_completed(futures):
-            r = f.result()
-            results.append(r)
-            run = r["run"]
-            print("evaluate: [%d/%d] server%d seed %s start %s: %s%s (%s s)" %
-                  (len(results), len(tasks), servers.index(r["server"]) + 1, run["seed"], run["start"], run["state"],
-                   ": " + run["reason"] if run["reason"] else "", run["mission_wall_s"]), file=sys.stderr)
+        answers = runner.map(server_eval.run_mission, [(cmd, seed, k, a.rtf, options, cancel) for cmd, seed, k in tasks],
+                             errors="return", with_host=True, label="missions", server_cmd=servers, on_result=said,
+                             cancel=cancel)
     except KeyboardInterrupt:
-        cancel.set()
-        print("evaluate: interrupted: ending the running missions and their processes", file=sys.stderr)
-        pool.shutdown(wait=True, cancel_futures=True)
+        print("evaluate: interrupted: the running missions ended their processes", file=sys.stderr)
         return 130
     finally:
-        pool.shutdown(wait=True)
         signal.signal(signal.SIGTERM, previous)
+    results = [result_of(t, host, r) for t, (host, r) in zip(tasks, answers)]
     lines = write_server_results(a.out, servers, results, a.rtf)
-    lines.append("worlds: seeds %d-%d, %d start(s) each, %d missions in %.0f s of wall time, %d at a time" %
-                 (a.first_seed, a.first_seed + a.worlds - 1, a.starts, len(tasks), time.time() - started, jobs))
+    lines.append("worlds: seeds %d-%d, %d start(s) each, %d missions in %.0f s of wall time, %s" %
+                 (a.first_seed, a.first_seed + a.worlds - 1, a.starts, len(tasks), time.time() - started, where))
     with open(os.path.join(a.out, "summary.txt"), "a") as f:
         f.write(lines[-1] + "\n")
     print("\n".join(lines))
@@ -389,7 +401,15 @@ def main(script=None):
                    help="wall time for the goal to become active (default 10)")
     g.add_argument("--time-limit", type=float, metavar="SEC",
                    help="sim time from the goal to its result (default 300; a wall-time backstop follows from it)")
+    g = p.add_argument_group("on many machines (doc/distributed.md)")
+    g.add_argument("--workers", type=int, default=0, metavar="N",
+                   help="the missions on a local Dask cluster of N worker processes")
+    g.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="the missions on a running Dask cluster's workers")
     a = p.parse_args()
+    if a.workers < 0 or (a.workers and a.scheduler):
+        fail("--workers wants a number >= 1, and excludes --scheduler")
+    if (a.workers or a.scheduler) and a.nodes:
+        fail("--nodes runs on this machine: not with --workers or --scheduler")
     if a.worlds < 1 or a.starts < 1 or a.first_seed < 0 or a.jobs < 0 or a.nodes < 0 or a.nodes > a.worlds:
         fail("--worlds and --starts must be >= 1, --first-seed, --jobs >= 0, --nodes from 0 to --worlds")
     server_options = {"rtf": 1.0, "law": 1, "action": "info", "result_frame": "auto", "server_timeout": 30.0,
@@ -410,38 +430,50 @@ def main(script=None):
             fail("--server-timeout, --accept-timeout and --time-limit must be > 0")
         if not a.action.strip("/") or not a.result_frame.strip("/"):
             fail("--action and --result-frame must not be empty")
-        return evaluate_servers(a)
+        jobs = a.jobs or max(1, (os.cpu_count() or 1) // 2)  # a mission at rtf 5 takes about half a core
+        return with_runner(a, jobs, lambda runner: evaluate_servers(a, runner))
     if given:
         fail("--%s is for --server only (the in-process evaluation has no clock, server or goal to set)" %
              given[0].replace("_", "-"))
     methods = [m.strip() for m in (a.methods or "default,report").split(",") if m.strip()]
     if not methods or any(m not in METHODS for m in methods):
         fail("--methods takes default and/or report, not %r" % a.methods)
+    return with_runner(a, a.jobs, lambda runner: evaluate_inprocess(a, methods, runner))
+
+
+def with_runner(a, jobs, work):
+    """work(runner) with the runner of --workers / --scheduler (else this machine's `jobs`
+    threads), closed after; a cluster's failure is one line."""
+    try:
+        with cluster.make_runner(scheduler=a.scheduler, workers=a.workers, jobs=jobs) as runner:
+            return work(runner)
+    except cluster.ClusterError as e:
+        fail(str(e), 1)
+
+
+def evaluate_inprocess(a, methods, runner):
     os.makedirs(a.out, exist_ok=True)
     evaluator = executable("evaluate_worlds")
     results, lines, report = {}, [], {}
     for m in methods:
         law, detector = METHODS[m]
         folder = os.path.join(a.out, m)
-        os.makedirs(folder, exist_ok=True)
         started = time.time()
-        cmd = [evaluator, "--out", folder, "--first-seed", str(a.first_seed), "--worlds", str(a.worlds),
-               "--starts", str(a.starts), "--law", law, "--detector", detector]
-        if a.jobs:
-            cmd += ["--jobs", str(a.jobs)]
         print("evaluate: %s methods (law %s, detector %s) on %d worlds x %d starts" % (m, law, detector, a.worlds, a.starts),
               file=sys.stderr)
-        rc = subprocess.run(cmd).returncode
-        if rc != 0:
-            fail("evaluate_worlds exited with %d" % rc, 1)
+        ran = cluster.run_inprocess(evaluator, a.first_seed, a.worlds, a.starts, law, detector, folder, runner)
         runs, tables = read_csv(os.path.join(folder, "runs.csv")), read_csv(os.path.join(folder, "tables.csv"))
         results[m] = (runs, tables)
         report[m] = summarize(runs, tables)
         report[m]["wall_s"] = time.time() - started
+        report[m]["hosts"] = ran["hosts"]
         lines += summary_lines("%s (law %s, detector %s), %.0f s of wall time" % (m, law, detector, report[m]["wall_s"]),
                                report[m])
     lines.append(TARGETS)
     lines.append("worlds: seeds %d-%d, %d start(s) each" % (a.first_seed, a.first_seed + a.worlds - 1, a.starts))
+    if runner.distributed:
+        hosts = report[methods[0]]["hosts"]
+        lines.append("on the Dask cluster: %s" % ", ".join("%s %d worlds" % (h, n) for h, n in sorted(hosts.items())))
     if a.nodes:
         runs, tables = results.get("default", next(iter(results.values())))
         lines += compare_on_nodes(a.out, a.first_seed, a.nodes, runs, tables)
@@ -454,4 +486,3 @@ def main(script=None):
     print("written: %s (runs.csv and tables.csv per method), summary.txt, summary.json%s" %
           (a.out, ", " + os.path.basename(picture) if picture else ""))
     return 0
-

@@ -99,6 +99,14 @@ def run_mission(server_cmd, seed, start_index, rtf, options=None, cancel=None):
     return _rows(server_cmd, host, seed, start_index, rtf, opts, world, truth_run, truth_tables, outcome)
 
 
+def failed_result(server_cmd, seed, start_index, rtf, host, reason, options=None):
+    """The result of a mission whose task never returned one (it raised on its worker, or the
+    worker was lost more often than the cluster retries): an ERROR row with the reason."""
+    opts = dict(DEFAULTS, **(options or {}))
+    outcome = _failed("ERROR", reason, mission_wall_s=0.0)
+    return _rows(server_cmd, host, seed, start_index, rtf, opts, None, None, [], outcome)
+
+
 # ---- the world and its truth ----
 
 def _executable(name, bin_dir):

@@ -232,5 +232,36 @@ class CheckTest(unittest.TestCase):
                 r.map(square_or_fail, [(3,)])
 
 
+class EvaluateCommandTest(unittest.TestCase):
+    """`rosrun assignment1 evaluate` itself: --workers 2 gives a plain run's files, and the
+    cluster's options are checked before anything runs."""
+
+    def evaluate(self, *args):
+        return subprocess.run(["rosrun", "assignment1", "evaluate", "--first-seed", str(FIRST_SEED), "--worlds",
+                               str(WORLDS), "--starts", str(STARTS), "--methods", "default", *args],
+                              capture_output=True, text=True, timeout=300)
+
+    def test_two_workers_give_the_plain_runs_files(self):
+        with tempfile.TemporaryDirectory() as plain, tempfile.TemporaryDirectory() as dask:
+            p = self.evaluate("--out", plain)
+            self.assertEqual(p.returncode, 0, p.stderr[-2000:])
+            d = self.evaluate("--out", dask, "--workers", "2")
+            self.assertEqual(d.returncode, 0, d.stderr[-2000:])
+            self.assertIn("on the Dask cluster: ", d.stdout)
+            for name in ("runs.csv", "tables.csv"):
+                with open(os.path.join(plain, "default", name), "rb") as a, \
+                        open(os.path.join(dask, "default", name), "rb") as b:
+                    self.assertEqual(a.read(), b.read(), name)
+
+    def test_bad_cluster_options_are_one_line(self):
+        with tempfile.TemporaryDirectory() as out:
+            for args in (["--workers", "-1"], ["--workers", "2", "--scheduler", "tcp://127.0.0.1:1"],
+                         ["--workers", "2", "--nodes", "1"]):
+                p = self.evaluate("--out", out, *args)
+                self.assertEqual(p.returncode, 2, args)
+                self.assertEqual(len(p.stderr.strip().splitlines()), 1, p.stderr)
+                self.assertTrue(p.stderr.startswith("evaluate: "), p.stderr)
+
+
 if __name__ == "__main__":
     unittest.main()
