@@ -19,6 +19,7 @@ import functools
 import hashlib
 import logging
 import os
+import re
 import shlex
 import shutil
 import signal
@@ -121,7 +122,10 @@ def command_missing(cmd):
     """What this machine lacks to run the command `cmd` (a string or a list of words): None if
     nothing. `rosrun PKG NODE`: the package (rospack find) and its node; `roslaunch PKG FILE`: the
     package and the launch file; anything else: its first word on PATH (after VAR=value words)."""
-    words = shlex.split(cmd) if isinstance(cmd, str) else list(cmd)
+    try:
+        words = shlex.split(cmd) if isinstance(cmd, str) else list(cmd)
+    except ValueError as e:
+        return "a server command that cannot be parsed (%s): %s" % (e, cmd)
     while words and "=" in words[0] and not words[0].startswith(("/", ".")):
         words = words[1:]
     if not words:
@@ -317,6 +321,10 @@ class Runner:
     def _wait(self, handles, seconds):
         pass
 
+    def _cancel_queued(self, handles):
+        """Cancels the tasks not started yet, where that can be told (a Dask task that starts after
+        the cancel event is set ends at once: server_eval.run_mission looks at it first)."""
+
     def map(self, fn, tasks, errors="raise", with_host=False, label="tasks", server_cmd=None, on_result=None,
             cancel=None, grace=60.0):
         """fn(*task) for every task (a tuple of arguments; anything else is one argument), results in
@@ -364,6 +372,7 @@ class Runner:
         except KeyboardInterrupt:
             if cancel is not None:
                 cancel.set()
+                self._cancel_queued(handles)  # only the running tasks get the grace
                 self._wait(handles, grace)
                 for i, h in enumerate(handles):
                     if results[i] is None and self._done(h):
@@ -422,6 +431,10 @@ class LocalRunner(Runner):
     def _wait(self, handles, seconds):
         concurrent.futures.wait(handles, timeout=seconds)
 
+    def _cancel_queued(self, handles):
+        for h in handles:
+            h.cancel()  # a running future cannot be cancelled: it goes on to its end
+
 
 class DaskRunner(Runner):
     """A Dask distributed cluster: `scheduler` "tcp://HOST:PORT" (a running scheduler and its
@@ -471,6 +484,13 @@ class DaskRunner(Runner):
                 except (TimeoutError, getattr(distributed, "TimeoutError", TimeoutError), OSError):
                     raise ClusterError("no worker joined the Dask scheduler at %s in %d s (start some with "
                                        "`dask worker %s --nthreads 1`)" % (scheduler, join_timeout, scheduler))
+        except ClusterError:
+            self.close()
+            raise
+        except Exception as e:  # a malformed address, a local cluster that cannot start: one line
+            self.close()
+            raise ClusterError("cannot start the Dask client for %s: %s" %
+                               (scheduler or "a local cluster of %d workers" % workers, one_line(e)))
         except BaseException:
             self.close()
             raise
@@ -559,6 +579,15 @@ class DaskRunner(Runner):
             time.sleep(0.1)
 
 
+def address_problem(address):
+    """Why `address` is not a Dask scheduler's (None when it is one): checked before a Client is
+    made, whose half-made self would hang 40 s in its destructor on a malformed one."""
+    m = re.fullmatch(r"(tcp|tls)://([^:/\s\[\]]+|\[[0-9a-fA-F:.]+\]):([0-9]{1,5})", address or "")
+    if m and 0 < int(m.group(3)) < 65536:
+        return None
+    return "a Dask scheduler's address is tcp://HOST:PORT (or tls://HOST:PORT), not %r" % address
+
+
 def make_runner(scheduler=None, workers=0, jobs=0, log=sys.stderr):
     """The runner for the command line's options: --scheduler ADDR, --workers N, or neither (this
     machine, `jobs` threads)."""
@@ -566,6 +595,8 @@ def make_runner(scheduler=None, workers=0, jobs=0, log=sys.stderr):
         raise ClusterError("--scheduler and --workers exclude each other")
     if workers < 0:
         raise ClusterError("--workers wants a number >= 1")
+    if scheduler and address_problem(scheduler):
+        raise ClusterError(address_problem(scheduler))
     if scheduler or workers:
         return DaskRunner(scheduler=scheduler, workers=workers, log=log)
     return LocalRunner(jobs=jobs, log=log)

@@ -27,6 +27,7 @@ import json
 import math
 import os
 import re
+import shlex
 import shutil
 import signal
 import subprocess
@@ -121,8 +122,8 @@ def summary_lines(label, s):
              (label, s["runs"], 100 * s["success_rate"], s["collisions"], s["runs_with_collisions"], s["recall"],
               s["precision"], s["false_tables"], 1000 * s["error_p50_m"], 1000 * s["error_p95_m"],
               1000 * s["error_max_m"], s["sim_time_p50_s"])]
-    for reason, count in s["failures"].items():
-        lines.append("  %4d x %s" % (count, reason))
+    for reason, n in s["failures"].items():
+        lines.append("  %4d x %s" % (n, reason))
     return lines
 
 
@@ -406,8 +407,10 @@ def main(script=None):
                    help="the missions on a local Dask cluster of N worker processes")
     g.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="the missions on a running Dask cluster's workers")
     a = p.parse_args()
-    if a.workers < 0 or (a.workers and a.scheduler):
-        fail("--workers wants a number >= 1, and excludes --scheduler")
+    if a.workers < 0 or (a.workers and a.scheduler) or a.scheduler == "":
+        fail("--workers wants a number >= 1, --scheduler an address (tcp://HOST:PORT), and one excludes the other")
+    if a.scheduler and cluster.address_problem(a.scheduler):
+        fail("--scheduler: " + cluster.address_problem(a.scheduler))
     if (a.workers or a.scheduler) and a.nodes:
         fail("--nodes runs on this machine: not with --workers or --scheduler")
     if a.worlds < 1 or a.starts < 1 or a.first_seed < 0 or a.jobs < 0 or a.nodes < 0 or a.nodes > a.worlds:
@@ -420,6 +423,11 @@ def main(script=None):
     if a.server is not None:
         if any(not cmd.strip() for cmd in a.server):
             fail("--server needs a command, got an empty one")
+        for cmd in a.server:
+            try:
+                shlex.split(cmd)
+            except ValueError as e:
+                fail("--server %r cannot be parsed as a shell command: %s" % (cmd, e))
         if len(set(a.server)) != len(a.server):
             fail("--server: the same command is given twice")
         if not (a.rtf > 0 and math.isfinite(a.rtf)):

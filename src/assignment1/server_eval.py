@@ -81,6 +81,9 @@ def run_mission(server_cmd, seed, start_index, rtf, options=None, cancel=None):
     if not rtf > 0:
         raise ValueError("rtf must be > 0, got %r" % (rtf,))
     host = socket.gethostname()
+    if cancel is not None and cancel.is_set():  # a queued mission after Ctrl-C: nothing to start
+        return _rows(server_cmd, host, seed, start_index, rtf, opts, None, None, [],
+                     _failed("INTERRUPTED", "interrupted before it started", mission_wall_s=0.0))
     began = time.time()
     tmp = tempfile.mkdtemp(prefix="assignment1_server_eval_")
     token = uuid.uuid4().hex
@@ -290,7 +293,11 @@ def _mission(server_cmd, world, truth_run, rtf, opts, tmp, token, procs, cancel)
     started = time.time()
     wall_limit = opts["wall_limit"] or (opts["server_timeout"] + opts["accept_timeout"] +
                                         2.0 * opts["time_limit"] / rtf + 30.0)
-    server = _spawn(["bash", "-c", server_cmd], env, tmp, "server")
+    # The command in a subshell that bash waits for, and a TERM to bash (setpriv's, when the
+    # evaluation is killed outright) goes to its whole process group: a compound command
+    # ("source ... && rosrun ...") is not exec'ed by bash, and would outlive it otherwise.
+    wrapper = 'trap "trap - TERM; kill -TERM 0" TERM\n(\n%s\n) &\nwait $!\n' % server_cmd
+    server = _spawn(["bash", "-c", wrapper], env, tmp, "server")
     procs.append(server)
     pose_b = world["mission"]["pose_b"]
     probe_args = {"action": opts["action"], "x": pose_b[0], "y": pose_b[1], "yaw_deg": math.degrees(pose_b[2]),
@@ -335,14 +342,19 @@ def _mission(server_cmd, world, truth_run, rtf, opts, tmp, token, procs, cancel)
             probe_done = True
         elif ev:
             end = terminal(ev)
-            if end is not None:
+            if end is not None and end["event"] == "lost":
+                # A crashed server drops its connections before its exit shows: its exit says more.
+                deadline = time.time() + 1.0
+                while server.poll() is None and time.time() < deadline:
+                    time.sleep(0.05)
+            if end is not None and not (end["event"] == "lost" and server.poll() is not None):
                 return _outcome(end, feedback, opts)
         if server.poll() is not None:
             end = _drain(events, terminal, 1.0)  # a result sent just before it went
             if end is not None:
                 return _outcome(end, feedback, opts)
-            code = server.returncode
-            what = "code %d" % code if code >= 0 else "signal %d" % -code
+            code = server.returncode  # bash's: the command's, 128 + N when signal N ended it
+            what = "signal %d" % -code if code < 0 else "signal %d" % (code - 128) if code > 128 else "code %d" % code
             line = last_line(os.path.join(tmp, "server.err"))
             return _failed("EXITED", "the server exited with %s before the result%s" %
                            (what, ": " + line if line else ""), feedback=feedback)

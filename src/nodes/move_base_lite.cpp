@@ -64,7 +64,6 @@ bool MoveBaseLite::waitTurn() {
 }
 
 MoveBaseLite::~MoveBaseLite() {
-  sender_.reset();
   server_->shutdown();  // the goal's thread (which ends at shutdown) first, then the members
   publishStop();
 }
@@ -211,7 +210,9 @@ void MoveBaseLite::execute(const MoveBaseGoalConstPtr& first) {
   // Lockstep: all of a goal's work happens in this node's turns, the last one ends with the goal.
   struct LastTurn {
     LockstepParticipant* lockstep;
-    ~LastTurn() { lockstep->endTurn(0.0); }
+    ~LastTurn() {
+      if (lockstep->inTurn()) lockstep->endTurn(0.0);  // outside one (at shutdown) there is nothing to end
+    }
   } last_turn{&lockstep_};
   if (!waitTurn()) return;
   Pose2D target;

@@ -14,6 +14,7 @@ GoalSenderWatch::GoalSenderWatch(ros::NodeHandle nh, const std::string& goal_top
 }
 
 GoalSenderWatch::~GoalSenderWatch() {
+  sub_.shutdown();  // its callback, on the node's queue, writes the members that go below
   timer_.stop();
   spinner_.stop();
 }

@@ -256,7 +256,8 @@ class EvaluateCommandTest(unittest.TestCase):
     def test_bad_cluster_options_are_one_line(self):
         with tempfile.TemporaryDirectory() as out:
             for args in (["--workers", "-1"], ["--workers", "2", "--scheduler", "tcp://127.0.0.1:1"],
-                         ["--workers", "2", "--nodes", "1"]):
+                         ["--workers", "2", "--nodes", "1"], ["--scheduler", ""], ["--scheduler", "tcp://host:x"],
+                         ["--scheduler", "http://127.0.0.1:8786"], ["--server", "echo 'unclosed"]):
                 p = self.evaluate("--out", out, *args)
                 self.assertEqual(p.returncode, 2, args)
                 self.assertEqual(len(p.stderr.strip().splitlines()), 1, p.stderr)

@@ -54,8 +54,10 @@ TEST(MissionEvents, TakeWaitsForAnEventFromAnotherThread) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     q.push(MissionEvent(Kind::kRejectedScan));
   });
-  // Generous: the wait ends at the push, not at the timeout.
-  const std::deque<MissionEvent> taken = q.take(std::chrono::milliseconds(10000));
+  // The wait ends at the push, not at the timeout (a loaded machine may take a while to push).
+  const auto began = std::chrono::steady_clock::now();
+  const std::deque<MissionEvent> taken = q.take(std::chrono::milliseconds(30000));
+  EXPECT_LT(std::chrono::steady_clock::now() - began, std::chrono::seconds(15));
   pusher.join();
   ASSERT_EQ(taken.size(), 1u);
   EXPECT_EQ(taken[0].kind, Kind::kRejectedScan);
