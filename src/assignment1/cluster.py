@@ -605,6 +605,13 @@ def make_runner(scheduler=None, workers=0, jobs=0, log=sys.stderr):
 # ---------------------------------------------------------------------------------------------
 # The in-process evaluation as tasks.
 
+def evaluator_command(evaluator, out, first_seed, worlds, starts, law, detector, jobs, control_law=True):
+    """evaluate_worlds' command line for seeds first_seed.. x starts into `out`, on `jobs` threads."""
+    cmd = [evaluator, "--out", out, "--first-seed", str(first_seed), "--worlds", str(worlds), "--starts", str(starts),
+           "--law", law, "--detector", detector, "--jobs", str(jobs)]
+    return cmd if control_law else cmd + ["--no-control-law"]
+
+
 def evaluate_chunk(evaluator_hint, first_seed, worlds, starts, law, detector, control_law=True):
     """evaluate_worlds on seeds first_seed.. (`worlds` of them, every start each), one thread, in
     a temporary folder of the machine it runs on: {"header": (runs', tables' header lines), "runs",
@@ -613,10 +620,7 @@ def evaluate_chunk(evaluator_hint, first_seed, worlds, starts, law, detector, co
     if evaluator is None:
         raise RuntimeError("no %s executable on %s" % (EVALUATOR, socket.gethostname()))
     with tempfile.TemporaryDirectory(prefix="evaluate_chunk_") as out:
-        cmd = [evaluator, "--out", out, "--first-seed", str(first_seed), "--worlds", str(worlds),
-               "--starts", str(starts), "--law", law, "--detector", detector, "--jobs", "1"]
-        if not control_law:
-            cmd.append("--no-control-law")
+        cmd = evaluator_command(evaluator, out, first_seed, worlds, starts, law, detector, 1, control_law)
         p = subprocess.run(cmd, capture_output=True, text=True)
         messages = [l for l in p.stderr.splitlines() if l.strip() and not l.endswith(" runs")]
         if p.returncode != 0:
@@ -656,10 +660,8 @@ def run_inprocess(evaluator, first_seed, worlds, starts, law, detector, out_fold
     tasks run}}; raises ClusterError (one line) if the evaluator fails or a task does."""
     os.makedirs(out_folder, exist_ok=True)
     if not runner.distributed:
-        cmd = [evaluator, "--out", out_folder, "--first-seed", str(first_seed), "--worlds", str(worlds),
-               "--starts", str(starts), "--law", law, "--detector", detector, "--jobs", str(runner.jobs)]
-        if not control_law:
-            cmd.append("--no-control-law")
+        cmd = evaluator_command(evaluator, out_folder, first_seed, worlds, starts, law, detector, runner.jobs,
+                                control_law)
         rc = subprocess.run(cmd).returncode
         if rc != 0:
             raise ClusterError("%s exited with %d" % (EVALUATOR, rc))

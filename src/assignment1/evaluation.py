@@ -391,17 +391,20 @@ def main(script=None):
                    help="a command that starts an Info action server (repeatable): each mission runs it")
     g.add_argument("--rtf", type=float, help="the simulator's real-time factor, > 0 (default 1)")
     g.add_argument("--law", type=int, choices=(0, 1),
-                   help="the goal's motion_control_law flag (default 1: the corridor law, then move_base)")
-    g.add_argument("--action", help="the action's name (default info, as the seed's client)")
+                   help="the goal's motion_control_law flag (default %d: 1 the corridor law, then move_base)" %
+                        server_eval.DEFAULTS["law"])
+    g.add_argument("--action", help="the action's name (default %s, as the seed's client)" % server_eval.DEFAULTS["action"])
     g.add_argument("--result-frame",
                    help="the frame of the result's positions: auto (default) the server's <action>/result_frame "
                         "parameter, else base_link; or a frame name")
     g.add_argument("--server-timeout", type=float, metavar="SEC",
-                   help="wall time for the action server to come up after CMD starts (default 30)")
+                   help="wall time for the action server to come up after CMD starts (default %g)" %
+                        server_eval.DEFAULTS["server_timeout"])
     g.add_argument("--accept-timeout", type=float, metavar="SEC",
-                   help="wall time for the goal to become active (default 10)")
+                   help="wall time for the goal to become active (default %g)" % server_eval.DEFAULTS["accept_timeout"])
     g.add_argument("--time-limit", type=float, metavar="SEC",
-                   help="sim time from the goal to its result (default 300; a wall-time backstop follows from it)")
+                   help="sim time from the goal to its result (default %g; a wall-time backstop follows from it)" %
+                        server_eval.DEFAULTS["time_limit"])
     g = p.add_argument_group("on many machines (doc/distributed.md)")
     g.add_argument("--workers", type=int, default=0, metavar="N",
                    help="the missions on a local Dask cluster of N worker processes")
@@ -415,8 +418,10 @@ def main(script=None):
         fail("--nodes runs on this machine: not with --workers or --scheduler")
     if a.worlds < 1 or a.starts < 1 or a.first_seed < 0 or a.jobs < 0 or a.nodes < 0 or a.nodes > a.worlds:
         fail("--worlds and --starts must be >= 1, --first-seed, --jobs >= 0, --nodes from 0 to --worlds")
-    server_options = {"rtf": 1.0, "law": 1, "action": "info", "result_frame": "auto", "server_timeout": 30.0,
-                      "accept_timeout": 10.0, "time_limit": 300.0}
+    # The mission's own defaults (server_eval.DEFAULTS) for what is not given; rtf is evaluate's.
+    server_options = dict({"rtf": 1.0}, **{k: server_eval.DEFAULTS[k] for k in
+                                           ("law", "action", "result_frame", "server_timeout", "accept_timeout",
+                                            "time_limit")})
     given = [k for k in server_options if getattr(a, k) is not None]
     for k in server_options:
         setattr(a, k, server_options[k] if getattr(a, k) is None else getattr(a, k))
