@@ -30,6 +30,8 @@ import tempfile
 import threading
 import time
 
+from assignment1 import executables
+
 PACKAGE = "assignment1"
 EVALUATOR = "evaluate_worlds"
 RUNS_CSV, TABLES_CSV = "runs.csv", "tables.csv"
@@ -108,13 +110,9 @@ def package_version(root=None):
 def find_evaluator(hint=None):
     """evaluate_worlds as this environment's ROS finds it (rospack: the sourced workspace), else
     `hint` if it is an executable here; None if neither."""
-    try:
-        import roslib.packages
-        found = roslib.packages.find_node(PACKAGE, EVALUATOR)
-    except Exception:  # no ROS environment at all, or no such package
-        found = []
+    found = executables.find(EVALUATOR)
     if found:
-        return found[0]
+        return found
     return hint if hint and os.access(hint, os.X_OK) else None
 
 

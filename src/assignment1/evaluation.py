@@ -37,7 +37,7 @@ import time
 
 from assignment1.cli import OneLineParser
 from assignment1.scoring import TrueTable, score_tables
-from assignment1 import cluster, server_eval
+from assignment1 import cluster, executables, server_eval
 
 METHODS = {"default": ("centering", "circle_fit"), "report": ("report", "report")}
 TARGETS = "targets for the default methods: success 100 %, 0 collisions, recall 1.0, precision 1.0, p95 error <= 2 cm"
@@ -53,17 +53,10 @@ SCRIPT_DIR = None  # the folder of the command's script, set by main()
 
 def executable(name):
     """A package executable: beside the command's script in the workspace, or found by rospack."""
-    here = os.path.join(SCRIPT_DIR or "", name)
-    if os.access(here, os.X_OK):
-        return here
-    try:
-        import roslib.packages
-        found = roslib.packages.find_node("assignment1", name)
-    except Exception:  # no ROS environment at all
-        found = []
-    if not found:
+    path = executables.find(name, SCRIPT_DIR)
+    if path is None:
         fail("cannot find the %s executable: build the package and source devel/setup.bash" % name, 1)
-    return found[0]
+    return path
 
 
 def percentile(values, p):

@@ -28,6 +28,7 @@ import time
 import uuid
 import xmlrpc.client
 
+from assignment1 import executables
 from assignment1.feedback import expected, is_progress
 from assignment1.scoring import TrueTable, score_tables
 
@@ -113,13 +114,10 @@ def failed_result(server_cmd, seed, start_index, rtf, host, reason, options=None
 # ---- the world and its truth ----
 
 def _executable(name, bin_dir):
-    if bin_dir and os.access(os.path.join(bin_dir, name), os.X_OK):
-        return os.path.join(bin_dir, name)
-    import roslib.packages
-    found = roslib.packages.find_node("assignment1", name)
-    if not found:
+    path = executables.find(name, bin_dir)
+    if path is None:
         raise RuntimeError("cannot find the %s executable: build the package and source devel/setup.bash" % name)
-    return found[0]
+    return path
 
 
 def world_truth(seed, start_index, folder, bin_dir=""):
