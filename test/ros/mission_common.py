@@ -73,14 +73,18 @@ class Latest:
     def _on(self, msg):
         self.msg, self.arrived = msg, time.time()
 
-    def get(self, timeout=10.0, quiet=0.3):
+    def get(self, timeout=10.0, quiet=0.3, settled=False):
         """The first message stamped at or after this node's sim time now (what a fresh
         wait_for_message gives while sim time runs), or, when none comes for `quiet` s of wall
-        time (sim time stands still), the last one that came."""
+        time (sim time stands still), the last one that came. `settled`: the caller knows sim
+        time stands still now (a goal has ended, in lockstep): only the last message will do.
+        This node's clock can lag behind the simulator's on a loaded machine, so a message
+        stamped after it may still have later ones queued behind it."""
+        hold = settled and lockstep()
         now, deadline = rospy.get_time(), time.time() + timeout
         while time.time() < deadline:
             m = self.msg
-            if m is not None and (m.header.stamp.to_sec() >= now or time.time() - self.arrived > quiet):
+            if m is not None and ((not hold and m.header.stamp.to_sec() >= now) or time.time() - self.arrived > quiet):
                 return m
             time.sleep(0.005)
         raise AssertionError("nothing on %s within %.0f s" % (self.sub.resolved_name, timeout))

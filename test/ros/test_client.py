@@ -125,7 +125,7 @@ class ClientTest(unittest.TestCase):
             self.assertEqual(proc.returncode, 0, proc.stderr)
             check_mission_json(self, json_line(proc.stdout), law=law)
             time.sleep(0.3)  # wall time: the latest ground truth is the robot at rest at Pose_B
-            pose = self.truth.get().pose.pose
+            pose = self.truth.get(settled=True).pose.pose
             self.assertAlmostEqual(pose.position.x, 11.0, delta=0.15, msg=args)
             self.assertAlmostEqual(math.degrees(yaw_of(pose.orientation)), -45.0, delta=5.0, msg=args)
 
@@ -155,7 +155,7 @@ class ClientTest(unittest.TestCase):
         self.assertEqual(proc.returncode, 130, err)
         self.assertIn("PREEMPTED", err)
         time.sleep(0.5)  # wall time: in lockstep sim time stands still once no goal runs
-        twist = self.truth.get().twist.twist
+        twist = self.truth.get(settled=True).twist.twist
         self.assertEqual((twist.linear.x, twist.angular.z), (0.0, 0.0))
 
 

@@ -45,7 +45,7 @@ class FaultsTest(unittest.TestCase):
         self.assertIn("move_base action server at /move_base went away", text)
         # The server's stop reached the base: ground truth says it stands still.
         time.sleep(1.0)
-        truth = self.truth.get()  # the last one: in lockstep nothing goes out once no goal runs
+        truth = self.truth.get(settled=True)  # the last one: in lockstep nothing goes out once no goal runs
         self.assertLess(abs(truth.twist.twist.linear.x), 0.01)
         self.assertLess(abs(truth.twist.twist.angular.z), 0.01)
 

@@ -45,7 +45,8 @@ class MoveBaseLiteTest(unittest.TestCase):
         cls.latest_truth = Latest("/base_pose_ground_truth", Odometry)
 
     def truth(self):
-        return self.latest_truth.get()
+        # Read between goals (or, paced, while one runs: then `settled` changes nothing).
+        return self.latest_truth.get(settled=True)
 
     def collisions(self):
         return rospy.wait_for_message("/simulator/collisions", UInt32, timeout=10).data
