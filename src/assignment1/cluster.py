@@ -332,7 +332,8 @@ class Runner:
           with_host: each result is (host, result).
           server_cmd: the server command(s) the tasks run: the workers are checked for them (and
                   late-joining workers check themselves).
-          on_result(index, host, result): called as each task ends, in the order they end.
+          on_result(index, host, result): called as each task ends, in the order they end (then
+                  the caller reports progress, and map's own progress lines are left out).
           cancel: the event (cancel_event()) the tasks were given: on Ctrl-C it is set, the tasks
                   running get `grace` seconds to end (their results still go to on_result), the
                   others are cancelled, and KeyboardInterrupt goes on up."""
@@ -345,7 +346,7 @@ class Runner:
         if self.distributed and commands not in self.checked:
             self.check_workers(commands)
         expect = self.checked[commands] if self.distributed else None
-        progress = _Progress(label, len(tasks), self.log)
+        progress = _Progress(label, len(tasks), None if on_result else self.log)  # else the caller says it
         handles = self._submit(fn, tasks, expect, commands)
         index = {id(h): i for i, h in enumerate(handles)}
         results = [None] * len(tasks)

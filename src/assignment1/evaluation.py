@@ -182,8 +182,10 @@ def plot(out, results, detail=None):
     return path
 
 
-def run_on_nodes(world_yaml, pose_b, start, port):
-    """One mission on the nodes in lockstep (mission.launch rtf:=0): (state, collisions, tables)."""
+def run_on_nodes(world_yaml, pose_b, start):
+    """One mission on the nodes in lockstep (mission.launch rtf:=0) on a master of its own on a
+    free port: (state, collisions, tables)."""
+    port = server_eval.free_port()
     env = dict(os.environ, ROS_HOME=tempfile.mkdtemp(prefix="evaluate_ros_"))
     env["ROS_MASTER_URI"] = "http://localhost:%d" % port
     env["ROS_LOG_DIR"] = os.path.join(env["ROS_HOME"], "log")  # where the simulator's last line is read
@@ -208,18 +210,16 @@ def compare_on_nodes(out, first_seed, count, runs, tables):
     """The first `count` worlds (start 0) on the nodes, as many at once as there are cores: do
     they agree with the in-process runs?"""
     import concurrent.futures
-    import yaml
-    generate = executable("generate_world")
 
     def one(k):
         seed = first_seed + k
         path = os.path.abspath(os.path.join(out, "worlds", "%d.yaml" % seed))  # the nodes run elsewhere
-        gen = subprocess.run([generate, "--seed", str(seed), "--out", path], capture_output=True, text=True)
-        if gen.returncode != 0:
-            return False, "seed %d: %s" % (seed, gen.stderr.strip())
-        w = yaml.safe_load(open(path))
+        try:
+            w = server_eval.generate_world(seed, path, SCRIPT_DIR or "")
+        except RuntimeError as e:
+            return False, str(e)
         row = next(r for r in runs if int(r["seed"]) == seed and r["start"] == "0")
-        state, collisions, found = run_on_nodes(path, w["mission"]["pose_b"], w["robot"]["start"], 11800 + k)
+        state, collisions, found = run_on_nodes(path, w["mission"]["pose_b"], w["robot"]["start"])
         # As the in-process figure (eval::scoreTables): the tables in clear view count.
         in_view = {int(t["table"]) for t in tables if int(t["seed"]) == seed and t["start"] == "0" and t["in_view"] == "1"}
         score = score_tables(found, [TrueTable(tuple(c["center"]), i in in_view)

@@ -16,6 +16,9 @@ from actionlib_msgs.msg import GoalStatus
 from assignment1 import bus
 
 PENDING, ACTIVE, DONE = "PENDING", "ACTIVE", "DONE"  # SimpleActionClient's simple states
+# actionlib's goal states by number, as the clients print them.
+STATE_NAMES = {getattr(GoalStatus, n): n for n in ("PENDING", "ACTIVE", "PREEMPTED", "SUCCEEDED", "ABORTED",
+                                                   "REJECTED", "PREEMPTING", "RECALLING", "RECALLED", "LOST")}
 
 
 def seconds_of(timeout):

@@ -10,7 +10,6 @@ import threading
 import time
 import traceback
 
-import PyKDL
 import rosgraph
 import rospy
 from actionlib_msgs.msg import GoalStatus
@@ -18,11 +17,10 @@ from std_msgs.msg import UInt32
 from visualization_msgs.msg import MarkerArray
 
 from assignment1.cli import parse_client_args
-from assignment1.goal_client import GoalClient
+from assignment1 import frames
+from assignment1.goal_client import STATE_NAMES, GoalClient
 from assignment1.msg import InfoAction, InfoGoal
 
-STATE_NAMES = {getattr(GoalStatus, n): n for n in ("PENDING", "ACTIVE", "PREEMPTED", "SUCCEEDED", "ABORTED",
-                                                   "REJECTED", "PREEMPTING", "RECALLING", "RECALLED", "LOST")}
 GLOBAL_FRAME = "map"  # Pose_B's frame, and the frame the tables are also printed in
 # The simulator's collision counter (std_msgs/UInt32, latched); a real robot has none: "n/a".
 COLLISIONS = "simulator/collisions"
@@ -167,24 +165,12 @@ class Mission:
             if self.print_from_markers(len(obstacles)):
                 return
             self.listen_to_tf()  # no markers of this goal in map (the server's tf failed): tf's latest
-        import tf2_ros  # imported by then (listen_to_tf)
-        deadline, t = time.time() + 2.0, None
-        while t is None and time.time() < deadline:
-            try:
-                t = self.tf.lookup_transform(GLOBAL_FRAME, frame, rospy.Time(0)).transform
-            except tf2_ros.TransformException as e:
-                why = str(e)
-                time.sleep(0.05)
-        if t is None:
+        points, why = frames.to_frame(self.tf, GLOBAL_FRAME, frame, rospy.Time(0),
+                                      [(o["x"], o["y"]) for o in obstacles])
+        if points is None:
             print("\n(the tables in %s: no transform from %s: %s)" % (GLOBAL_FRAME, frame, why))
             return
-        rot = PyKDL.Rotation.Quaternion(t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w)
-        move = PyKDL.Frame(rot, PyKDL.Vector(t.translation.x, t.translation.y, t.translation.z))
-        in_map = []
-        for o in obstacles:
-            p = move * PyKDL.Vector(o["x"], o["y"], 0.0)
-            in_map.append({"x": p.x(), "y": p.y()})
-        self.print_tables(in_map, GLOBAL_FRAME, ", through tf")
+        self.print_tables([{"x": x, "y": y} for x, y in points], GLOBAL_FRAME, ", through tf")
 
     def print_from_markers(self, count):
         deadline, tables = time.time() + 2.0, None

@@ -120,18 +120,27 @@ def _executable(name, bin_dir):
     return path
 
 
+def generate_world(seed, path, bin_dir=""):
+    """The world of `seed`, written to `path` by generate_world and read back (with "path")."""
+    import yaml
+    gen = subprocess.run([_executable("generate_world", bin_dir), "--seed", str(seed), "--out", path],
+                         capture_output=True, text=True)
+    if gen.returncode != 0:
+        raise RuntimeError("seed %d: %s" % (seed, gen.stderr.strip() or "generate_world exited %d" % gen.returncode))
+    with open(path) as f:
+        world = yaml.safe_load(f)
+    world["path"] = path
+    return world
+
+
 def world_truth(seed, start_index, folder, bin_dir=""):
     """The world file of `seed` (written into `folder`) and the truth the in-process evaluation
     holds for it: its run row up to tables_in_view (the start pose, as evaluate_worlds draws it,
     to 1 mm and 0.1 deg) and its tables' rows (radius, in clear view from Pose_B, range and gaps),
     read from `evaluate_worlds` run on that seed (a second or so of CPU)."""
     import csv
-    import yaml
     path = os.path.join(folder, "world_%d.yaml" % seed)
-    gen = subprocess.run([_executable("generate_world", bin_dir), "--seed", str(seed), "--out", path],
-                         capture_output=True, text=True)
-    if gen.returncode != 0:
-        raise RuntimeError("seed %d: %s" % (seed, gen.stderr.strip() or "generate_world exited %d" % gen.returncode))
+    world = generate_world(seed, path, bin_dir)
     truth_dir = os.path.join(folder, "truth")
     os.makedirs(truth_dir)
     ev = subprocess.run([_executable("evaluate_worlds", bin_dir), "--out", truth_dir, "--first-seed", str(seed),
@@ -145,9 +154,6 @@ def world_truth(seed, start_index, folder, bin_dir=""):
         tables = [r for r in csv.DictReader(f) if r["start"] == str(start_index) and r["table"] != "-1"]
     if run is None:
         raise RuntimeError("evaluate_worlds gave no row for seed %d start %d" % (seed, start_index))
-    with open(path) as f:
-        world = yaml.safe_load(f)
-    world["path"] = path
     cylinders = world.get("cylinders") or []
     if len(cylinders) != len(tables) or any(abs(float(t["radius"]) - c["radius"]) > 1e-3
                                             for t, c in zip(tables, cylinders)):
@@ -162,7 +168,7 @@ def _failed(state, reason, **more):
     return dict({"state": state, "reason": reason, "text": "", "obstacles": [], "feedback": []}, **more)
 
 
-def _free_port():
+def free_port():
     """A TCP port free at this instant on IPv4 and IPv6 (the kernel's pick): another mission's or
     anyone's master cannot hold it; the launch is retried on another if someone takes it in between."""
     while True:
@@ -240,7 +246,7 @@ def _start_simulation(world, truth_run, rtf, opts, tmp, env, token, procs, cance
     (its process, None) or (None, the failed outcome)."""
     why = ""
     for attempt in range(3):
-        port = _free_port()
+        port = free_port()
         uri = "http://localhost:%d" % port
         env["ROS_MASTER_URI"] = uri
         name = "roslaunch%d" % attempt
@@ -513,13 +519,12 @@ def _probe(args):
     """Waits for the action server, sends the seed's goal, and prints one JSON line per event:
     server_ready, accepted, feedback; then the last: no_server, not_accepted, time_limit, lost or
     result (state, text, the tables in map, the collision count, sim and wall time)."""
-    import PyKDL
     import rospy
     import tf2_ros
-    from actionlib_msgs.msg import GoalStatus
     from std_msgs.msg import UInt32
 
-    from assignment1.goal_client import GoalClient
+    from assignment1 import frames
+    from assignment1.goal_client import STATE_NAMES, GoalClient
     from assignment1.msg import InfoAction, InfoActionResult, InfoGoal
 
     def emit(event, **data):
@@ -566,32 +571,19 @@ def _probe(args):
         if not client.server_alive():
             return emit("lost", **times())
     end = times()
-    names = {getattr(GoalStatus, n): n for n in ("PENDING", "ACTIVE", "PREEMPTED", "SUCCEEDED", "ABORTED",
-                                                 "REJECTED", "RECALLED", "LOST")}
     result = client.get_result()
     frame = args["result_frame"]
     if frame == "auto":
         frame = rospy.get_param(action + "/result_frame", DEFAULT_FRAME)
     frame = frame.lstrip("/")
     points = list(zip(result.obstacles_positions_x, result.obstacles_positions_y)) if result else []
-    out = dict(end, state=names.get(client.get_state(), "UNKNOWN"), text=client.get_goal_status_text(), frame=frame)
+    out = dict(end, state=STATE_NAMES.get(client.get_state(), "UNKNOWN"), text=client.get_goal_status_text(), frame=frame)
     if frame != "map" and points:
         stamp = results[-1].header.stamp if results else rospy.Time.now()  # the result's time, as the server stamped it
-        t, why = None, ""
-        deadline = time.time() + 3.0
-        while t is None and time.time() < deadline:
-            try:
-                t = tf.lookup_transform("map", frame, stamp).transform
-            except tf2_ros.TransformException as e:
-                why = str(e)
-                time.sleep(0.05)
-        if t is None:
+        points, why = frames.to_frame(tf, "map", frame, stamp, points, seconds=3.0)
+        if points is None:
             out["tf_error"] = "no transform from %s to map at the result's time: %s" % (frame, why)
             points = []
-        else:
-            move = PyKDL.Frame(PyKDL.Rotation.Quaternion(t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w),
-                               PyKDL.Vector(t.translation.x, t.translation.y, t.translation.z))
-            points = [(p.x(), p.y()) for p in (move * PyKDL.Vector(x, y, 0.0) for x, y in points)]
     time.sleep(0.2)  # a collision counted as it ended comes on its latched topic
     out["collisions"] = collisions[-1] if collisions else None
     emit("result", obstacles=[[round(x, 5), round(y, 5)] for x, y in points], **out)
