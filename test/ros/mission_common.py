@@ -77,7 +77,8 @@ class Latest:
         """The first message stamped at or after this node's sim time now (what a fresh
         wait_for_message gives while sim time runs), or, when none comes for `quiet` s of wall
         time (sim time stands still), the last one that came. `settled`: the caller knows sim
-        time stands still now (a goal has ended, in lockstep): only the last message will do.
+        time stands still now (a goal has ended, in lockstep with lockstep_idle_rtf 0): only the last
+        message will do (with sim time running idle, none would ever be the last: a timeout).
         This node's clock can lag behind the simulator's on a loaded machine, so a message
         stamped after it may still have later ones queued behind it."""
         hold = settled and lockstep()

@@ -141,7 +141,7 @@ class MissionTest(unittest.TestCase):
         self.assertTrue(self.client.wait_for_result(rospy.Duration(10)))
         self.assertEqual(self.client.get_state(), GoalStatus.PREEMPTED)
         settle(1.0)
-        stopped = self.truth.get()
+        stopped = self.truth.get(settled=True)
         self.assertEqual(stopped.twist.twist.linear.x, 0.0)
         self.assertEqual(stopped.twist.twist.angular.z, 0.0)
 
