@@ -47,7 +47,19 @@
   <exec_depend>python3-rospkg</exec_depend>
   <!-- the client, sim_monitor and the tests: yaw <-> quaternion through KDL -->
   <exec_depend>python3-pykdl</exec_depend>
-  <!-- rosdep keys from rosdistro's rosdep/base.yaml -->
+  <!-- evaluate: its options files and YAML worlds; its plot (evaluation.png) -->
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <!-- evaluate on a Dask cluster (its workers and scheduler options): Dask distributed and the serializer of its tasks
+       (keys of this package's rosdep.yaml: rosdistro has none) -->
+  <exec_depend>python3-distributed</exec_depend>
+  <exec_depend>python3-cloudpickle</exec_depend>
+  <!-- evaluate with its server option, and its tests, start nodes with rosrun -->
+  <exec_depend>rosbash</exec_depend>
+  <!-- simulation.launch and start_simulation.launch rviz:=true (tools/install_deps skips it
+       unless asked, with its rviz option) -->
+  <exec_depend>rviz</exec_depend>
+  <!-- system keys (rosdistro's rosdep/base.yaml names), mapped to Debian's in rosdep.yaml -->
   <depend>bullet</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
@@ -58,10 +70,9 @@
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
-  <!-- test/ros/*.py (rosdep/python.yaml keys) -->
-  <test_depend>python3-yaml</test_depend>
   <!-- test/python: the Python package's unit tests (catkin_add_nosetests) -->
   <test_depend>python3-nose</test_depend>
-  <!-- Dask distributed (evaluate on a cluster, test_cluster.py): Debian's python3-distributed has
-       no rosdep key in rosdistro's rosdep/python.yaml, so tools/install_deps installs it -->
+  <!-- tools/test's checks before the build: the build metadata and the C++ style -->
+  <test_depend>python3-catkin-lint</test_depend>
+  <test_depend>clang-format</test_depend>
 </package>

@@ -7,7 +7,7 @@ WS="${WS:-$PKG_DIR/build/ws}"  # overridable: one workspace per concurrent build
 export ROS_HOME="${ROS_HOME:-$PKG_DIR/build/ros_home}"
 export ROS_LOG_DIR="${ROS_LOG_DIR:-$ROS_HOME/log}"
 
-install_deps() { bash "$PKG_DIR/tools/install_deps"; }
+install_deps() { bash "$PKG_DIR/tools/install_deps" "$@"; }
 
 build_ws() {
   # The package in the workspace is a folder of links to the checkout's entries, never a link

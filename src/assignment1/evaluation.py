@@ -5,7 +5,7 @@
 Each method runs `evaluate_worlds` (the mission in-process on the code the nodes run, one
 thread per core) on the same worlds and starts, then this script writes, per method, its
 runs.csv and tables.csv, and for all of them summary.txt, summary.json and evaluation.png
-(needs python3-matplotlib: `tools/install_deps --evaluation`). With --nodes K, the first K
+(drawn with python3-matplotlib, a dependency of the package). With --nodes K, the first K
 worlds also run on the nodes (`roslaunch mission.launch rtf:=0`, in lockstep), and the summary
 says whether they agree with the in-process runs.
 
@@ -136,7 +136,7 @@ def plot(out, results, detail=None):
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
     except ImportError:
-        print("evaluate: no plot: python3-matplotlib is not installed (tools/install_deps --evaluation installs it)",
+        print("evaluate: no plot: python3-matplotlib is not installed (tools/install_deps installs it)",
               file=sys.stderr)
         return None
     fig, axes = plt.subplots(1, 3, figsize=(18, 5.5))
@@ -282,8 +282,8 @@ def side_by_side(labels, report):
 def write_server_results(out, servers, results, rtf):
     """runs.csv, tables.csv and evaluation.png per server (folders server1, server2, ... in the
     order of `servers`), summary.txt and summary.json for all: `results` are run_mission's
-    dicts, from any executor, in any order. Returns the summary's lines."""
-    report, lines, labels = {}, [], []
+    dicts, from any executor, in any order. Returns the summary's lines and the plots drawn."""
+    report, lines, labels, pictures = {}, [], [], []
     for i, cmd in enumerate(servers, 1):
         label = "server%d" % i
         labels.append(label)
@@ -300,7 +300,9 @@ def write_server_results(out, servers, results, rtf):
         lines.append("  feedback: the six lines in order in %d of %d runs; achieved rtf p50 %.2f, min %.2f; "
                      "a mission %.0f s of wall time (p50) from launch to the end" %
                      (e["feedback_ok"], e["runs"], e["achieved_rtf_p50"], e["achieved_rtf_min"], e["mission_wall_p50_s"]))
-        plot(folder, {label: (runs, tables)})
+        picture = plot(folder, {label: (runs, tables)})
+        if picture:
+            pictures.append(picture)
     if len(servers) > 1:
         lines += ["", "side by side:"] + ["  " + l for l in side_by_side(labels, report)]
         lines += ["  %s: %s" % (l, cmd) for l, cmd in zip(labels, servers)]
@@ -308,7 +310,7 @@ def write_server_results(out, servers, results, rtf):
         f.write("\n".join(lines) + "\n")
     with open(os.path.join(out, "summary.json"), "w") as f:
         json.dump(report, f, indent=2)
-    return lines
+    return lines, pictures
 
 
 def interrupted(signum, frame):
@@ -355,13 +357,14 @@ def evaluate_servers(a, runner):
     finally:
         signal.signal(signal.SIGTERM, previous)
     results = [result_of(t, host, r) for t, (host, r) in zip(tasks, answers)]
-    lines = write_server_results(a.out, servers, results, a.rtf)
+    lines, pictures = write_server_results(a.out, servers, results, a.rtf)
     lines.append("worlds: seeds %d-%d, %d start(s) each, %d missions in %.0f s of wall time, %s" %
                  (a.first_seed, a.first_seed + a.worlds - 1, a.starts, len(tasks), time.time() - started, where))
     with open(os.path.join(a.out, "summary.txt"), "a") as f:
         f.write(lines[-1] + "\n")
     print("\n".join(lines))
-    print("written: %s (runs.csv, tables.csv and evaluation.png per server), summary.txt, summary.json" % a.out)
+    print("written: %s (runs.csv, tables.csv%s per server), summary.txt, summary.json" %
+          (a.out, " and evaluation.png" if len(pictures) == len(servers) else ""))
     return 0
 
 

@@ -6,8 +6,10 @@ import io
 import contextlib
 import os
 import shutil
+import sys
 import tempfile
 import unittest
+import unittest.mock
 
 from assignment1 import evaluation, server_eval
 from assignment1.feedback import FIXED
@@ -75,8 +77,9 @@ class ServerEvalRowsTest(unittest.TestCase):
                             server="false"),
                        rows(outcome(obstacles=[[10.0, 0.0]]), seed="7")]
             results[1]["run"]["server"] = "false"
-            with contextlib.redirect_stderr(io.StringIO()):  # no matplotlib: one line
-                lines = evaluation.write_server_results(out, ["cmd", "false"], results, 5.0)
+            lines, pictures = evaluation.write_server_results(out, ["cmd", "false"], results, 5.0)
+            self.assertEqual(pictures, [os.path.join(out, s, "evaluation.png") for s in ("server1", "server2")])
+            self.assertTrue(all(os.path.getsize(p) > 0 for p in pictures))
             with open(os.path.join(out, "server1", "runs.csv"), newline="") as f:
                 runs = list(csv.DictReader(f))
             self.assertEqual([r["seed"] for r in runs], ["7", "8"])
@@ -85,6 +88,19 @@ class ServerEvalRowsTest(unittest.TestCase):
             self.assertIn("1 x the server exited with code N before the result", text)
             self.assertIn("side by side:", text)
             self.assertIn("recall 0.750", text)  # 3 of the 4 tables in view over the two runs
+        finally:
+            shutil.rmtree(out)
+
+    def test_no_plot_claimed_without_matplotlib(self):
+        out = tempfile.mkdtemp()
+        try:
+            stderr = io.StringIO()
+            with unittest.mock.patch.dict(sys.modules, {"matplotlib": None}), contextlib.redirect_stderr(stderr):
+                lines, pictures = evaluation.write_server_results(out, ["cmd"], [rows(outcome())], 5.0)
+            self.assertEqual(pictures, [])
+            self.assertFalse(os.path.exists(os.path.join(out, "server1", "evaluation.png")))
+            self.assertIn("no plot: python3-matplotlib is not installed", stderr.getvalue())
+            self.assertTrue(lines)
         finally:
             shutil.rmtree(out)
 
