@@ -101,13 +101,15 @@ target_link_libraries(move_base_lite assignment1_move_base_lite_node)
 add_executable(scan_self_filter src/nodes/scan_self_filter.cpp)
 target_link_libraries(scan_self_filter assignment1_nav assignment1_ros_conversions ${catkin_LIBRARIES})
 
-add_executable(server src/nodes/server_node.cpp)
+# The server under two names, one compiled main: `server` (server.launch), and the seed's
+# `rosrun assignment1 assignment1_server`, whose node is /assignment1_server (the node is named
+# after its executable) with the same defaults (config/server.yaml is loaded by server.launch only).
+add_library(assignment1_server_main OBJECT src/nodes/server_node.cpp)
+add_dependencies(assignment1_server_main ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
+add_executable(server $<TARGET_OBJECTS:assignment1_server_main>)
 target_link_libraries(server assignment1_server_node)
-# The same server under the seed's name (`rosrun assignment1 assignment1_server`): its node is
-# /assignment1_server, with the same defaults (config/server.yaml is loaded by server.launch only).
-add_executable(assignment1_server src/nodes/server_node.cpp)
+add_executable(assignment1_server $<TARGET_OBJECTS:assignment1_server_main>)
 target_link_libraries(assignment1_server assignment1_server_node)
-target_compile_definitions(assignment1_server PRIVATE SERVER_NODE_NAME="assignment1_server")
 
 # The simulator with move_base_lite and the server in one process (README "One process").
 add_executable(sim_stack src/nodes/sim_stack_node.cpp)
@@ -130,14 +132,15 @@ find_package(benchmark QUIET)
 if(benchmark_FOUND)
   # Developer tools run from the workspace (tools/bench), never installed: catkin_lint skips this block.
   #catkin_lint: skip
-  add_executable(sim_benchmark bench/sim_benchmark.cpp)
+  # Out of `all`: tools/bench builds them (the test command need not compile them).
+  add_executable(sim_benchmark EXCLUDE_FROM_ALL bench/sim_benchmark.cpp)
   target_link_libraries(sim_benchmark assignment1_sim benchmark::benchmark)
   target_compile_definitions(sim_benchmark PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
-  add_executable(nav_benchmark bench/nav_benchmark.cpp)
+  add_executable(nav_benchmark EXCLUDE_FROM_ALL bench/nav_benchmark.cpp)
   target_link_libraries(nav_benchmark assignment1_eval benchmark::benchmark)
   target_include_directories(nav_benchmark PRIVATE test)
   target_compile_definitions(nav_benchmark PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
-  add_executable(mission_benchmark bench/mission_benchmark.cpp)
+  add_executable(mission_benchmark EXCLUDE_FROM_ALL bench/mission_benchmark.cpp)
   target_link_libraries(mission_benchmark assignment1_eval benchmark::benchmark)
   target_include_directories(mission_benchmark PRIVATE test)
   target_compile_definitions(mission_benchmark PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
@@ -163,11 +166,11 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_self_filter assignment1_nav assignment1_sim)
   target_compile_definitions(test_self_filter PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
   catkin_add_gtest(test_conversions test/unit/test_conversions.cpp test/unit/test_mission_events.cpp
-    src/ros/mission_events.cpp test/unit/main.cpp)
-  target_link_libraries(test_conversions assignment1_ros_conversions)
+    test/unit/main.cpp)
+  target_link_libraries(test_conversions assignment1_server_node)
   # Live tuning: the .cfg's defaults are the C++ ones (no master needed).
-  catkin_add_gtest(test_tuning test/unit/test_tuning.cpp src/ros/server_tuning.cpp test/unit/main.cpp)
-  target_link_libraries(test_tuning assignment1_mission ${catkin_LIBRARIES})
+  catkin_add_gtest(test_tuning test/unit/test_tuning.cpp test/unit/main.cpp)
+  target_link_libraries(test_tuning assignment1_server_node)
   add_dependencies(test_tuning ${PROJECT_NAME}_gencfg)
 
   # The Python package on plain data: argument parsing, table scoring, the feedback texts
@@ -242,9 +245,50 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_detector_worlds test/unit/test_detector_worlds.cpp test/unit/main.cpp)
   target_include_directories(test_detector_worlds PRIVATE test)
   target_link_libraries(test_detector_worlds assignment1_worldgen assignment1_eval)
+
+  # tools/test runs the tests in parallel through ctest (doc/tests.md, "What tools/test does"):
+  # each with a ROS_HOME of its own (its logs, the server's picture, rospack's cache), and the
+  # longest first: COST is a test's seconds alone on an idle 2-core machine, for a first run;
+  # ctest keeps what it measures for the next ones.
+  set(TEST_SECONDS rostest_test_ros_server_eval.test 75 rostest_test_ros_client.test 60
+    rostest_test_ros_lockstep_mission.test 50 rostest_test_ros_first_feedback.test 45
+    rostest_test_ros_mission_launch.test 44 gtest_test_sim_core 35 nosetests_test.python 30
+    rostest_test_ros_server_alone.test 29 rostest_test_ros_clock_faults.test 25 rostest_test_ros_simulator.test 24
+    rostest_test_ros_mission.test 22 rostest_test_ros_move_base_lite.test 15 rostest_test_ros_tiago_code.test 12
+    gtest_test_corridor_family 10 rostest_test_ros_sender_faults.test 9)
+  get_property(all_tests DIRECTORY PROPERTY TESTS)
+  foreach(test ${all_tests})
+    string(REGEX REPLACE "^_ctest_${PROJECT_NAME}_" "" name "${test}")
+    set(home "${CMAKE_CURRENT_BINARY_DIR}/test_homes/${name}")
+    file(MAKE_DIRECTORY "${home}")
+    list(FIND TEST_SECONDS "${name}" at)
+    set(cost 5)
+    if(at GREATER -1)
+      math(EXPR at "${at} + 1")
+      list(GET TEST_SECONDS ${at} cost)
+    endif()
+    set_tests_properties(${test} PROPERTIES COST ${cost} ENVIRONMENT "ROS_HOME=${home};ROS_LOG_DIR=${home}/log")
+  endforeach()
+
   # A developer tool run from the workspace, never installed: catkin_lint skips the rest.
   #catkin_lint: skip
-  add_executable(detector_eval bench/detector_eval.cpp)
+  add_executable(detector_eval EXCLUDE_FROM_ALL bench/detector_eval.cpp)  # built by tools/bench
   target_include_directories(detector_eval PRIVATE test)
   target_link_libraries(detector_eval assignment1_worldgen assignment1_eval)
 endif()
+
+# ---- the ROS side's optimisation ----
+# In Release the nodes, their ROS helpers and the tests compile at -O2, the core libraries at
+# CMake's -O3: -O3 spends 1.5x the compile time on ROS's templates (mission_server.cpp: 29 s of
+# CPU against 19 s) in code that only translates messages, and the core's results are the same
+# bits at either level (no -ffast-math: the compiler may not reorder floating-point sums).
+set(ROS_SIDE_TARGETS assignment1_ros_conversions assignment1_simulator_node assignment1_lockstep_participant
+  assignment1_move_base_lite_node assignment1_server_node assignment1_server_main simulator move_base_lite
+  scan_self_filter server assignment1_server sim_stack)
+if(CATKIN_ENABLE_TESTING)
+  list(APPEND ROS_SIDE_TARGETS test_sim_core test_move_base_layout test_self_filter test_conversions test_tuning
+    test_tuning_ranges test_worldgen test_corridor_family test_mission_worlds test_detector_worlds)
+endif()
+foreach(target ${ROS_SIDE_TARGETS})
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O2>)
+endforeach()

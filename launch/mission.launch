@@ -19,13 +19,13 @@
   <arg name="rtf" default="1.0" doc="real-time factor: 1 real time, N faster, 0 as fast as possible (in lockstep)"/>
   <arg name="nav" default="lite" doc="lite: move_base_lite; real: the navigation stack's move_base (not in Debian: README &quot;Against the real robot&quot;)"/>
   <arg name="lockstep" default="$(eval float(arg('rtf')) == 0 and arg('nav') == 'lite')" doc="sim time waits for the server and move_base_lite at every instant: the same answer on every run, as fast as the machine allows (README &quot;Lockstep&quot;); on by default at rtf 0 with nav:=lite (the real move_base does not take part)"/>
-  <arg name="rviz" default="false" doc="start RViz with rviz/mission.rviz (Debian's rviz package)"/>
+  <arg name="rviz" default="false" doc="start RViz with rviz/mission.rviz (Debian's rviz package: tools/install_deps --rviz); the mission's nodes then stay up after the result, the tables and the cluster picture in RViz, until RViz is closed (or Ctrl-C)"/>
   <arg name="start_x" default="world" doc="the robot's start x in map (m); world: the world file's"/>
   <arg name="start_y" default="world" doc="the robot's start y in map (m); world: the world file's"/>
   <arg name="start_yaw_deg" default="world" doc="the robot's start yaw in map (degrees); world: the world file's"/>
   <arg name="output" default="log" doc="where the other nodes' log lines go: log or screen (their warnings and errors reach the terminal either way)"/>
   <arg name="one_process" default="$(arg lockstep)" doc="with nav:=lite, move_base_lite and the server run in the simulator's process (sim_stack): the same nodes and topics, handed over in memory, several times faster in lockstep (README &quot;One process&quot;); on by default with lockstep"/>
-  <arg name="end_with_client" default="true" doc="roslaunch ends when the client ends: the client stops it as Ctrl-C would (no 'REQUIRED process has died' banner); rosrun assignment1 run_mission sets false and ends the run itself"/>
+  <arg name="end_with_client" default="$(eval not arg('rviz'))" doc="roslaunch ends when the client ends: the client stops it as Ctrl-C would (no 'REQUIRED process has died' banner); rosrun assignment1 run_mission sets false and ends the run itself; off with rviz, whose end ends the launch"/>
 
   <!-- First: roslaunch starts nodes in this order, and the client (a Python node) is the slowest
        to start. (One eval for the whole attribute: roslaunch allows no other text beside an eval.) -->
@@ -40,7 +40,7 @@
     <arg name="nav" value="$(arg nav)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="lockstep_wait_for" value="$(eval 'move_base server' if arg('nav') == 'lite' else 'server')"/>
-    <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="rviz" value="false"/>  <!-- RViz is this file's: it is what ends the launch -->
     <arg name="start_x" value="$(arg start_x)"/>
     <arg name="start_y" value="$(arg start_y)"/>
     <arg name="start_yaw_deg" value="$(arg start_yaw_deg)"/>
@@ -51,6 +51,9 @@
     <arg name="lockstep_idle_rtf" value="0"/>
     <arg name="host_server" value="$(eval arg('one_process') and arg('nav') == 'lite')"/>
   </include>
+  <!-- Required: closing RViz ends the mission's nodes, which stay up after the result so that
+       RViz still shows the tables (latched) and the cluster picture. -->
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" required="true" args="-d $(find assignment1)/rviz/mission.rviz"/>
   <include file="$(find assignment1)/launch/server.launch">
     <arg name="hosted" value="$(eval arg('one_process') and arg('nav') == 'lite')"/>
     <arg name="result_frame" value="$(arg result_frame)"/>

@@ -7,7 +7,7 @@
   <arg name="nav" default="lite" doc="lite: move_base_lite; real: the navigation stack's move_base with config/real_move_base/ and scan_self_filter, where it is installed (it is not in Debian: README &quot;Against the real robot&quot;); roslaunch stops with one line saying so where it is not"/>
   <arg name="lockstep" default="$(eval float(arg('rtf')) == 0 and arg('nav') == 'lite')" doc="sim time waits for move_base_lite and the server (if started with lockstep:=true) at every instant: the same answer on every run, as fast as the machine allows (README &quot;Lockstep&quot;); on by default at rtf 0 with nav:=lite (the real move_base does not take part)"/>
   <arg name="lockstep_wait_for" default="move_base" doc="in lockstep, sim time stands still until these nodes (space-separated) have joined"/>
-  <arg name="rviz" default="false" doc="start RViz with rviz/mission.rviz (Debian's rviz package)"/>
+  <arg name="rviz" default="false" doc="start RViz with rviz/mission.rviz (Debian's rviz package: tools/install_deps --rviz)"/>
   <arg name="start_x" default="world" doc="the robot's start x in map (m); world: the world file's"/>
   <arg name="start_y" default="world" doc="the robot's start y in map (m); world: the world file's"/>
   <arg name="start_yaw_deg" default="world" doc="the robot's start yaw in map (degrees); world: the world file's"/>

@@ -10,7 +10,7 @@
   <arg name="laser_model" default="gazebo" doc="gazebo (the course's Gazebo laser: no noise) or realistic (5 mm noise, a rotating mirror)"/>
   <arg name="map_file" default="" doc="a map_server map file (YAML + PGM) to publish on /map instead of the world's walls"/>
   <arg name="output" default="screen" doc="where the node's log lines go: screen or log"/>
-  <arg name="rviz" default="false" doc="start RViz with rviz/mission.rviz (Debian's rviz package)"/>
+  <arg name="rviz" default="false" doc="start RViz with rviz/mission.rviz (Debian's rviz package: tools/install_deps --rviz)"/>
 
   <include file="$(find assignment1)/launch/simulator.launch">
     <arg name="world" value="$(arg world_name)"/>

@@ -6,6 +6,8 @@ PKG_DIR="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 WS="${WS:-$PKG_DIR/build/ws}"  # overridable: one workspace per concurrent build
 export ROS_HOME="${ROS_HOME:-$PKG_DIR/build/ros_home}"
 export ROS_LOG_DIR="${ROS_LOG_DIR:-$ROS_HOME/log}"
+# Messages in C++ and Python only: nothing here reads the Lisp, EusLisp or JavaScript ones.
+export ROS_LANG_DISABLE="${ROS_LANG_DISABLE-genlisp:geneus:gennodejs}"
 
 install_deps() { bash "$PKG_DIR/tools/install_deps" "$@"; }
 

@@ -2,7 +2,8 @@
 client's lines and what the nodes write to stderr (warnings, errors) reach the terminal;
 roslaunch's own lines (its summary of every parameter, the processes it started, the log
 directory check, the terminal title, its shutdown, the red banner when the client ends) go to
-roslaunch's log instead. It ends when the client ends, and exits with the client's exit code
+roslaunch's log instead. It ends when the client ends (with rviz:=true, when RViz is closed:
+the nodes stay up after the result for it to show), and exits with the client's exit code
 (0 SUCCEEDED, 1 failed, 3 no server, 130 Ctrl-C); 1 when another node dies first, with one line
 naming it; 2 for a bad argument or launch file.
 
@@ -23,10 +24,12 @@ USAGE = "usage: rosrun assignment1 run_mission [NAME:=VALUE ...]   (mission.laun
 
 
 class Listener(roslaunch.pmon.ProcessListener):
-    """The client's end ends the run; another node's death before it does too."""
+    """The client's end ends the run, or with a viewer the viewer's end after it; another node's
+    death before the client's end does too."""
 
-    def __init__(self, stderr):
+    def __init__(self, stderr, viewer=False):
         self.stderr = stderr
+        self.viewer = viewer
         self.done = threading.Event()
         self.code = None
         self.ending = False
@@ -35,15 +38,30 @@ class Listener(roslaunch.pmon.ProcessListener):
         if self.ending or self.done.is_set():
             return  # shutting down: every node goes
         if name.startswith("client-"):
+            if self.code is not None:
+                return  # seen already (the monitor's list of the dead, then the listener)
             # A client killed by a signal has a negative code: a failure all the same.
             self.code = exit_code if exit_code is not None and exit_code >= 0 else 1
+            if self.viewer:
+                self.stderr.write("run_mission: RViz stays up with the result; close it (or Ctrl-C) to end\n")
+                return
+        elif self.viewer and name.startswith("rviz-") and not exit_code:
+            if self.code is None:
+                self.code = 130  # closed before the result: as Ctrl-C
         elif exit_code:  # a node that fails: the client could only wait for its timeout
             self.stderr.write("run_mission: %s died (exit code %s; its log is in %s); stopping the mission\n" %
                               (name.rsplit("-", 1)[0], exit_code, os.path.join(rospkg.get_log_dir(), "latest")))
-            self.code = 1
+            if self.code is None:  # after the result (RViz up), the client's code stands
+                self.code = 1
         else:
             return
         self.done.set()
+
+
+def wants_rviz(argv):
+    """Whether mission.launch's arguments start RViz (roslaunch's true: any case, or 1)."""
+    values = [a.split(":=", 1)[1] for a in argv if a.startswith("rviz:=")]
+    return bool(values) and values[-1].strip().lower() in ("true", "1")
 
 
 def main(argv):
@@ -63,7 +81,7 @@ def main(argv):
     log = open(os.path.join(log_dir, "run_mission.log"), "a", buffering=1)
     if not err.isatty():
         os.environ["NO_COLOR"] = "1"  # rosconsole's colours would be escape codes in a log
-    listener = Listener(err)
+    listener = Listener(err, viewer=wants_rviz(argv))
     parent = None
     try:
         sys.stdout = sys.stderr = log
@@ -80,7 +98,7 @@ def main(argv):
             # A client that ended before the listener was added (roslaunch adds listeners once
             # every node is started) is only in the monitor's list of the dead.
             gone = [d for d in list(parent.pm.dead_list) if d.name.startswith("client-")]
-            if gone:
+            if gone and listener.code is None:
                 listener.process_died(gone[0].name, gone[0].exit_code)
     except roslaunch.core.RLException as e:
         err.write("run_mission: %s\n" % e)

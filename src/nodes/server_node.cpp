@@ -2,16 +2,16 @@
 #include <ros/ros.h>
 
 #include <cstdio>
+#include <string>
 
 #include "mission_server.h"
 
-#ifndef SERVER_NODE_NAME
-#define SERVER_NODE_NAME "server"  // assignment1_server: the seed's name (CMakeLists.txt)
-#endif
-
 int main(int argc, char** argv) {
   setvbuf(stdout, nullptr, _IOLBF, 0);
-  ros::init(argc, argv, SERVER_NODE_NAME);
+  // Named after the executable: `server`, or the seed's `assignment1_server` (CMakeLists.txt).
+  const std::string exe = argv[0];
+  const std::string name = exe.substr(exe.find_last_of('/') + 1);
+  ros::init(argc, argv, name == "assignment1_server" ? name : "server");
   assignment1::ParamReader params(ros::NodeHandle("~"));
   const assignment1::ServerConfig config = assignment1::readServerConfig(params);
   if (params.failed()) return 1;

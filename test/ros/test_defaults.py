@@ -20,10 +20,15 @@ class DefaultsTest(unittest.TestCase):
         for node, name in NODES.items():
             with open(os.path.join(config, name + ".yaml")) as f:
                 documented = yaml.safe_load(f)
+            # A node writes its parameters one by one as it reads them, in no set order: wait
+            # for all of them (a slow machine's start takes a while).
             deadline = time.time() + 30
-            while not rospy.has_param("/%s/%s" % (node, sorted(documented)[-1])) and time.time() < deadline:
+            running = {}
+            while time.time() < deadline:
+                running = rospy.get_param("/" + node, {})
+                if set(documented) <= set(running):
+                    break
                 time.sleep(0.2)
-            running = rospy.get_param("/" + node)
             for key, value in documented.items():
                 self.assertIn(key, running, "%s: %s is documented but not read" % (name, key))
                 if isinstance(value, float) or isinstance(running[key], float):

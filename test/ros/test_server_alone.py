@@ -4,11 +4,11 @@ import os
 import subprocess
 import unittest
 
-import actionlib
 import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
 
+from assignment1.goal_client import GoalClient
 from assignment1.msg import InfoAction, InfoGoal
 
 
@@ -16,8 +16,10 @@ class ServerAloneTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("test_server_alone")
-        cls.client = actionlib.SimpleActionClient("info", InfoAction)
-        assert cls.client.wait_for_server(rospy.Duration(30))
+        # GoalClient: the refusals come at once, and SimpleActionClient drops a result that
+        # comes before its send_goal returns (a loaded machine's race).
+        cls.client = GoalClient("info", InfoAction)
+        assert cls.client.wait_until_ready(30)
 
     def run_goal(self, goal, timeout=20.0):
         self.client.send_goal(goal)
