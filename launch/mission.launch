@@ -47,8 +47,9 @@
     <arg name="output" value="$(arg output)"/>
     <arg name="one_process" value="$(arg one_process)"/>
     <arg name="laser_model" value="$(arg laser_model)"/>
-    <!-- every node that acts takes part (the client only sends the goal): time nobody asks for stands still -->
-    <arg name="lockstep_idle_rtf" value="0"/>
+    <!-- every node that acts takes part (the client only sends the goal): time nobody asks for
+         stands still; with RViz it runs at real time, so that RViz shows the robot and its scan live -->
+    <arg name="lockstep_idle_rtf" value="$(eval 1.0 if arg('rviz') else 0.0)"/>
     <arg name="host_server" value="$(eval arg('one_process') and arg('nav') == 'lite')"/>
   </include>
   <!-- Required: closing RViz ends the mission's nodes, which stay up after the result so that
