@@ -159,6 +159,8 @@ if(CATKIN_ENABLE_TESTING)
     message(FATAL_ERROR "gtest not found: install libgtest-dev (tests would be skipped silently)")
   endif()
   target_link_libraries(test_sim_core assignment1_eval)
+  # Its 16 files in batches of 8: each compiles gtest's and the core's headers once a batch.
+  set_target_properties(test_sim_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   target_compile_definitions(test_sim_core PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
   catkin_add_gtest(test_move_base_layout test/unit/test_move_base_layout.cpp test/unit/main.cpp)
   target_link_libraries(test_move_base_layout assignment1_nav)

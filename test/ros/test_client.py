@@ -42,15 +42,10 @@ class ClientTest(unittest.TestCase):
             self.assertIn(w, proc.stderr)
 
     def test_bad_arguments_exit_2_with_one_line(self):
+        # Through the script, one refusal of each kind (a value, the count, an option):
+        # test/python/test_cli.py holds every refusal's text, in-process.
         self.assert_one_line_error(client(1, 2), 2, "expected 3, 4 or 5 numbers, got 2")
-        self.assert_one_line_error(client(1, 2, 3, 4, 5, 6), 2, "expected 3, 4 or 5 numbers, got 6")
         self.assert_one_line_error(client(1, 2, -45, 2), 2, "FLAG must be 0")
-        self.assert_one_line_error(client(1, 2, -45, 1, "--no-control-law"), 2, "give one of them")
-        self.assert_one_line_error(client(1, "x", 0, 0, 0), 2, "Y must be a number, got 'x'")
-        self.assert_one_line_error(client(1, "nan", 0, 0, 0), 2, "finite")
-        self.assert_one_line_error(client(1, 2, 0, "inf", 0), 2, "finite")
-        self.assert_one_line_error(client(1, 2, 10, 0, 0), 2, "ROLL and PITCH must be 0")
-        self.assert_one_line_error(client(1, 2, 0, 0, 0, "--timeout", "-3"), 2, "--timeout")
         self.assert_one_line_error(client(1, 2, 0, 0, 0, "--frobnicate"), 2, "unrecognized")
 
     def test_help_explains_with_an_example(self):

@@ -113,10 +113,13 @@ class ServerEvalTest(unittest.TestCase):
                "--server", self.faulty("stall"), "--time-limit", "1000"]
         proc = subprocess.Popen(cmd, env=self.env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         try:
+            # The stalling server's own process (evaluate's command line names it too, from the start).
+            server = self.faulty("stall")
+            running = lambda: any(l.split(None, 1)[-1].startswith(server) for l in self.leftovers())  # noqa: E731
             deadline = time.time() + 90
-            while time.time() < deadline and not any("faulty_info_server.py stall" in l for l in self.leftovers()):
+            while time.time() < deadline and not running():
                 time.sleep(0.5)
-            self.assertTrue(any("faulty_info_server.py stall" in l for l in self.leftovers()), "the server never ran")
+            self.assertTrue(running(), "the server never ran")
             time.sleep(2.0)  # its goal out
             proc.send_signal(signal.SIGINT)
             _, err = proc.communicate(timeout=40)
