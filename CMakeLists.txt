@@ -228,7 +228,8 @@ endif()
 # ---- world generator: a ROS-free core library, a plain command and its unit test ----
 # (README "World generator"). Kept in one block; the library is not exported (nothing outside
 # this package needs it), and the command is a package executable, so `rosrun` finds it.
-add_library(assignment1_worldgen src/worldgen/world_generator.cpp)
+add_library(assignment1_worldgen src/worldgen/world_generator.cpp src/worldgen/layout.cpp
+  src/worldgen/furniture_and_tables.cpp src/worldgen/checks.cpp)
 target_include_directories(assignment1_worldgen PUBLIC include)
 target_link_libraries(assignment1_worldgen PUBLIC assignment1_sim assignment1_nav)
 add_executable(generate_world src/tools/generate_world.cpp)
