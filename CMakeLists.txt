@@ -56,8 +56,9 @@ add_library(assignment1_nav src/nav/costmap.cpp src/nav/planner.cpp src/nav/path
   src/nav/move_base_layout.cpp src/nav/self_filter.cpp)
 target_include_directories(assignment1_nav PUBLIC include)
 
-add_library(assignment1_mission src/mission/corridor_law.cpp src/mission/table_detector.cpp src/mission/cluster_plot.cpp
-  src/mission/mission.cpp)
+add_library(assignment1_mission src/mission/corridor_law.cpp src/mission/table_detector.cpp
+  src/mission/table_detector_circle_fit.cpp src/mission/table_detector_report.cpp
+  src/mission/table_detector_seed_code.cpp src/mission/cluster_plot.cpp src/mission/mission.cpp)
 # OpenCV's include path comes with its imported targets, linked PUBLIC below.
 target_include_directories(assignment1_mission PUBLIC include PRIVATE ${EIGEN3_INCLUDE_DIRS})
 target_link_libraries(assignment1_mission PUBLIC opencv_core opencv_imgproc)
