@@ -267,7 +267,7 @@ if(CATKIN_ENABLE_TESTING)
   # ctest keeps what it measures for the next ones.
   set(TEST_SECONDS rostest_test_ros_server_eval.test 75 rostest_test_ros_client.test 60
     rostest_test_ros_lockstep_mission.test 50 rostest_test_ros_first_feedback.test 45
-    rostest_test_ros_mission_launch.test 44 gtest_test_sim_core 35 nosetests_test.python.test_cluster.py 60
+    rostest_test_ros_mission_launch.test 44 gtest_test_sim_core 35 nosetests_test.python.test_dask_cluster.py 60
     rostest_test_ros_server_alone.test 29 rostest_test_ros_clock_faults.test 25 rostest_test_ros_simulator.test 24
     rostest_test_ros_mission.test 22 rostest_test_ros_move_base_lite.test 15 rostest_test_ros_tiago_code.test 12
     gtest_test_corridor_family 10 rostest_test_ros_sender_faults.test 9)

@@ -14,7 +14,7 @@ import sys
 import tempfile
 import time
 
-from assignment1 import cluster
+from assignment1 import worker_check, worker_runs
 
 
 def children_cpu():
@@ -74,12 +74,12 @@ def inprocess(a, evaluator, out):
         folder = os.path.join(out, "w%d" % kw.get("workers", 0))
         others = Others()
         cpu0, t0 = children_cpu(), time.time()
-        with cluster.make_runner(log=None, **kw) as runner:
+        with worker_runs.make_runner(log=None, **kw) as runner:
             t1 = time.time()
             if runner.distributed:
                 runner.check_workers(evaluator_hint=evaluator)
             t2 = time.time()
-            cluster.run_inprocess(evaluator, a.first_seed, a.worlds, a.starts, "centering", "circle_fit", folder,
+            worker_runs.run_inprocess(evaluator, a.first_seed, a.worlds, a.starts, "centering", "circle_fit", folder,
                                   runner)
             t3 = time.time()
         t4 = time.time()
@@ -114,7 +114,7 @@ def server(a, out):
         others = Others()
         cpu0, t0 = children_cpu(), time.time()
         kw = {"workers": a.server_jobs} if a.server_dask else {"jobs": a.server_jobs}
-        with cluster.make_runner(log=None, **kw) as runner:
+        with worker_runs.make_runner(log=None, **kw) as runner:
             rows = runner.map(server_eval.run_mission, [(a.server, a.first_seed + i, 0, rtf, {}) for i in range(missions)],
                               errors="return", server_cmd=a.server)
         wall, cpu = time.time() - t0, children_cpu() - cpu0
@@ -151,7 +151,7 @@ def main():
     a = p.parse_args()
     a.workers = [int(w) for w in a.workers.split(",") if w]
     a.rtf = [float(r) for r in a.rtf.split(",") if r]
-    evaluator = cluster.find_evaluator()
+    evaluator = worker_check.find_evaluator()
     if evaluator is None:
         sys.exit("bench_evaluate: no evaluate_worlds: build the package and source devel/setup.bash")
     out = tempfile.mkdtemp(prefix="bench_evaluate_")

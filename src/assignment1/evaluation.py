@@ -19,7 +19,7 @@ side-by-side summary of the servers.
   rosrun assignment1 evaluate --workers 2 ...   |   --scheduler tcp://HOST:8786 ...
 
 Either way, with --workers N (a local Dask cluster) or --scheduler ADDR (a running one), the
-missions go to Dask workers (assignment1.cluster, doc/distributed.md): the in-process runs.csv and
+missions go to Dask workers (assignment1.worker_runs, doc/distributed.md): the in-process runs.csv and
 tables.csv are the same bytes as a plain run's; a --server row names the host that ran it."""
 import argparse
 import csv
@@ -37,7 +37,7 @@ import time
 
 from assignment1.cli import OneLineParser
 from assignment1.scoring import TrueTable, score_tables
-from assignment1 import cluster, executables, server_eval
+from assignment1 import dask_cluster, executables, server_eval, worker_runs
 
 METHODS = {"default": ("centering", "circle_fit"), "report": ("report", "report")}
 TARGETS = "targets for the default methods: success 100 %, 0 collisions, recall 1.0, precision 1.0, p95 error <= 2 cm"
@@ -333,7 +333,7 @@ def evaluate_servers(a, runner):
     done = [0]
 
     def result_of(task, host, r):
-        if isinstance(r, cluster.TaskFailed):
+        if isinstance(r, worker_runs.TaskFailed):
             cmd, seed, k = task
             return server_eval.failed_result(cmd, seed, k, a.rtf, host, "the task failed: " + r.reason, options)
         return r
@@ -408,8 +408,8 @@ def main(script=None):
     a = p.parse_args()
     if a.workers < 0 or (a.workers and a.scheduler) or a.scheduler == "":
         fail("--workers wants a number >= 1, --scheduler an address (tcp://HOST:PORT), and one excludes the other")
-    if a.scheduler and cluster.address_problem(a.scheduler):
-        fail("--scheduler: " + cluster.address_problem(a.scheduler))
+    if a.scheduler and dask_cluster.address_problem(a.scheduler):
+        fail("--scheduler: " + dask_cluster.address_problem(a.scheduler))
     if (a.workers or a.scheduler) and a.nodes:
         fail("--nodes runs on this machine: not with --workers or --scheduler")
     if a.worlds < 1 or a.starts < 1 or a.first_seed < 0 or a.jobs < 0 or a.nodes < 0 or a.nodes > a.worlds:
@@ -454,9 +454,9 @@ def with_runner(a, jobs, work):
     """work(runner) with the runner of --workers / --scheduler (else this machine's `jobs`
     threads), closed after; a cluster's failure is one line."""
     try:
-        with cluster.make_runner(scheduler=a.scheduler, workers=a.workers, jobs=jobs) as runner:
+        with worker_runs.make_runner(scheduler=a.scheduler, workers=a.workers, jobs=jobs) as runner:
             return work(runner)
-    except cluster.ClusterError as e:
+    except worker_runs.ClusterError as e:
         fail(str(e), 1)
 
 
@@ -470,7 +470,7 @@ def evaluate_inprocess(a, methods, runner):
         started = time.time()
         print("evaluate: %s methods (law %s, detector %s) on %d worlds x %d starts" % (m, law, detector, a.worlds, a.starts),
               file=sys.stderr)
-        ran = cluster.run_inprocess(evaluator, a.first_seed, a.worlds, a.starts, law, detector, folder, runner)
+        ran = worker_runs.run_inprocess(evaluator, a.first_seed, a.worlds, a.starts, law, detector, folder, runner)
         runs, tables = read_csv(os.path.join(folder, "runs.csv")), read_csv(os.path.join(folder, "tables.csv"))
         results[m] = (runs, tables)
         report[m] = summarize(runs, tables)

@@ -1,7 +1,8 @@
-"""assignment1.cluster: the in-process evaluation on a local Dask cluster of 2 workers (loopback)
-gives the CSV files of a plain evaluate_worlds run byte for byte, map keeps the task order and
-reports a failed task, the worker check refuses what it should, and no worker process is left
-after the cluster closes. Needs the package built (evaluate_worlds in the devel space) and
+"""assignment1.dask_cluster: the in-process evaluation on a local Dask cluster of 2 workers
+(loopback) gives the CSV files of a plain evaluate_worlds run byte for byte, map keeps the task
+order and reports a failed task, the worker check refuses what it should, Ctrl-C ends the tasks
+cleanly, no worker process is left after the cluster closes, and `evaluate --workers` gives a
+plain run's files. Needs the package built (evaluate_worlds in the devel space) and
 python3-distributed."""
 import os
 import signal
@@ -14,7 +15,7 @@ import unittest
 
 import cloudpickle
 
-from assignment1 import cluster
+from assignment1 import worker_check, worker_runs
 
 # The workers cannot import this file (test/python is not on their path): its functions go by value.
 cloudpickle.register_pickle_by_value(sys.modules[__name__])
@@ -54,11 +55,11 @@ def alive(p):
 class DaskClusterTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.evaluator = cluster.find_evaluator()
+        cls.evaluator = worker_check.find_evaluator()
         if cls.evaluator is None:
             raise AssertionError("no evaluate_worlds: build the package and source the workspace's devel/setup.bash")
-        cls.tmp = tempfile.TemporaryDirectory(prefix="test_cluster_")
-        cls.runner = cluster.make_runner(workers=2, log=None)
+        cls.tmp = tempfile.TemporaryDirectory(prefix="test_dask_cluster_")
+        cls.runner = worker_runs.make_runner(workers=2, log=None)
         cls.worker_pids = sorted(cls.runner.client.run(pid).values())
 
     @classmethod
@@ -78,7 +79,7 @@ class DaskClusterTest(unittest.TestCase):
         subprocess.run([self.evaluator, "--out", plain, "--first-seed", str(FIRST_SEED), "--worlds", str(WORLDS),
                         "--starts", str(STARTS), "--jobs", "2"], check=True, stderr=subprocess.DEVNULL)
         dask_out = os.path.join(self.tmp.name, "dask")
-        info = cluster.run_inprocess(self.evaluator, FIRST_SEED, WORLDS, STARTS, "centering", "circle_fit", dask_out,
+        info = worker_runs.run_inprocess(self.evaluator, FIRST_SEED, WORLDS, STARTS, "centering", "circle_fit", dask_out,
                                      self.runner)
         self.assertEqual(info["tasks"], WORLDS)  # one task per world
         for name, rows in (("runs.csv", WORLDS * STARTS), ("tables.csv", None)):
@@ -95,12 +96,12 @@ class DaskClusterTest(unittest.TestCase):
 
     def test_map_keeps_the_task_order_and_reports_a_failed_task(self):
         got = self.runner.map(square_or_fail, [(x,) for x in range(5)], errors="return", with_host=True)
-        self.assertEqual([r for _, r in got if not isinstance(r, cluster.TaskFailed)], [0, 1, 4, 16])
+        self.assertEqual([r for _, r in got if not isinstance(r, worker_runs.TaskFailed)], [0, 1, 4, 16])
         host, failed = got[3]
-        self.assertIsInstance(failed, cluster.TaskFailed)
+        self.assertIsInstance(failed, worker_runs.TaskFailed)
         self.assertIn("ValueError: task 3 fails on purpose", failed.reason)
         self.assertTrue(host)
-        with self.assertRaises(cluster.ClusterError) as e:
+        with self.assertRaises(worker_runs.ClusterError) as e:
             self.runner.map(square_or_fail, [(x,) for x in range(5)])
         self.assertIn("task 3 fails on purpose", str(e.exception))
         self.assertEqual(len(str(e.exception).splitlines()), 1)
@@ -129,7 +130,7 @@ class DaskClusterTest(unittest.TestCase):
         reports = self.runner.check_workers(server_cmd="rosrun assignment1 evaluate_worlds --help")
         self.assertEqual(len(reports), 2)
         self.assertEqual({r["evaluator"] for r in reports}, {self.evaluator})
-        with self.assertRaises(cluster.ClusterError) as e:
+        with self.assertRaises(worker_runs.ClusterError) as e:
             self.runner.check_workers(server_cmd="rosrun assignment1 no_such_node")
         self.assertIn("lacks the node no_such_node of package assignment1", str(e.exception))
         self.assertIn("127.0.0.1", str(e.exception))
@@ -144,7 +145,7 @@ class DaskClusterTest(unittest.TestCase):
 
 CTRL_C_CHILD = """
 import os, signal, sys, time
-from assignment1 import cluster
+from assignment1 import worker_runs
 
 def until_cancelled(cancel, path):  # (in __main__: the workers get it by value)
     end = time.time() + 60
@@ -157,7 +158,7 @@ def until_cancelled(cancel, path):  # (in __main__: the workers get it by value)
 
 if __name__ == "__main__":
     signal.signal(signal.SIGINT, signal.default_int_handler)  # as in a terminal, even if started in the background
-    with cluster.make_runner(workers=2, log=None) as runner:
+    with worker_runs.make_runner(workers=2, log=None) as runner:
         cancel = runner.cancel_event()
         print("workers", *runner.client.run(os.getpid).values(), flush=True)
         try:
@@ -173,7 +174,7 @@ class CtrlCTest(unittest.TestCase):
     def test_ctrl_c_to_the_process_group_ends_the_tasks_cleanly(self):
         # A terminal's Ctrl-C goes to every process of the group, the local workers too: they must
         # leave it to the client, which sets the cancel event and lets the running tasks end.
-        with tempfile.TemporaryDirectory(prefix="test_cluster_ctrl_c_") as tmp:
+        with tempfile.TemporaryDirectory(prefix="test_dask_cluster_ctrl_c_") as tmp:
             script = os.path.join(tmp, "child.py")
             with open(script, "w") as f:
                 f.write(CTRL_C_CHILD)
@@ -195,41 +196,6 @@ class CtrlCTest(unittest.TestCase):
             while any(alive(p) for p in workers) and time.time() < deadline:
                 time.sleep(0.2)
             self.assertEqual([p for p in workers if alive(p)], [])
-
-
-class CheckTest(unittest.TestCase):
-    def test_refusal(self):
-        here = {"version": "0.1.0", "commit": "a" * 40}
-        ok = dict(here, missing=[], host="h")
-        self.assertIsNone(cluster.refusal(ok, here))
-        self.assertIsNone(cluster.refusal(dict(ok, commit=None), here))  # no checkout there: the version only
-        self.assertIn("has other code", cluster.refusal(dict(ok, commit="b" * 40), here))
-        self.assertIn("0.0.9", cluster.refusal(dict(ok, version="0.0.9"), here))
-        self.assertIn("lacks the evaluate_worlds executable",
-                      cluster.refusal(dict(ok, missing=["the evaluate_worlds executable (build it)"]), here))
-
-    def test_this_package_has_a_version(self):
-        v = cluster.package_version()
-        with open(os.path.join(cluster.package_root(), "package.xml")) as f:
-            self.assertIn("<version>%s</version>" % v["version"], f.read())
-
-    def test_command_missing(self):
-        self.assertIsNone(cluster.command_missing("rosrun assignment1 evaluate_worlds"))
-        self.assertIsNone(cluster.command_missing(["env", "X=1"]))
-        self.assertIn("nosuchpkg", cluster.command_missing("rosrun nosuchpkg node"))
-        self.assertIn("no_such_command", cluster.command_missing("A=1 no_such_command --x"))
-
-    def test_chunks_cover_the_seeds_in_order(self):
-        self.assertEqual(cluster.seed_chunks(10, 5, 2), [(10, 2), (12, 2), (14, 1)])
-        self.assertEqual(cluster.seed_chunks(10, 3), [(10, 1), (11, 1), (12, 1)])
-
-    def test_local_runner_order_and_failure(self):
-        with cluster.LocalRunner(jobs=2, log=None) as r:
-            got = r.map(square_or_fail, [(x,) for x in range(5)], errors="return")
-            self.assertEqual([g for g in got if not isinstance(g, cluster.TaskFailed)], [0, 1, 4, 16])
-            self.assertIsInstance(got[3], cluster.TaskFailed)
-            with self.assertRaises(cluster.ClusterError):
-                r.map(square_or_fail, [(3,)])
 
 
 class EvaluateCommandTest(unittest.TestCase):
