@@ -37,7 +37,7 @@ import time
 
 from assignment1.cli import OneLineParser
 from assignment1.scoring import TrueTable, score_tables
-from assignment1 import dask_cluster, executables, server_eval, worker_runs
+from assignment1 import dask_cluster, executables, server_eval, server_eval_scoring, worker_runs
 
 METHODS = {"default": ("centering", "circle_fit"), "report": ("report", "report")}
 TARGETS = "targets for the default methods: success 100 %, 0 collisions, recall 1.0, precision 1.0, p95 error <= 2 cm"
@@ -215,7 +215,7 @@ def compare_on_nodes(out, first_seed, count, runs, tables):
         seed = first_seed + k
         path = os.path.abspath(os.path.join(out, "worlds", "%d.yaml" % seed))  # the nodes run elsewhere
         try:
-            w = server_eval.generate_world(seed, path, SCRIPT_DIR or "")
+            w = server_eval_scoring.generate_world(seed, path, SCRIPT_DIR or "")
         except RuntimeError as e:
             return False, str(e)
         row = next(r for r in runs if int(r["seed"]) == seed and r["start"] == "0")
@@ -291,8 +291,9 @@ def write_server_results(out, servers, results, rtf):
                       key=lambda r: (int(r["run"]["seed"]), int(r["run"]["start"])))
         folder = os.path.join(out, label)
         os.makedirs(folder, exist_ok=True)
-        write_csv(os.path.join(folder, "runs.csv"), server_eval.RUN_COLUMNS, [r["run"] for r in mine])
-        write_csv(os.path.join(folder, "tables.csv"), server_eval.TABLE_COLUMNS, [t for r in mine for t in r["tables"]])
+        write_csv(os.path.join(folder, "runs.csv"), server_eval_scoring.RUN_COLUMNS, [r["run"] for r in mine])
+        write_csv(os.path.join(folder, "tables.csv"), server_eval_scoring.TABLE_COLUMNS,
+                  [t for r in mine for t in r["tables"]])
         runs, tables = read_csv(os.path.join(folder, "runs.csv")), read_csv(os.path.join(folder, "tables.csv"))
         report[label] = dict(summarize(runs, tables), server=cmd, **server_extras(runs))
         e = report[label]

@@ -1,7 +1,7 @@
 """Any Info.action server evaluated over generated worlds, one mission at a time on a fresh ROS
 master: the simulator and move_base_lite (TIAGo's interface, simulation.launch, paced by the wall
 clock at a real-time factor), then the server's command, the seed's goal, and the mission scored
-as the in-process evaluation scores it.
+as the in-process evaluation scores it (assignment1.server_eval_scoring).
 
 `run_mission` is the whole of one mission and `mission_tasks` lists an evaluation's missions, so
 that any executor can map them (evaluation.py a thread pool; a Dask cluster just as well): both
@@ -9,7 +9,7 @@ are top-level, take and return plain data, and read no state of this module. Eve
 mission starts carries a token in its environment and goes when the mission ends, however it
 ends; its ROS home is a temporary folder, removed with it.
 
-The goal side of a mission runs in a child process (`python3 -m assignment1.server_eval --probe`):
+The goal side of a mission runs in a child process (`python3 -m assignment1.server_eval_probe`):
 rospy holds one node per process, and each mission has its own master."""
 import errno
 import json
@@ -28,9 +28,7 @@ import time
 import uuid
 import xmlrpc.client
 
-from assignment1 import executables
-from assignment1.feedback import expected, is_progress
-from assignment1.scoring import TrueTable, score_tables
+from assignment1.server_eval_scoring import mission_rows, world_truth
 
 # What a mission may be told; any other key of `options` is refused (a typo would go unseen).
 DEFAULTS = {
@@ -46,14 +44,6 @@ DEFAULTS = {
     "grace": 5.0,            # s between TERM and KILL at the end
     "bin_dir": "",           # where generate_world and evaluate_worlds are; empty: rospack finds them
 }
-DEFAULT_FRAME = "base_link"  # a server that names no frame: the robot's, as the assignment and this server
-
-RUN_COLUMNS = ["seed", "start", "start_x", "start_y", "start_yaw_deg", "corridor_width", "corridor_length",
-               "bends_deg", "tables", "tables_in_view", "state", "collisions", "corridor_done", "corridor_s", "sim_s",
-               "found", "missed", "false", "found_out_of_view", "max_error", "text",
-               "server", "host", "reason", "feedback_ok", "law", "result_frame", "wall_s", "rtf", "achieved_rtf", "mission_wall_s"]
-TABLE_COLUMNS = ["seed", "start", "table", "radius", "in_view", "range_from_pose_b", "wall_gap", "table_gap", "found",
-                 "error", "fitted_radius", "server", "host"]
 SIM_TOPICS = ("/clock", "/scan", "/move_base/status")  # up: the simulator and move_base_lite serve
 
 
@@ -70,10 +60,10 @@ def run_mission(server_cmd, seed, start_index, rtf, options=None, cancel=None):
     in the start box), the simulator paced at `rtf` (> 0: a foreign server takes no part in
     lockstep). `options`: keys of DEFAULTS. `cancel`: a threading.Event that ends it early (Ctrl-C).
 
-    Returns plain data: {"run": a row of RUN_COLUMNS, "tables": rows of TABLE_COLUMNS,
-    "host": the machine that ran it, "server": server_cmd}. A mission that fails is a row too:
-    its state (the goal's end, or NO_SERVER, EXITED, NOT_ACCEPTED, NO_RESULT, LOST, NO_SIMULATION,
-    INTERRUPTED, ERROR) and its reason."""
+    Returns plain data: {"run": a row of RUN_COLUMNS, "tables": rows of TABLE_COLUMNS (both of
+    assignment1.server_eval_scoring), "host": the machine that ran it, "server": server_cmd}. A
+    mission that fails is a row too: its state (the goal's end, or NO_SERVER, EXITED, NOT_ACCEPTED,
+    NO_RESULT, LOST, NO_SIMULATION, INTERRUPTED, ERROR) and its reason."""
     opts = dict(DEFAULTS)
     unknown = set(options or {}) - set(DEFAULTS)
     if unknown:
@@ -83,8 +73,8 @@ def run_mission(server_cmd, seed, start_index, rtf, options=None, cancel=None):
         raise ValueError("rtf must be > 0, got %r" % (rtf,))
     host = socket.gethostname()
     if cancel is not None and cancel.is_set():  # a queued mission after Ctrl-C: nothing to start
-        return _rows(server_cmd, host, seed, start_index, rtf, opts, None, None, [],
-                     _failed("INTERRUPTED", "interrupted before it started", mission_wall_s=0.0))
+        return mission_rows(server_cmd, host, seed, start_index, rtf, opts, None, None, [],
+                            _failed("INTERRUPTED", "interrupted before it started", mission_wall_s=0.0))
     began = time.time()
     tmp = tempfile.mkdtemp(prefix="assignment1_server_eval_")
     token = uuid.uuid4().hex
@@ -100,7 +90,7 @@ def run_mission(server_cmd, seed, start_index, rtf, options=None, cancel=None):
         stop_all(procs, token, opts["grace"])
         shutil.rmtree(tmp, ignore_errors=True)
     outcome["mission_wall_s"] = time.time() - began
-    return _rows(server_cmd, host, seed, start_index, rtf, opts, world, truth_run, truth_tables, outcome)
+    return mission_rows(server_cmd, host, seed, start_index, rtf, opts, world, truth_run, truth_tables, outcome)
 
 
 def failed_result(server_cmd, seed, start_index, rtf, host, reason, options=None):
@@ -108,58 +98,7 @@ def failed_result(server_cmd, seed, start_index, rtf, host, reason, options=None
     worker was lost more often than the cluster retries): an ERROR row with the reason."""
     opts = dict(DEFAULTS, **(options or {}))
     outcome = _failed("ERROR", reason, mission_wall_s=0.0)
-    return _rows(server_cmd, host, seed, start_index, rtf, opts, None, None, [], outcome)
-
-
-# ---- the world and its truth ----
-
-def _executable(name, bin_dir):
-    path = executables.find(name, bin_dir)
-    if path is None:
-        raise RuntimeError("cannot find the %s executable: build the package and source devel/setup.bash" % name)
-    return path
-
-
-def generate_world(seed, path, bin_dir=""):
-    """The world of `seed`, written to `path` by generate_world and read back (with "path")."""
-    import yaml
-    gen = subprocess.run([_executable("generate_world", bin_dir), "--seed", str(seed), "--out", path],
-                         capture_output=True, text=True)
-    if gen.returncode != 0:
-        raise RuntimeError("seed %d: %s" % (seed, gen.stderr.strip() or "generate_world exited %d" % gen.returncode))
-    with open(path) as f:
-        world = yaml.safe_load(f)
-    world["path"] = path
-    return world
-
-
-def world_truth(seed, start_index, folder, bin_dir=""):
-    """The world file of `seed` (written into `folder`) and the truth the in-process evaluation
-    holds for it: its run row up to tables_in_view (the start pose, as evaluate_worlds draws it,
-    to 1 mm and 0.1 deg) and its tables' rows (radius, in clear view from Pose_B, range and gaps),
-    read from `evaluate_worlds` run on that seed (a second or so of CPU)."""
-    import csv
-    path = os.path.join(folder, "world_%d.yaml" % seed)
-    world = generate_world(seed, path, bin_dir)
-    truth_dir = os.path.join(folder, "truth")
-    os.makedirs(truth_dir)
-    ev = subprocess.run([_executable("evaluate_worlds", bin_dir), "--out", truth_dir, "--first-seed", str(seed),
-                         "--worlds", "1", "--starts", str(start_index + 1), "--jobs", "1"],
-                        capture_output=True, text=True)
-    if ev.returncode != 0:
-        raise RuntimeError("evaluate_worlds exited %d: %s" % (ev.returncode, ev.stderr.strip()))
-    with open(os.path.join(truth_dir, "runs.csv"), newline="") as f:
-        run = next((r for r in csv.DictReader(f) if r["start"] == str(start_index)), None)
-    with open(os.path.join(truth_dir, "tables.csv"), newline="") as f:
-        tables = [r for r in csv.DictReader(f) if r["start"] == str(start_index) and r["table"] != "-1"]
-    if run is None:
-        raise RuntimeError("evaluate_worlds gave no row for seed %d start %d" % (seed, start_index))
-    cylinders = world.get("cylinders") or []
-    if len(cylinders) != len(tables) or any(abs(float(t["radius"]) - c["radius"]) > 1e-3
-                                            for t, c in zip(tables, cylinders)):
-        raise RuntimeError("seed %d: the world file's tables are not evaluate_worlds' tables" % seed)
-    keep = RUN_COLUMNS[:RUN_COLUMNS.index("tables_in_view") + 1]
-    return world, {k: run[k] for k in keep}, [{k: t[k] for k in TABLE_COLUMNS[:8]} for t in tables]
+    return mission_rows(server_cmd, host, seed, start_index, rtf, opts, None, None, [], outcome)
 
 
 # ---- one mission ----
@@ -309,7 +248,7 @@ def _mission(server_cmd, world, truth_run, rtf, opts, tmp, token, procs, cancel)
                   "accept_timeout": opts["accept_timeout"], "time_limit": opts["time_limit"],
                   "result_frame": opts["result_frame"]}
     with open(os.path.join(tmp, "probe.err"), "wb") as err:
-        probe = subprocess.Popen(_with_parent([sys.executable, "-m", "assignment1.server_eval", "--probe",
+        probe = subprocess.Popen(_with_parent([sys.executable, "-m", "assignment1.server_eval_probe",
                                                json.dumps(probe_args)]),
                                  env=env, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=err,
                                  start_new_session=True)
@@ -410,46 +349,6 @@ def _outcome(ev, feedback, opts):
     return _failed("ERROR", "the goal client said %s" % kind, feedback=feedback)
 
 
-def _rows(server_cmd, host, seed, start_index, rtf, opts, world, truth_run, truth_tables, o):
-    """The run row and the table rows, scored as eval::scoreTables (one to one within 0.10 m)."""
-    run = {k: "" for k in RUN_COLUMNS}
-    run.update(truth_run or {"seed": str(seed), "start": str(start_index)})
-    tables = []
-    reported = [tuple(p) for p in o.get("obstacles", [])]
-    truth = [TrueTable(tuple(c["center"]), t["in_view"] == "1")
-             for c, t in zip((world or {}).get("cylinders") or [], truth_tables)]
-    score = score_tables(reported, truth)
-    pose_b = world["mission"]["pose_b"] if world else None
-    for j, (t, row) in enumerate(zip(truth, truth_tables)):
-        m = score.match[j]
-        tables.append(dict(row, found=int(m >= 0), server=server_cmd, host=host, fitted_radius="",
-                           error="%.5f" % math.hypot(reported[m][0] - t.center[0], reported[m][1] - t.center[1])
-                           if m >= 0 else ""))
-    for i, p in enumerate(reported):
-        if score.is_false[i]:
-            tables.append({"seed": seed, "start": start_index, "table": -1, "radius": "", "in_view": 0,
-                           "range_from_pose_b": "%.4f" % math.hypot(p[0] - pose_b[0], p[1] - pose_b[1]),
-                           "wall_gap": "", "table_gap": "", "found": 0, "error": "", "fitted_radius": "",
-                           "server": server_cmd, "host": host})
-    law = int(opts["law"])
-    lines = [text for _, text in o.get("feedback", [])]
-    fixed = [l for l in lines if not is_progress(l)]
-    it = iter(fixed)
-    feedback_ok = all(any(l == want for l in it) for want in expected(law))  # in order, as a subsequence
-    corridor = next((t for t, text in o.get("feedback", []) if text == expected(1)[1]), None)
-    sim_s, wall_s = o.get("sim_s"), o.get("wall_s")
-    run.update({
-        "state": o["state"], "collisions": o.get("collisions", ""), "corridor_done": int(corridor is not None),
-        "corridor_s": "%.1f" % corridor if corridor is not None else "", "sim_s": "%.1f" % sim_s if sim_s else "",
-        "found": score.found, "missed": score.missed, "false": score.false_tables,
-        "found_out_of_view": score.found_uncounted, "max_error": "%.4f" % score.max_error, "text": o.get("text", ""),
-        "server": server_cmd, "host": host, "reason": o["reason"], "feedback_ok": int(feedback_ok), "law": law,
-        "result_frame": o.get("frame", ""), "wall_s": "%.1f" % wall_s if wall_s else "", "rtf": "%g" % rtf,
-        "achieved_rtf": "%.2f" % (sim_s / wall_s) if sim_s and wall_s else "",
-        "mission_wall_s": "%.1f" % o["mission_wall_s"]})
-    return {"run": run, "tables": tables, "host": host, "server": server_cmd}
-
-
 # ---- ending every process ----
 
 def _environ(pid):
@@ -511,92 +410,3 @@ def stop_all(procs, token, grace):
             pass
         if p.stdout:
             p.stdout.close()
-
-
-# ---- the goal client, in a process of its own on the mission's master ----
-
-def _probe(args):
-    """Waits for the action server, sends the seed's goal, and prints one JSON line per event:
-    server_ready, accepted, feedback; then the last: no_server, not_accepted, time_limit, lost or
-    result (state, text, the tables in map, the collision count, sim and wall time)."""
-    import rospy
-    import tf2_ros
-    from std_msgs.msg import UInt32
-
-    from assignment1 import frames
-    from assignment1.goal_client import STATE_NAMES, GoalClient
-    from assignment1.msg import InfoAction, InfoActionResult, InfoGoal
-
-    def emit(event, **data):
-        sys.stdout.write(json.dumps(dict(data, event=event)) + "\n")
-        sys.stdout.flush()
-
-    rospy.init_node("evaluate_client", anonymous=True, disable_signals=True)
-    collisions, results = [], []
-    rospy.Subscriber("/simulator/collisions", UInt32, lambda m: collisions.append(m.data), queue_size=10)
-    action = "/" + args["action"].strip("/")
-    rospy.Subscriber(action + "/result", InfoActionResult, results.append, queue_size=10)
-    tf = tf2_ros.Buffer(cache_time=rospy.Duration(60.0))
-    tf2_ros.TransformListener(tf)
-    client = GoalClient(action, InfoAction)
-    t0 = time.time()
-
-    def times():
-        return {"collisions": collisions[-1] if collisions else None, "sim_s": rospy.get_time() - sim0,
-                "wall_s": time.time() - wall0}
-
-    sim0, wall0 = rospy.get_time(), t0
-    if not client.wait_for_server(args["server_timeout"]):
-        return emit("no_server", **times())
-    client.wait_for_publishers(max(t0 + args["server_timeout"] - time.time(), 1.0))  # else a first line may go
-    emit("server_ready")
-    done, active = threading.Event(), threading.Event()
-
-    def on_active():
-        active.set()
-        emit("accepted")
-
-    sim0, wall0 = rospy.get_time(), time.time()
-    client.send_goal(InfoGoal(pose_B_x=args["x"], pose_B_y=args["y"], pose_B_yaw=args["yaw_deg"],
-                              motion_control_law=args["law"]),
-                     done_cb=lambda state, result: done.set(), active_cb=on_active,
-                     feedback_cb=lambda fb: emit("feedback", t=rospy.get_time() - sim0, text=fb.status))
-    while not done.wait(0.1):
-        if not active.is_set() and time.time() - wall0 > args["accept_timeout"]:
-            client.cancel_goal()
-            return emit("not_accepted", **times())
-        if rospy.get_time() - sim0 > args["time_limit"]:
-            client.cancel_goal()
-            return emit("time_limit", **times())
-        if not client.server_alive():
-            return emit("lost", **times())
-    end = times()
-    result = client.get_result()
-    frame = args["result_frame"]
-    if frame == "auto":
-        frame = rospy.get_param(action + "/result_frame", DEFAULT_FRAME)
-    frame = frame.lstrip("/")
-    points = list(zip(result.obstacles_positions_x, result.obstacles_positions_y)) if result else []
-    out = dict(end, state=STATE_NAMES.get(client.get_state(), "UNKNOWN"), text=client.get_goal_status_text(), frame=frame)
-    if frame != "map" and points:
-        stamp = results[-1].header.stamp if results else rospy.Time.now()  # the result's time, as the server stamped it
-        points, why = frames.to_frame(tf, "map", frame, stamp, points, seconds=3.0)
-        if points is None:
-            out["tf_error"] = "no transform from %s to map at the result's time: %s" % (frame, why)
-            points = []
-    time.sleep(0.2)  # a collision counted as it ended comes on its latched topic
-    out["collisions"] = collisions[-1] if collisions else None
-    emit("result", obstacles=[[round(x, 5), round(y, 5)] for x, y in points], **out)
-
-
-if __name__ == "__main__" and len(sys.argv) == 3 and sys.argv[1] == "--probe":
-    code = 0
-    try:
-        _probe(json.loads(sys.argv[2]))
-    except BaseException:
-        import traceback
-        traceback.print_exc()
-        code = 1
-    sys.stdout.flush()
-    sys.stderr.flush()
-    os._exit(code)  # at once: rospy's orderly shutdown talks to a master that may be going
