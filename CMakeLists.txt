@@ -33,7 +33,7 @@ add_action_files(DIRECTORY action FILES Info.action)
 add_message_files(DIRECTORY msg FILES LockstepTick.msg LockstepReport.msg CorridorLawTerms.msg)
 add_service_files(DIRECTORY srv FILES SetPose.srv)
 generate_messages(DEPENDENCIES actionlib_msgs std_msgs geometry_msgs)
-# The server's live parameters (README "Live tuning"): assignment1/ServerTuningConfig.h and .py.
+# The server's live parameters (doc/server.md, "Live tuning"): assignment1/ServerTuningConfig.h and .py.
 generate_dynamic_reconfigure_options(cfg/ServerTuning.cfg)
 
 # DEPENDS OpenCV: include/assignment1/mission/cluster_plot.h (installed) includes OpenCV.
@@ -119,7 +119,8 @@ target_link_libraries(server assignment1_server_node)
 add_executable(assignment1_server $<TARGET_OBJECTS:assignment1_server_main>)
 target_link_libraries(assignment1_server assignment1_server_node)
 
-# The simulator with move_base_lite and the server in one process (README "One process").
+# The simulator with move_base_lite and the server in one process (doc/sim_stack.md,
+# "One process").
 add_executable(sim_stack src/nodes/sim_stack_node.cpp)
 target_link_libraries(sim_stack assignment1_simulator_node assignment1_move_base_lite_node assignment1_server_node)
 
@@ -227,15 +228,16 @@ if(CATKIN_ENABLE_TESTING)
 endif()
 
 # ---- world generator: a ROS-free core library, a plain command and its unit test ----
-# (README "World generator"). Kept in one block; the library is not exported (nothing outside
-# this package needs it), and the command is a package executable, so `rosrun` finds it.
+# (doc/worlds.md, "World generator"). Kept in one block; the library is not exported (nothing
+# outside this package needs it), and the command is a package executable, so `rosrun` finds it.
 add_library(assignment1_worldgen src/worldgen/world_generator.cpp src/worldgen/layout.cpp
   src/worldgen/furniture_and_tables.cpp src/worldgen/checks.cpp)
 target_include_directories(assignment1_worldgen PUBLIC include)
 target_link_libraries(assignment1_worldgen PUBLIC assignment1_sim assignment1_nav)
 add_executable(generate_world src/tools/generate_world.cpp)
 target_link_libraries(generate_world assignment1_worldgen)
-# The mission over generated worlds, in-process on the code the nodes run (README "Evaluation").
+# The mission over generated worlds, in-process on the code the nodes run (doc/evaluation.md,
+# "The evaluate command").
 find_package(Threads REQUIRED)
 add_executable(evaluate_worlds src/tools/evaluate_worlds.cpp)
 target_link_libraries(evaluate_worlds assignment1_eval assignment1_worldgen Threads::Threads)
@@ -252,11 +254,12 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_corridor_family test/unit/test_corridor_family.cpp test/unit/main.cpp)
   target_include_directories(test_corridor_family PRIVATE test)
   target_link_libraries(test_corridor_family assignment1_worldgen assignment1_eval)
-  # The whole mission on 20 generated worlds it was not tuned on (README "Evaluation").
+  # The whole mission on 20 generated worlds it was not tuned on (doc/evaluation.md).
   catkin_add_gtest(test_mission_worlds test/unit/test_mission_worlds.cpp test/unit/main.cpp)
   target_include_directories(test_mission_worlds PRIVATE test)
   target_link_libraries(test_mission_worlds assignment1_eval assignment1_worldgen assignment1_mission)
-  # The table detector on generated worlds: a regression test and its figures (README "The detectors").
+  # The table detector on generated worlds: a regression test and its figures
+  # (doc/server.md, "Detector figures").
   catkin_add_gtest(test_detector_worlds test/unit/test_detector_worlds.cpp test/unit/main.cpp)
   target_include_directories(test_detector_worlds PRIVATE test)
   target_link_libraries(test_detector_worlds assignment1_worldgen assignment1_eval)

@@ -1,7 +1,8 @@
-// Figures for the table detector on generated worlds (README, "The detectors"): for each seed,
-// the world of generateWorld(seed), the laser at its Pose_B, `scans` noisy scans averaged, the
-// detection, each reported table matched to a cylinder within 0.1 m. Prints recall on the
-// in-view tables, false tables, centre and radius errors, per radius and range band.
+// Figures for the table detector on generated worlds (doc/server.md, "Detector figures"): for
+// each seed, the world of generateWorld(seed), the laser at its Pose_B, `scans` noisy scans
+// averaged, the detection, each reported table matched to a cylinder within 0.1 m. Prints
+// recall on the in-view tables, false tables, centre and radius errors, per radius and range
+// band.
 //
 //   detector_eval FIRST LAST [scans=20] [verbose=1] [report=1] [FIELD=VALUE ...]
 //

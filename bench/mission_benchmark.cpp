@@ -1,4 +1,4 @@
-// Figures for the mission's algorithms (README, "Benchmarks"): detection time per 666-beam
+// Figures for the mission's algorithms (doc/benchmarks.md): detection time per 666-beam
 // scan in both modes, the centre error of both modes on the default world, and the corridor
 // law's time per scan.
 #include <benchmark/benchmark.h>

@@ -1,4 +1,4 @@
-// Figures for the move_base stand-in's core (README, "Benchmarks"): one A* plan on the default
+// Figures for the move_base stand-in's core (doc/benchmarks.md): one A* plan on the default
 // map, and how long the robot takes from the start to Pose_B (11, 0, -45 deg) in sim time.
 #include <benchmark/benchmark.h>
 

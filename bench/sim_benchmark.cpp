@@ -1,4 +1,4 @@
-// Figures for the simulator core (README, "Benchmarks"): the time of one 666-beam scan of the
+// Figures for the simulator core (doc/benchmarks.md): the time of one 666-beam scan of the
 // default world, and how many simulated seconds the core steps per wall second.
 #include <benchmark/benchmark.h>
 

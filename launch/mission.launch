@@ -17,14 +17,14 @@
   <!-- the simulation's -->
   <arg name="world" default="robotics_library" doc="a name in worlds/ or a path to a world file"/>
   <arg name="rtf" default="1.0" doc="real-time factor: 1 real time, N faster, 0 as fast as possible (in lockstep)"/>
-  <arg name="nav" default="lite" doc="lite: move_base_lite; real: the navigation stack's move_base (not in Debian: README &quot;Against the real robot&quot;)"/>
-  <arg name="lockstep" default="$(eval float(arg('rtf')) == 0 and arg('nav') == 'lite')" doc="sim time waits for the server and move_base_lite at every instant: the same answer on every run, as fast as the machine allows (README &quot;Lockstep&quot;); on by default at rtf 0 with nav:=lite (the real move_base does not take part)"/>
+  <arg name="nav" default="lite" doc="lite: move_base_lite; real: the navigation stack's move_base (not in Debian: doc/real_move_base.md)"/>
+  <arg name="lockstep" default="$(eval float(arg('rtf')) == 0 and arg('nav') == 'lite')" doc="sim time waits for the server and move_base_lite at every instant: the same answer on every run, as fast as the machine allows (doc/lockstep.md); on by default at rtf 0 with nav:=lite (the real move_base does not take part)"/>
   <arg name="rviz" default="false" doc="start RViz with rviz/mission.rviz (Debian's rviz package: tools/install_deps --rviz); the mission's nodes then stay up after the result, the tables and the cluster picture in RViz, until RViz is closed (or Ctrl-C)"/>
   <arg name="start_x" default="world" doc="the robot's start x in map (m); world: the world file's"/>
   <arg name="start_y" default="world" doc="the robot's start y in map (m); world: the world file's"/>
   <arg name="start_yaw_deg" default="world" doc="the robot's start yaw in map (degrees); world: the world file's"/>
   <arg name="output" default="log" doc="where the other nodes' log lines go: log or screen (their warnings and errors reach the terminal either way)"/>
-  <arg name="one_process" default="$(arg lockstep)" doc="with nav:=lite, move_base_lite and the server run in the simulator's process (sim_stack): the same nodes and topics, handed over in memory, several times faster in lockstep (README &quot;One process&quot;); on by default with lockstep"/>
+  <arg name="one_process" default="$(arg lockstep)" doc="with nav:=lite, move_base_lite and the server run in the simulator's process (sim_stack): the same nodes and topics, handed over in memory, several times faster in lockstep (doc/sim_stack.md, &quot;One process&quot;); on by default with lockstep"/>
   <arg name="end_with_client" default="$(eval not arg('rviz'))" doc="roslaunch ends when the client ends: the client stops it as Ctrl-C would (no 'REQUIRED process has died' banner); rosrun assignment1 run_mission sets false and ends the run itself; off with rviz, whose end ends the launch"/>
 
   <!-- First: roslaunch starts nodes in this order, and the client (a Python node) is the slowest

@@ -4,7 +4,7 @@
      navigation input nav_vel. Localisation (robot_pose, amcl_pose, map -> odom) comes from the
      simulator. The seed's second step: roslaunch assignment1 navigation.launch -->
 <launch>
-  <arg name="nav" default="lite" doc="lite: move_base_lite; real: the navigation stack's move_base with config/real_move_base/ and scan_self_filter, where it is installed (it is not in Debian: README &quot;Against the real robot&quot;); roslaunch stops with one line saying so where it is not"/>
+  <arg name="nav" default="lite" doc="lite: move_base_lite; real: the navigation stack's move_base with config/real_move_base/ and scan_self_filter, where it is installed (it is not in Debian: doc/real_move_base.md); roslaunch stops with one line saying so where it is not"/>
   <arg name="lockstep" default="auto" doc="move_base_lite takes part in the simulator's lockstep: true, false, or auto (when the simulator runs in lockstep)"/>
   <arg name="output" default="screen" doc="where the nodes' log lines go: screen or log"/>
   <arg name="hosted" default="false" doc="only set move_base_lite's parameters: it runs in the simulator's process (simulation.launch one_process)"/>

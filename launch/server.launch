@@ -3,7 +3,7 @@
   <arg name="result_frame" default="base_link" doc="base_link (the robot's frame) or map"/>
   <arg name="control_law_mode" default="centering" doc="centering or report"/>
   <arg name="detector_mode" default="circle_fit" doc="circle_fit, report (the report's text) or seed_code (as the seed's server code runs)"/>
-  <arg name="lockstep" default="auto" doc="take part in the simulator's lockstep (README &quot;Lockstep&quot;): true, false, or auto (when the simulator runs in lockstep)"/>
+  <arg name="lockstep" default="auto" doc="take part in the simulator's lockstep (doc/lockstep.md): true, false, or auto (when the simulator runs in lockstep)"/>
   <arg name="output" default="screen" doc="where the node's log lines go: screen or log"/>
   <arg name="hosted" default="false" doc="only set the parameters of /server: the server runs in the simulator's process (simulation.launch host_server:=true)"/>
   <node unless="$(arg hosted)" pkg="assignment1" type="server" name="server" output="$(arg output)">

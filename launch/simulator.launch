@@ -3,7 +3,7 @@
 <launch>
   <arg name="world" default="robotics_library" doc="a name in worlds/ or a path to a world file"/>
   <arg name="rtf" default="1.0" doc="real-time factor: 1 real time, N faster, 0 as fast as possible"/>
-  <arg name="lockstep" default="false" doc="sim time runs only while a lockstep participant needs it, and waits for it at every instant (README &quot;Lockstep&quot;)"/>
+  <arg name="lockstep" default="false" doc="sim time runs only while a lockstep participant needs it, and waits for it at every instant (doc/lockstep.md)"/>
   <arg name="lockstep_wait_for" default=" " doc="in lockstep, sim time stands still until these nodes (space-separated; blank: none) have joined"/>
   <arg name="start_x" default="world" doc="the robot's start x in map (m); world: the world file's"/>
   <arg name="start_y" default="world" doc="the robot's start y in map (m); world: the world file's"/>
@@ -13,7 +13,7 @@
   <arg name="map_file" default="" doc="a map_server map file (YAML + PGM) to publish on /map instead of the world's walls"/>
   <arg name="chassis" default="true" doc="the laser sees the robot's own body in its outermost beams, as TIAGo's does"/>
   <arg name="lockstep_idle_rtf" default="1.0" doc="in lockstep, while no participant asks for time, sim time runs at this real-time factor for the nodes that take no part; 0: it stands still"/>
-  <arg name="host_move_base" default="" doc="run move_base_lite, named so (e.g. move_base), in the simulator's process (sim_stack, README &quot;One process&quot;); its parameters must be set in that namespace"/>
+  <arg name="host_move_base" default="" doc="run move_base_lite, named so (e.g. move_base), in the simulator's process (sim_stack: doc/sim_stack.md, &quot;One process&quot;); its parameters must be set in that namespace"/>
   <arg name="host_server" default="" doc="run the mission server, named so (e.g. server), in the simulator's process, likewise"/>
 
   <param name="use_sim_time" value="true"/>

@@ -6,7 +6,7 @@
 <launch>
   <arg name="world_name" default="robotics_library" doc="a world in worlds/ (the course's: robotics_library) or a path to a world file"/>
   <arg name="rtf" default="1.0" doc="real-time factor: 1 real time (as Gazebo), N faster, 0 as fast as possible (lockstep)"/>
-  <arg name="lockstep" default="$(eval float(arg('rtf')) == 0)" doc="sim time waits for the nodes that take part (move_base_lite, this package's server) at every instant; on by default at rtf 0 (README &quot;Lockstep&quot;)"/>
+  <arg name="lockstep" default="$(eval float(arg('rtf')) == 0)" doc="sim time waits for the nodes that take part (move_base_lite, this package's server) at every instant; on by default at rtf 0 (doc/lockstep.md)"/>
   <arg name="laser_model" default="gazebo" doc="gazebo (the course's Gazebo laser: no noise) or realistic (5 mm noise, a rotating mirror)"/>
   <arg name="map_file" default="" doc="a map_server map file (YAML + PGM) to publish on /map instead of the world's walls"/>
   <arg name="output" default="screen" doc="where the node's log lines go: screen or log"/>

@@ -1,6 +1,6 @@
-# The corridor law's terms on one scan, as the server computed them (~corridor_law_terms, README
-# "Live tuning"): one message per scan the law acts on, stamped with the scan's stamp, in its
-# frame (the laser's). They add up as
+# The corridor law's terms on one scan, as the server computed them (~corridor_law_terms,
+# doc/server.md, "Live tuning"): one message per scan the law acts on, stamped with the scan's
+# stamp, in its frame (the laser's). They add up as
 #   error = heading + centering + z_rot_clockwise + z_rot_counterclockwise
 #   angular = proportional + derivative, proportional = kp error, derivative = -kd (error - prev_error)
 # (centering mode: angular limited to max_angular_velocity, `saturated` when it was).

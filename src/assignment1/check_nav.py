@@ -10,7 +10,7 @@ from roslib.packages import find_node
 # What config/real_move_base/ loads: move_base and the plugins it names.
 NEEDED = ("move_base", "costmap_2d", "navfn", "dwa_local_planner", "rotate_recovery", "clear_costmap_recovery")
 HOW = ("the ROS navigation stack is not in Debian: build navigation 1.17 from source and source its workspace"
-       " (assignment1's README, \"Against the real robot\"), or use nav:=lite")
+       " (assignment1's doc/real_move_base.md, \"Where move_base is not installed\"), or use nav:=lite")
 
 
 def main(argv):

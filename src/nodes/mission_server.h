@@ -97,10 +97,10 @@ class MissionServer {
   ros::Publisher cmd_pub_, image_pub_, markers_pub_;
   ros::Subscriber scan_sub_;
   std::vector<ros::Subscriber> plan_subs_;
-  // Live tuning (README "Live tuning"): dynamic_reconfigure on a queue and thread of its own, so
-  // that a call never runs between the lockstep-counted callbacks of nh_'s queue. live_ is
-  // the configuration the next goal starts with (under mutex_); a running goal gets each change
-  // through the event queue, at its next turn.
+  // Live tuning (doc/server.md, "Live tuning"): dynamic_reconfigure on a queue and thread of
+  // its own, so that a call never runs between the lockstep-counted callbacks of nh_'s queue.
+  // live_ is the configuration the next goal starts with (under mutex_); a running goal gets
+  // each change through the event queue, at its next turn.
   mission::MissionConfig live_;
   ServerTuningConfig tuning_;                      // as last reported (the callback's thread only)
   mission::CorridorLawConfig::Mode law_mode_{};    // the running goal's (its thread only)

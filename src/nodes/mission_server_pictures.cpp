@@ -75,7 +75,7 @@ void MissionServer::publishPictures(const mission::Mission::Step& step) {
   }
   image_pub_.publish(ros_conversions::toImageMsg(img, header));
   // The markers in the global frame, where they stay put when the robot drives on (and where
-  // clients read the tables in map: README "The client"); in result_frame without tf.
+  // clients read the tables in map: doc/client.md, "What it prints"); in result_frame without tf.
   header.frame_id = cfg_.mission.result_frame;
   Pose2D to_global;
   try {

@@ -1,9 +1,9 @@
 // sim_stack: the simulator, with move_base_lite and the mission server hosted in the same
-// process (README "One process"). Each hosted node keeps its own name, parameters, private
-// topics and callback queue, served by a thread of its own, as in a process of its own; they
-// still talk only through topics, actions and tf. What changes is the transport: roscpp hands
-// a message to a subscriber in the same process directly, where between processes each one
-// passes through both nodes' network threads, and in lockstep that hand-over is most of a
+// process (doc/sim_stack.md, "One process"). Each hosted node keeps its own name, parameters,
+// private topics and callback queue, served by a thread of its own, as in a process of its own;
+// they still talk only through topics, actions and tf. What changes is the transport: roscpp
+// hands a message to a subscriber in the same process directly, where between processes each
+// one passes through both nodes' network threads, and in lockstep that hand-over is most of a
 // turn's cost. They also share the simulator's clock instead of waiting for /clock.
 #include <ros/callback_queue.h>
 #include <ros/ros.h>

@@ -11,7 +11,7 @@ namespace assignment1 {
 
 namespace {
 
-// ---- move_base's parameter layout (README "move_base_lite", "Two parameter layouts") ----
+// ---- move_base's parameter layout (doc/move_base_lite.md, "Two parameter layouts") ----
 namespace layout = nav::move_base_layout;
 
 std::string join(const std::vector<std::string>& items) {

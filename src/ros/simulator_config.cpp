@@ -72,8 +72,8 @@ SimulatorConfig readSimulatorConfig(ParamReader& p) {
   z.mount_x = p.number("laser_x", z.mount_x, -10.0, 10.0);
   z.mount_y = p.number("laser_y", z.mount_y, -10.0, 10.0);
   z.height = p.number("laser_height", z.height, 0.0, 10.0);
-  // gazebo: the laser as the course's Gazebo publishes TIAGo's (no noise, every beam cast at
-  // once); realistic: the real TiM571's range noise and rotating mirror (README "Laser").
+  // gazebo: the laser as the course's Gazebo publishes TIAGo's (no noise, every beam cast at once);
+  // realistic: the real TiM571's range noise and rotating mirror (doc/simulator.md, "Laser").
   const std::string model = p.text("laser_model", "gazebo");
   if (model == "gazebo")
     z.noise_stddev = 0.0, z.sweep = false, z.chassis_segments = sim::tiagoChassis();

@@ -1,6 +1,7 @@
-// generate_world --seed N [--out FILE]: a world of the mission's family, from a seed (README,
-// "World generator"). The YAML goes to stdout or FILE; Pose_B and a summary go to stderr.
-// No ROS: a plain program, installed as a package executable so that rosrun finds it.
+// generate_world --seed N [--out FILE]: a world of the mission's family, from a seed
+// (doc/worlds.md, "World generator"). The YAML goes to stdout or FILE; Pose_B and a summary go
+// to stderr. No ROS: a plain program, installed as a package executable so that rosrun finds
+// it.
 #include <cerrno>
 #include <cstdint>
 #include <cstdlib>

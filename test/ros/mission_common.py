@@ -59,7 +59,7 @@ def check_mission_json(test, out, law, frame="map", count=4):
     assert_tables_in_place(test, [(o["x"], o["y"]) for o in out["obstacles"]])
 
 
-# Lockstep (README "Lockstep"): sim time stands still while no goal runs, so a test waits in
+# Lockstep (doc/lockstep.md): sim time stands still while no goal runs, so a test waits in
 # wall time between goals and reads the robot's state from the last message that went out.
 
 class Latest:

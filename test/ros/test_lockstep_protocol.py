@@ -1,7 +1,7 @@
 #!/usr/bin/python3
-"""A participant of the simulator's lockstep, written as a user's node would be (README
-"Lockstep"): it asks for turns, gets them at exactly those instants with sim time held, and one
-that stops answering is dropped with a warning while the others go on."""
+"""A participant of the simulator's lockstep, written as a user's node would be
+(doc/lockstep.md, "The protocol"): it asks for turns, gets them at exactly those instants with sim
+time held, and one that stops answering is dropped with a warning while the others go on."""
 import os
 import threading
 import time

@@ -44,7 +44,7 @@ class NavRealTest(unittest.TestCase):
         line = self.check_stops(roslaunch("nav:=real"), "not installed")
         self.assertTrue(line.startswith("nav:=real: move_base is not installed; "), line)
         self.assertIn("build navigation 1.17 from source", line)
-        self.assertIn("README", line)
+        self.assertIn("doc/real_move_base.md", line)
         self.assertIn("nav:=lite", line)
 
     def test_an_unknown_nav_one_line_and_a_non_zero_exit(self):

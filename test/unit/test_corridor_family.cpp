@@ -1,7 +1,7 @@
-// The corridor law's default mode on generated worlds of the building family (README, "The
-// corridor law"): from the corners of the start box the robot reaches the end of every
-// corridor with no collision, and the end is detected as it leaves. The seeds are tuning
-// seeds (1000-9999), most of them worlds where an earlier law or end detector failed.
+// The corridor law's default mode on generated worlds of the building family (doc/server.md,
+// "The corridor law"): from the corners of the start box the robot reaches the end of every
+// corridor with no collision, and the end is detected as it leaves. The seeds are tuning seeds
+// (1000-9999), most of them worlds where an earlier law or end detector failed.
 #include <gtest/gtest.h>
 
 #include <cmath>

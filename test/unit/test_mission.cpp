@@ -137,7 +137,8 @@ TEST(CorridorLaw, ReportModeFromTheNominalStart) {
   EXPECT_EQ(r.collisions, 0u);
   // ...but not from everywhere in the box: from 0.3 m left it meets the door's edge.
   const closed_loop::MissionRun off = corridorFrom({0, 0.3, 0}, CorridorLawConfig::Mode::kReport);
-  EXPECT_GT(off.collisions, 0u) << "if this passes, the report's law got better: update the README";
+  EXPECT_GT(off.collisions, 0u) << "if this passes, the report's law got better: update doc/design.md, "
+                                   "\"Where this differs from the report, and why\"";
 }
 
 namespace {

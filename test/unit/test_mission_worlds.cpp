@@ -1,7 +1,7 @@
 // The whole mission, default methods, on 20 generated worlds it was never tuned on (seeds
-// 30000-30019; tuning uses 1000-9999, the README's figures 20000-20199): each SUCCEEDED with no
-// collision, every table in clear view from Pose_B found within 2 cm, and no false one. The
-// runs are closed_loop::runMission, what `rosrun assignment1 evaluate` measures.
+// 30000-30019; tuning uses 1000-9999, doc/evaluation.md's figures 20000-20199): each SUCCEEDED
+// with no collision, every table in clear view from Pose_B found within 2 cm, and no false one.
+// The runs are closed_loop::runMission, what `rosrun assignment1 evaluate` measures.
 #include <gtest/gtest.h>
 
 #include <cstdio>

@@ -1,7 +1,7 @@
-// A node's side of the simulator's lockstep protocol (README "Lockstep"): it reports when it
-// must act next and what it sent and received, and it acts only in the turns the simulator
-// gives it, once the data of that instant is in. Disabled, it does nothing and costs nothing,
-// so the same node runs unchanged against a real clock.
+// A node's side of the simulator's lockstep protocol (doc/lockstep.md, "The protocol"): it
+// reports when it must act next and what it sent and received, and it acts only in the turns
+// the simulator gives it, once the data of that instant is in. Disabled, it does nothing and
+// costs nothing, so the same node runs unchanged against a real clock.
 #pragma once
 
 #include <ros/callback_queue.h>

@@ -18,7 +18,7 @@ struct MoveBaseLiteConfig {
   double sender_check_period = 1.0;  // wall s between checks that the goal's sender is still in the graph; 0: never
   double map_timeout = 10.0;         // s: how long a goal waits for the first map
   std::string global_frame = "map", robot_base_frame = "base_footprint";
-  LockstepMode lockstep_mode = LockstepMode::kFollow;  // ~lockstep: true, false, auto (README "Lockstep")
+  LockstepMode lockstep_mode = LockstepMode::kFollow;  // ~lockstep: true, false, auto (doc/lockstep.md, "Parameters")
   bool lockstep = false;                               // taking part (lockstep_mode resolved when the node starts)
   nav::CostmapConfig costmap;
   nav::NavigatorConfig navigator;

@@ -26,7 +26,7 @@ struct ServerConfig {
   std::string action_name = "info";      // where Info.action is served (the seed's client's name)
   std::string move_base_action = "move_base";
   std::vector<std::string> plan_topics;  // move_base's global plan (nav_msgs/Path) on any of these; none: none
-  LockstepMode lockstep_mode = LockstepMode::kFollow;  // ~lockstep: true, false, auto (README "Lockstep")
+  LockstepMode lockstep_mode = LockstepMode::kFollow;  // ~lockstep: true, false, auto (doc/lockstep.md, "Parameters")
   bool lockstep = false;                               // taking part (lockstep_mode resolved when the node starts)
   double lockstep_period = 0.25;                       // sim s between turns while a goal runs, besides one per scan
 };

@@ -1,6 +1,7 @@
-// Live tuning of the mission server (README "Live tuning"): its dynamic_reconfigure parameters
-// (cfg/ServerTuning.cfg: the corridor law's gains and terms, the detector's thresholds) to and
-// from the mission's configuration. The other parameters are read once, at start.
+// Live tuning of the mission server (doc/server.md, "Live tuning"): its dynamic_reconfigure
+// parameters (cfg/ServerTuning.cfg: the corridor law's gains and terms, the detector's
+// thresholds) to and from the mission's configuration. The other parameters are read once, at
+// start.
 #pragma once
 
 #include <string>

@@ -24,7 +24,7 @@ struct SimulatorConfig {
   std::string world = "robotics_library";  // a name in worlds/ or a path to a world file
   std::string world_path;                  // the file `world` names
   double real_time_factor = 1.0;           // 0: as fast as possible
-  bool lockstep = false;                   // sim time waits for the participants (README "Lockstep")
+  bool lockstep = false;                   // sim time waits for the participants (doc/lockstep.md)
   double lockstep_idle_rtf = 1.0;          // lockstep with no participant asking for time: sim time runs at
                                            //   this real-time factor for the nodes that take no part; 0: stands still
   double lockstep_timeout = 2.0;           // wall s a participant may keep sim time waiting before it is dropped

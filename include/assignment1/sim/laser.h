@@ -39,7 +39,7 @@ struct LaserConfig {
 /// TIAGo's base (PMB2) where its laser's outermost beams meet it, in base_link: the groove in
 /// each flank of the front wedge, from a cut of pmb2_description's base.stl at the laser plane
 /// (faces towards the laser only, as a renderer culls). Beams 0-18 and 647-665 of the TiM571
-/// see it, 0.107-0.125 m from the laser (README "Laser").
+/// see it, 0.107-0.125 m from the laser (doc/simulator.md, "Laser").
 std::vector<Vec2> tiagoChassis();
 
 /// Returns an empty string when the configuration is usable, or the reason it is not.

@@ -1,10 +1,10 @@
 // Lockstep time management for the simulator, without ROS: conservative, as in co-simulation.
 // Participants (controllers) tell the simulator when they must act next and how many messages
 // they sent and received; the simulator gives each one its turn at the instants it asked for,
-// one after the other, and advances sim time only when every turn due is done and every
-// message a participant sent has reached every participant (or the simulator) that reads it.
-// So what each participant sees at each instant, and in which order, does not depend on the
-// wall clock, the machine's load or thread scheduling. The protocol is in the README.
+// one after the other, and advances sim time only when every turn due is done and every message
+// a participant sent has reached every participant (or the simulator) that reads it. So what
+// each participant sees at each instant, and in which order, does not depend on the wall clock,
+// the machine's load or thread scheduling. The protocol: doc/lockstep.md, "The protocol".
 #pragma once
 
 #include <cstdint>

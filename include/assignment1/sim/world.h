@@ -1,5 +1,5 @@
 // The world a simulation runs in: obstacles as vertical prisms over 2D footprints, and the
-// robot's start pose, read from a YAML world file (format: README, "World files").
+// robot's start pose, read from a YAML world file (format: doc/worlds.md, "World files").
 #pragma once
 
 #include <optional>

@@ -1,8 +1,8 @@
-// A deterministic generator of worlds of the mission's family: a start room around the robot,
-// a corridor (straight or with bends) and a main room with tables and furniture, plus a Pose_B
+// A deterministic generator of worlds of the mission's family: a start room around the robot, a
+// corridor (straight or with bends) and a main room with tables and furniture, plus a Pose_B
 // from which the robot can see at least three tables. Every world is checked before it is
-// returned (README, "World generator"); a candidate that fails a check is re-drawn from the
-// same random stream, so a seed always gives the same world. No ROS in here.
+// returned (doc/worlds.md, "World generator"); a candidate that fails a check is re-drawn from
+// the same random stream, so a seed always gives the same world. No ROS in here.
 #pragma once
 
 #include <cstdint>
