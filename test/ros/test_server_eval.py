@@ -68,7 +68,7 @@ class ServerEvalTest(unittest.TestCase):
 
     def test_our_server_scored_and_failing_servers_reasoned(self):
         proc = self.evaluate("--server", OUR_SERVER, "--server", "false", "--server", self.faulty("silent"),
-                             "--worlds", "2", "--server-timeout", "5", "--jobs", "2")
+                             "--worlds", "2", "--server-timeout", "5", "--jobs", "3")  # our two side by side
         self.assertEqual(proc.returncode, 0, proc.stderr[-3000:])
         self.assert_nothing_left()
         runs, tables = self.server_rows("server1")
