@@ -11,6 +11,8 @@
   <license>BSD</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <!-- the C++ compiler and make: Debian's catkin brings cmake, not them -->
+  <buildtool_depend>build-essential</buildtool_depend>
   <!-- setup.py (catkin_python_setup): the Python package assignment1 in src/assignment1 -->
   <buildtool_depend>python3-setuptools</buildtool_depend>
   <build_depend>message_generation</build_depend>

@@ -3,9 +3,11 @@
 # file it ships (/usr/share/python3-rosdep2/debian.yaml); the rest come from rosdistro's
 # rosdep/base.yaml and python.yaml, which are on the web. This file maps those keys, under the
 # same names, so that `rosdep install --from-paths . --ignore-src` works offline
-# (doc/tests.md, "Dependencies"). Keys that rosdistro does not have are marked.
+# (doc/tests.md, "Dependencies"). Keys of this file's own are marked.
 
 # build
+build-essential:  # this file's own name: rosdep's web sources may not have it
+  debian: [build-essential]
 bullet:
   debian: [libbullet-dev]
 eigen:
@@ -30,7 +32,8 @@ python3-yaml:
   debian: [python3-yaml]
 python3-matplotlib:
   debian: [python3-matplotlib]
-# not in rosdistro: Dask's distributed scheduler and workers, and the serializer its tasks use
+# this file's own names (rosdep's web sources may not have them): Dask's distributed scheduler
+# and workers, and the serializer its tasks use
 python3-distributed:
   debian: [python3-distributed]
 python3-cloudpickle:
