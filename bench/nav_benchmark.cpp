@@ -32,11 +32,10 @@ void BM_CostmapScanUpdate(benchmark::State& state) {
   const sim::LaserConfig& l = sim.config().laser;
   const Pose2D laser = sim.pose().compose({l.mount_x, l.mount_y, 0.0});
   const Scan scan = sim.laser().scanAt(sim.scene(), sim.pose());
-  std::vector<Vec2> ends;
-  std::vector<bool> hits;
+  nav::ScanBeams beams;
   for (auto _ : state) {
-    nav::scanToBeams(laser, scan, 3.0, &ends, &hits);
-    costmap.updateFromScan(laser.position(), sim.pose().position(), ends, hits);
+    beams.set(laser, scan, 3.0);
+    costmap.updateFromScan(laser.position(), sim.pose().position(), beams.ends(), beams.isHit());
   }
 }
 BENCHMARK(BM_CostmapScanUpdate)->Unit(benchmark::kMicrosecond);

@@ -35,15 +35,14 @@ class ScanPlacer {
   /// The costmap's obstacle layer from the scan just taken, as move_base_lite updates it.
   void updateCostmap(const Scan& scan, nav::Costmap* costmap) {
     const Pose2D at_laser = laserAt(scan.stamp);
-    nav::scanToBeams(at_laser, scan, costmap->config().raytrace_range, &ends_, &hits_);
-    costmap->updateFromScan(at_laser.position(), sim_.pose().position(), ends_, hits_);
+    beams_.set(at_laser, scan, costmap->config().raytrace_range);
+    costmap->updateFromScan(at_laser.position(), sim_.pose().position(), beams_.ends(), beams_.isHit());
   }
 
  private:
   const sim::Simulation& sim_;
   std::deque<std::pair<double, Pose2D>> history_;
-  std::vector<Vec2> ends_;
-  std::vector<bool> hits_;
+  nav::ScanBeams beams_;
 };
 
 }  // namespace

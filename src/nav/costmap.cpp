@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 namespace assignment1::nav {
@@ -54,16 +55,25 @@ std::vector<float> distanceTransform(const std::vector<uint8_t>& occupied, int w
   return grid;
 }
 
-void scanToBeams(const Pose2D& laser, const Scan& scan, double clear_range, std::vector<Vec2>* ends,
-                 std::vector<bool>* is_hit) {
-  ends->clear();
-  is_hit->clear();
+void ScanBeams::set(const Pose2D& laser, const Scan& scan, double clear_range) {
+  if (bearings_.size() != scan.ranges.size() || angle_min_ != scan.angle_min ||
+      angle_increment_ != scan.angle_increment) {
+    angle_min_ = scan.angle_min, angle_increment_ = scan.angle_increment;
+    bearings_.resize(scan.ranges.size());
+    for (size_t i = 0; i < bearings_.size(); ++i) bearings_[i] = polarToCartesian(1.0, scan.bearing(i));
+  }
+  ends_.clear();
+  is_hit_.clear();
+  // laser.transform(polarToCartesian(range, bearing)), its sine and cosine computed once.
+  const double c = std::cos(laser.yaw), s = std::sin(laser.yaw);
   for (size_t i = 0; i < scan.ranges.size(); ++i) {
     const float r = scan.ranges[i];
     const bool hit = scan.valid(i);
     if (!hit && !(std::isinf(r) && r > 0)) continue;
-    ends->push_back(laser.transform(polarToCartesian(hit ? r : clear_range, scan.bearing(i))));
-    is_hit->push_back(hit);
+    const double range = hit ? r : clear_range;
+    const Vec2 p{range * bearings_[i].x, range * bearings_[i].y};
+    ends_.push_back({laser.x + c * p.x - s * p.y, laser.y + s * p.x + c * p.y});
+    is_hit_.push_back(hit);
   }
 }
 
@@ -75,6 +85,10 @@ Costmap::Costmap(const Grid& map, const CostmapConfig& config) : map_(map), conf
   clearance_ = static_clearance_;
   marked_.assign(map_.cells.size(), 0);
   mark_point_.assign(map_.cells.size(), Vec2{});
+  listed_.assign(map_.cells.size(), 0);
+  mark_d2_.assign(map_.cells.size(), std::numeric_limits<double>::infinity());
+  span_lo_.assign(size_t(map_.height), map_.width);
+  span_hi_.assign(size_t(map_.height), -1);
   // The cells within two of a small obstacle of the map (a post, a desk's leg: at most
   // small_obstacle_cells cells, 8-connected) and of no other: where returns refine the map.
   std::vector<int> component(occupied.size(), -1);
@@ -136,48 +150,104 @@ bool Costmap::freeAt(Vec2 p) const {
   return toCell(p, &c) && !lethal(c);
 }
 
-void Costmap::updateFromScan(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& ends, const std::vector<bool>& is_hit) {
+void Costmap::mark(size_t k, uint8_t kind) {
+  marked_[k] = kind;
+  if (!listed_[k]) listed_[k] = 1, marks_.push_back(k);
+}
+
+namespace {
+// A direction's angle as a monotone function of it, in [0, 4), without trigonometry (its
+// "diamond angle"): 0 along +x, 1 along +y, 2 along -x, 3 along -y. NaN for a zero vector.
+double pseudoAngle(Vec2 v) {
+  const double p = v.x / (std::abs(v.x) + std::abs(v.y));
+  return v.y < 0 ? 3.0 + p : 1.0 - p;
+}
+constexpr int kClearingBins = 2048;
+int clearingBin(double pseudo_angle) { return int(std::floor(pseudo_angle * (kClearingBins / 4.0))); }
+}  // namespace
+
+Costmap::Clearing Costmap::clearingDirections(Vec2 sensor) {
+  // A beam clears a mark only in a cell it enters, short of raytrace_range, and only when it
+  // passes within clear_tolerance of the mark's return. A mark lies in its cell: so farther
+  // than raytrace_range and the cell's diagonal, none; a mark nearer than three cells may lie
+  // in the sensor's own cell, or behind it: every beam (that never happens while the robot's
+  // footprint is kept clear). Otherwise a beam that clears it has its direction within
+  // asin(clear_tolerance / distance) of the mark's; with a margin of a micrometre and a bin.
+  const double res = map_.resolution, reach = config_.raytrace_range + 2.0 * res;
+  const double tolerance = config_.clear_tolerance + 1e-6;
+  bool any = false;
+  for (size_t k : marks_) {
+    if (marked_[k] != 1) continue;
+    const Vec2 q = mark_point_[k] - sensor;
+    const double r = norm(q);
+    if (!(r <= reach)) continue;
+    if (!(r > 3.0 * res) || !(tolerance < 0.5 * r)) return Clearing::kAll;
+    if (!any) clearing_bins_.assign(kClearingBins, 0), any = true;
+    const double sin_a = tolerance / r, cos_a = std::sqrt(1.0 - sin_a * sin_a);
+    const Vec2 u = (1.0 / r) * q;
+    const int lo = clearingBin(pseudoAngle({u.x * cos_a + u.y * sin_a, u.y * cos_a - u.x * sin_a})) - 1;
+    int hi = clearingBin(pseudoAngle({u.x * cos_a - u.y * sin_a, u.y * cos_a + u.x * sin_a})) + 1;
+    if (hi < lo) hi += kClearingBins;  // across the +x axis
+    for (int b = lo; b <= hi; ++b) clearing_bins_[size_t((b + kClearingBins) % kClearingBins)] = 1;
+  }
+  return any ? Clearing::kSome : Clearing::kNone;
+}
+
+void Costmap::clearAlong(Cell s, Vec2 sensor, Vec2 end, bool* changed) {
+  const Vec2 d = end - sensor;
+  const double len = norm(d);
+  if (!(len > 0.0)) return;
+  // Where the sensor sits inside its cell.
+  const double res = map_.resolution, inf = std::numeric_limits<double>::infinity();
+  const double fx = (sensor.x - map_.origin.x) / res - s.x, fy = (sensor.y - map_.origin.y) / res - s.y;
+  // Clear the cells the beam crosses (grid traversal, Amanatides & Woo), short of its end.
+  const double clear_len = std::min(len, config_.raytrace_range) - 0.5 * res;
+  const Vec2 dir = (1.0 / len) * d;
+  const int step_x = dir.x > 0 ? 1 : -1, step_y = dir.y > 0 ? 1 : -1;
+  const double delta_x = dir.x != 0 ? res / std::abs(dir.x) : inf, delta_y = dir.y != 0 ? res / std::abs(dir.y) : inf;
+  double next_x = dir.x != 0 ? (step_x > 0 ? 1.0 - fx : fx) * delta_x : inf;
+  double next_y = dir.y != 0 ? (step_y > 0 ? 1.0 - fy : fy) * delta_y : inf;
+  // The cell as an index, and the steps left along each axis before the beam leaves the map.
+  ptrdiff_t k = ptrdiff_t(index(s));
+  const ptrdiff_t row_step = step_y * ptrdiff_t(map_.width);
+  int left_x = step_x > 0 ? map_.width - 1 - s.x : s.x, left_y = step_y > 0 ? map_.height - 1 - s.y : s.y;
+  for (double t = 0.0; t < clear_len;) {
+    // A mark goes only when the beam passes where it was seen: one that crosses its cell
+    // beside the return (grazing a table's edge) says nothing about it. (A mark on the
+    // map's own obstacle, 2, goes only with distance: the obstacle is there anyway.)
+    if (marked_[size_t(k)] == 1) {
+      const Vec2 q = mark_point_[size_t(k)] - sensor;
+      const double along = q.x * dir.x + q.y * dir.y, off = std::abs(q.x * dir.y - q.y * dir.x);
+      if (along < clear_len && off <= config_.clear_tolerance) marked_[size_t(k)] = 0, *changed = true;
+    }
+    if (next_x < next_y) {
+      t = next_x, next_x += delta_x;
+      if (--left_x < 0) break;
+      k += step_x;
+    } else {
+      t = next_y, next_y += delta_y;
+      if (--left_y < 0) break;
+      k += row_step;
+    }
+  }
+}
+
+bool Costmap::updateFromScan(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& ends, const std::vector<bool>& is_hit) {
   const double footprint = config_.robot_radius + map_.resolution;
   bool changed = false;
   Cell s;
-  const bool sensor_inside = toCell(sensor, &s);
-  // Where the sensor sits inside its cell: the same for every beam.
-  const double res = map_.resolution, inf = std::numeric_limits<double>::infinity();
-  const double fx = (sensor.x - map_.origin.x) / res - s.x, fy = (sensor.y - map_.origin.y) / res - s.y;
-
   // Every beam clears first, and only then does every beam mark its return (as costmap_2d's
   // obstacle layer): a beam grazing a table on its way to the wall behind would otherwise
-  // clear the cell its neighbour had just marked on the table's edge.
-  if (sensor_inside) {
-    for (size_t i = 0; i < ends.size(); ++i) {
-      const Vec2 d = ends[i] - sensor;
-      const double len = norm(d);
-      if (!(len > 0.0)) continue;
-      // Clear the cells the beam crosses (grid traversal, Amanatides & Woo), short of its end.
-      const double clear_len = std::min(len, config_.raytrace_range) - 0.5 * res;
-      const Vec2 dir = (1.0 / len) * d;
-      int cx = s.x, cy = s.y;
-      const int step_x = dir.x > 0 ? 1 : -1, step_y = dir.y > 0 ? 1 : -1;
-      const double delta_x = dir.x != 0 ? res / std::abs(dir.x) : inf,
-                   delta_y = dir.y != 0 ? res / std::abs(dir.y) : inf;
-      double next_x = dir.x != 0 ? (step_x > 0 ? 1.0 - fx : fx) * delta_x : inf;
-      double next_y = dir.y != 0 ? (step_y > 0 ? 1.0 - fy : fy) * delta_y : inf;
-      for (double t = 0.0; t < clear_len;) {
-        const size_t k = index({cx, cy});
-        // A mark goes only when the beam passes where it was seen: one that crosses its cell
-        // beside the return (grazing a table's edge) says nothing about it. (A mark on the
-        // map's own obstacle, 2, goes only with distance: the obstacle is there anyway.)
-        if (marked_[k] == 1) {
-          const Vec2 q = mark_point_[k] - sensor;
-          const double along = q.x * dir.x + q.y * dir.y, off = std::abs(q.x * dir.y - q.y * dir.x);
-          if (along < clear_len && off <= config_.clear_tolerance) marked_[k] = 0, changed = true;
-        }
-        if (next_x < next_y)
-          t = next_x, next_x += delta_x, cx += step_x;
-        else
-          t = next_y, next_y += delta_y, cy += step_y;
-        if (!contains({cx, cy})) break;
-      }
+  // clear the cell its neighbour had just marked on the table's edge. Only the beams whose
+  // direction can clear a mark are traced (clearingDirections).
+  if (toCell(sensor, &s)) {
+    const Clearing clearing = clearingDirections(sensor);
+    for (const Vec2& end : ends) {
+      if (clearing == Clearing::kNone) break;
+      const double a = pseudoAngle(end - sensor);
+      // (a zero or NaN direction clears nothing: clearAlong returns at once)
+      if (clearing == Clearing::kAll || !(a >= 0.0 && a < 4.0) || clearing_bins_[size_t(clearingBin(a))])
+        clearAlong(s, sensor, end, &changed);
     }
   }
   for (size_t i = 0; i < ends.size(); ++i) {
@@ -192,7 +262,7 @@ void Costmap::updateFromScan(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& e
     if (on_static && (!near_small_[index(c)] || norm(ends[i] - robot) > config_.static_refine_range)) continue;
     if (on_static && marked_[index(c)] == 0) static_marks_.push_back(index(c));
     changed |= marked_[index(c)] == 0;
-    marked_[index(c)] = on_static ? 2 : 1;
+    mark(index(c), on_static ? 2 : 1);
     mark_point_[index(c)] = ends[i];
   }
   // static_marks_ holds exactly the cells marked 2: they go only here.
@@ -217,36 +287,74 @@ void Costmap::updateFromScan(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& e
         marked_[index(c)] = 0, changed = true;
     }
   if (changed) recomputeClearance();
+  return changed;
 }
 
 int Costmap::markedCells() const { return int(std::count(marked_.begin(), marked_.end(), 1)); }
 
+std::vector<Costmap::Mark> Costmap::marks() const {
+  std::vector<Mark> out;
+  for (size_t k : marks_)
+    if (marked_[k])
+      out.push_back({{int(k % size_t(map_.width)), int(k / size_t(map_.width))}, mark_point_[k], marked_[k] == 2});
+  return out;
+}
+
 void Costmap::recomputeClearance() {
-  clearance_ = static_clearance_;
+  const size_t w = size_t(map_.width);
+  const double inf = std::numeric_limits<double>::infinity();
+  // Back to the static layer wherever the marks reached the last time.
+  for (size_t y = 0; y < span_lo_.size(); ++y) {
+    if (span_lo_[y] > span_hi_[y]) continue;
+    const size_t a = y * w + size_t(span_lo_[y]), b = y * w + size_t(span_hi_[y]) + 1;
+    std::copy(static_clearance_.begin() + ptrdiff_t(a), static_clearance_.begin() + ptrdiff_t(b),
+              clearance_.begin() + ptrdiff_t(a));
+    std::fill(mark_d2_.begin() + ptrdiff_t(a), mark_d2_.begin() + ptrdiff_t(b), inf);
+    span_lo_[y] = map_.width, span_hi_[y] = -1;
+  }
+  size_t kept = 0;
+  for (size_t k : marks_)
+    if (marked_[k])
+      marks_[kept++] = k;
+    else
+      listed_[k] = 0;
+  marks_.resize(kept);
+
   const int full_reach = int(std::ceil((config_.inflation_radius + map_.resolution) / map_.resolution));
   // A mark on a static cell only corrects the static layer where it could make a cell lethal:
   // the inflation beyond is the static layer's already.
   const int static_reach = int(std::ceil(config_.robot_radius / map_.resolution)) + 2;
   // A mark's distances run to the return that made it, not to its cell's centre: the return
-  // can lie anywhere in the cell, and the robot passing beside it must know where.
+  // can lie anywhere in the cell, and the robot passing beside it must know where. Each cell
+  // keeps the least squared distance (a sum of the mark's squared distances along x and along y),
+  // and its clearance is the square root of that, which is the least of the marks' distances:
+  // the square root and the rounding to float never reverse an order.
   const double res = map_.resolution;
-  for (size_t i = 0; i < marked_.size(); ++i) {
-    if (!marked_[i]) continue;
+  column_d2_.resize(size_t(2 * full_reach + 1));
+  for (size_t i : marks_) {
     const int reach = marked_[i] == 2 ? std::min(static_reach, full_reach) : full_reach;
-    const int x = int(i % size_t(map_.width)), y = int(i / size_t(map_.width));
+    const int x = int(i % w), y = int(i / w);
     const double px = (mark_point_[i].x - map_.origin.x) / res - 0.5;
     const double py = (mark_point_[i].y - map_.origin.y) / res - 0.5;
-    for (int dy = -reach; dy <= reach; ++dy) {
-      const int ny = y + dy;
-      if (ny < 0 || ny >= map_.height) continue;
+    const int x0 = std::max(x - reach, 0), x1 = std::min(x + reach, map_.width - 1);
+    const int y0 = std::max(y - reach, 0), y1 = std::min(y + reach, map_.height - 1);
+    for (int nx = x0; nx <= x1; ++nx) {
+      const double ex = (nx - px) * res;
+      column_d2_[size_t(nx - x0)] = ex * ex;
+    }
+    for (int ny = y0; ny <= y1; ++ny) {
       const double ey = (ny - py) * res, ey2 = ey * ey;
-      float* row = &clearance_[size_t(ny) * size_t(map_.width)];
-      for (int dx = std::max(-reach, -x); dx <= std::min(reach, map_.width - 1 - x); ++dx) {
-        const double ex = (x + dx - px) * res;
-        row[x + dx] = std::min(row[x + dx], float(std::sqrt(ex * ex + ey2)));
-      }
+      double* row = &mark_d2_[size_t(ny) * w + size_t(x0)];
+      for (int j = 0; j <= x1 - x0; ++j) row[j] = std::min(row[j], column_d2_[size_t(j)] + ey2);
+      span_lo_[size_t(ny)] = std::min(span_lo_[size_t(ny)], x0);
+      span_hi_[size_t(ny)] = std::max(span_hi_[size_t(ny)], x1);
     }
   }
+  for (size_t y = 0; y < span_lo_.size(); ++y)
+    for (int x = span_lo_[y]; x <= span_hi_[y]; ++x) {
+      const size_t k = y * w + size_t(x);
+      clearance_[k] = std::min(static_clearance_[k], float(std::sqrt(mark_d2_[k])));
+    }
 }
 
 }  // namespace assignment1::nav

@@ -127,9 +127,9 @@ void MoveBaseLite::updateCostmap(const Pose2D& robot) {
     return;  // not yet: try again next cycle
   }
   const Pose2D laser = ros_conversions::toPose2D(t.transform);
-  nav::scanToBeams(laser, ros_conversions::toScan(*scan), cfg_.costmap.raytrace_range, &beam_ends_, &beam_hits_);
+  beams_.set(laser, ros_conversions::toScan(*scan), cfg_.costmap.raytrace_range);
   std::lock_guard<std::mutex> lock(mutex_);
-  costmap_->updateFromScan(laser.position(), robot.position(), beam_ends_, beam_hits_);
+  costmap_->updateFromScan(laser.position(), robot.position(), beams_.ends(), beams_.isHit());
   if (pending_scan_ == scan) pending_scan_.reset();
 }
 

@@ -85,9 +85,8 @@ class MoveBaseLite {
   ros::Time last_scan_time_;
   Twist measured_;
   uint32_t collisions_ = 0;
-  bool goal_running_ = false;    // a cancel gets a turn while a goal runs
-  std::vector<Vec2> beam_ends_;  // scratch for updateCostmap
-  std::vector<bool> beam_hits_;
+  bool goal_running_ = false;  // a cancel gets a turn while a goal runs
+  nav::ScanBeams beams_;       // updateCostmap's
 };
 
 }  // namespace assignment1

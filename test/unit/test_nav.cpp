@@ -1,6 +1,7 @@
 // The move_base stand-in's core: distance transform, costmap layers, A*, path tracking.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -168,9 +169,10 @@ TEST(Costmap, ScanToBeamsKeepsHitsAndFreeBeamsOnly) {
   s.range_max = 5.0;
   const float inf = std::numeric_limits<float>::infinity();
   s.ranges = {1.0f, inf, -inf, NAN, 6.0f, 0.05f};  // at bearings -pi/2, 0, pi/2, ...
-  std::vector<Vec2> ends;
-  std::vector<bool> hits;
-  scanToBeams({1.0, 2.0, kPi / 2}, s, 3.0, &ends, &hits);  // the laser faces +y
+  ScanBeams beams;
+  beams.set({1.0, 2.0, kPi / 2}, s, 3.0);  // the laser faces +y
+  const std::vector<Vec2>& ends = beams.ends();
+  const std::vector<bool>& hits = beams.isHit();
   ASSERT_EQ(ends.size(), 2u) << "-inf, NaN and finite returns out of [range_min, range_max] say nothing";
   EXPECT_TRUE(hits[0]);
   EXPECT_NEAR(ends[0].x, 2.0, 1e-9) << "beam 0 looks right of the laser: +x";
@@ -178,6 +180,189 @@ TEST(Costmap, ScanToBeamsKeepsHitsAndFreeBeamsOnly) {
   EXPECT_FALSE(hits[1]) << "+inf: nothing in range";
   EXPECT_NEAR(ends[1].x, 1.0, 1e-9);
   EXPECT_NEAR(ends[1].y, 5.0, 1e-9) << "cleared up to clear_range";
+}
+
+namespace {
+// The obstacle layer and the clearances as the costmap computed them before it kept its work
+// between updates: every beam traced, and on every change every mark's distances recomputed
+// from scratch, a square root per cell (a cell marked again, and nothing else, changes nothing).
+struct ReferenceCostmap {
+  ReferenceCostmap(const Grid& map, const CostmapConfig& config)
+      : map(map), cfg(config), layout(map, config), marked(map.cells.size(), 0), point(map.cells.size()) {
+    for (int y = 0; y < map.height; ++y)
+      for (int x = 0; x < map.width; ++x) static_clearance.push_back(float(layout.clearance({x, y})));
+    clearance = static_clearance;
+  }
+  size_t index(Cell c) const { return size_t(c.y) * size_t(map.width) + size_t(c.x); }
+
+  void update(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& ends, const std::vector<bool>& is_hit) {
+    const double res = map.resolution, inf = std::numeric_limits<double>::infinity();
+    bool changed = false;
+    Cell s;
+    if (layout.toCell(sensor, &s)) {
+      const double fx = (sensor.x - map.origin.x) / res - s.x, fy = (sensor.y - map.origin.y) / res - s.y;
+      for (const Vec2& end : ends) {
+        const Vec2 d = end - sensor;
+        const double len = norm(d);
+        if (!(len > 0.0)) continue;
+        const double clear_len = std::min(len, cfg.raytrace_range) - 0.5 * res;
+        const Vec2 dir = (1.0 / len) * d;
+        int cx = s.x, cy = s.y;
+        const int step_x = dir.x > 0 ? 1 : -1, step_y = dir.y > 0 ? 1 : -1;
+        const double delta_x = dir.x != 0 ? res / std::abs(dir.x) : inf,
+                     delta_y = dir.y != 0 ? res / std::abs(dir.y) : inf;
+        double next_x = dir.x != 0 ? (step_x > 0 ? 1.0 - fx : fx) * delta_x : inf;
+        double next_y = dir.y != 0 ? (step_y > 0 ? 1.0 - fy : fy) * delta_y : inf;
+        for (double t = 0.0; t < clear_len;) {
+          const size_t k = index({cx, cy});
+          if (marked[k] == 1) {
+            const Vec2 q = point[k] - sensor;
+            const double along = q.x * dir.x + q.y * dir.y, off = std::abs(q.x * dir.y - q.y * dir.x);
+            if (along < clear_len && off <= cfg.clear_tolerance) marked[k] = 0, changed = true, ++cleared;
+          }
+          if (next_x < next_y)
+            t = next_x, next_x += delta_x, cx += step_x;
+          else
+            t = next_y, next_y += delta_y, cy += step_y;
+          if (!layout.contains({cx, cy})) break;
+        }
+      }
+    }
+    for (size_t i = 0; i < ends.size(); ++i) {
+      Cell c;
+      if (!is_hit[i] || norm(ends[i] - sensor) > cfg.obstacle_range ||
+          norm(ends[i] - robot) <= cfg.robot_radius + res || !layout.toCell(ends[i], &c))
+        continue;
+      const size_t k = index(c);
+      const bool on_static = static_clearance[k] <= 1.5 * res;
+      if (on_static && (!layout.nearSmallObstacle(c) || norm(ends[i] - robot) > cfg.static_refine_range)) continue;
+      changed |= marked[k] == 0;
+      moved += marked[k] != 0 && (point[k].x != ends[i].x || point[k].y != ends[i].y);
+      marked[k] = on_static ? 2 : 1;
+      point[k] = ends[i];
+    }
+    for (size_t k = 0; k < marked.size(); ++k) {
+      const Cell c{int(k % size_t(map.width)), int(k / size_t(map.width))};
+      if ((marked[k] == 2 && norm(point[k] - robot) > cfg.static_refine_range) ||
+          (marked[k] == 1 && norm(layout.toWorld(c) - robot) <= cfg.robot_radius))
+        marked[k] = 0, changed = true;
+    }
+    if (changed) recompute();
+  }
+
+  void recompute() {
+    clearance = static_clearance;
+    const double res = map.resolution;
+    const int full_reach = int(std::ceil((cfg.inflation_radius + res) / res));
+    const int static_reach = std::min(int(std::ceil(cfg.robot_radius / res)) + 2, full_reach);
+    for (size_t i = 0; i < marked.size(); ++i) {
+      if (!marked[i]) continue;
+      const int reach = marked[i] == 2 ? static_reach : full_reach;
+      const int x = int(i % size_t(map.width)), y = int(i / size_t(map.width));
+      const double px = (point[i].x - map.origin.x) / res - 0.5, py = (point[i].y - map.origin.y) / res - 0.5;
+      for (int ny = std::max(y - reach, 0); ny <= std::min(y + reach, map.height - 1); ++ny)
+        for (int nx = std::max(x - reach, 0); nx <= std::min(x + reach, map.width - 1); ++nx) {
+          const double ex = (nx - px) * res, ey = (ny - py) * res;
+          float& c = clearance[size_t(ny) * size_t(map.width) + size_t(nx)];
+          c = std::min(c, float(std::sqrt(ex * ex + ey * ey)));
+        }
+    }
+  }
+
+  Grid map;
+  CostmapConfig cfg;
+  Costmap layout;  // its geometry and static layer only: it is never updated
+  std::vector<uint8_t> marked;
+  std::vector<Vec2> point;
+  std::vector<float> static_clearance, clearance;
+  int cleared = 0, moved = 0;
+};
+}  // namespace
+
+TEST(Costmap, UpdatesEqualTheFullRecomputeOnRandomScans) {
+  // A room with a wall, two small posts (marked where the laser sees them, near the robot) and
+  // tables that come and go; the robot wanders and scans with noise, beams in every direction,
+  // now and then from a cell's corner; every fourth update sees the marks again a little
+  // elsewhere in their cells (often no change at all, the returns moved only). After each
+  // update, the marks and every clearance, bit for bit, against the reference.
+  Grid m = emptyMap(7, 5);
+  block(&m, 0.0, 4.0, 7.0, 4.1);
+  block(&m, 2.0, 1.0, 2.05, 1.05);
+  block(&m, 5.0, 3.0, 5.1, 3.05);
+  CostmapConfig cfg;
+  Costmap cm(m, cfg);
+  ReferenceCostmap ref(m, cfg);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  std::normal_distribution<double> noise(0.0, 0.005);
+  std::vector<Vec2> tables = {{3.0, 2.0}, {4.5, 1.2}, {1.5, 3.0}, {2.02, 1.3}};  // of radius 0.2
+  int changes = 0, max_marks = 0, moved_only = 0;
+  Vec2 robot{1.0, 1.0}, sensor;
+  for (int update = 0; update < 400; ++update) {
+    std::vector<Vec2> ends;
+    std::vector<bool> hits;
+    if (update % 4 == 3) {
+      // The nearest mark again, a little elsewhere in its cell: its beam passes no other.
+      const std::vector<Costmap::Mark> marks = cm.marks();
+      const Costmap::Mark* nearest = nullptr;
+      for (const Costmap::Mark& k : marks)
+        if (norm(k.point - robot) > cfg.robot_radius + 0.05 && norm(k.point - sensor) < cfg.obstacle_range &&
+            (!nearest || norm(k.point - sensor) < norm(nearest->point - sensor)))
+          nearest = &k;
+      if (nearest) {
+        const Vec2 p = nearest->point + Vec2{0.004 * (u01(rng) - 0.5), 0.004 * (u01(rng) - 0.5)};
+        Cell c;
+        ends.push_back(cm.toCell(p, &c) && c == nearest->cell ? p : nearest->point);
+        hits.push_back(true);
+      }
+    } else {
+      if (update % 50 == 49) tables[size_t(update / 50) % tables.size()] = {0.5 + 6.0 * u01(rng), 0.5 + 3.0 * u01(rng)};
+      robot = {std::clamp(robot.x + 0.3 * (u01(rng) - 0.5), 0.4, 6.6),
+               std::clamp(robot.y + 0.3 * (u01(rng) - 0.5), 0.4, 3.6)};
+      sensor = robot + Vec2{0.2 * std::cos(0.1 * update), 0.2 * std::sin(0.1 * update)};
+      if (update % 7 == 0) sensor = {std::round(sensor.x / 0.05) * 0.05, std::round(sensor.y / 0.05) * 0.05};
+      for (int b = 0; b < 240; ++b) {
+        const double a = 2.0 * kPi * b / 240.0 + 0.01 * u01(rng);
+        const Vec2 dir{std::cos(a), std::sin(a)};
+        double range = 3.5, hit_at = -1.0;
+        for (const Vec2& t : tables) {
+          const Vec2 q = t - sensor;
+          const double along = dot(q, dir), off2 = dot(q, q) - along * along;
+          if (along > 0 && off2 < 0.04 && along - std::sqrt(0.04 - off2) < range)
+            range = hit_at = along - std::sqrt(0.04 - off2);
+        }
+        const bool hit = hit_at > 0 || u01(rng) < 0.3;
+        if (hit_at < 0 && hit) range = 0.2 + 3.0 * u01(rng);
+        ends.push_back(sensor + (range + (hit ? noise(rng) : 0.0)) * dir);
+        hits.push_back(hit);
+      }
+    }
+    const int moved = ref.moved;
+    const std::vector<float> before = ref.clearance;
+    const bool changed = cm.updateFromScan(sensor, robot, ends, hits);
+    ref.update(sensor, robot, ends, hits);
+    changes += changed;
+    moved_only += !changed && ref.moved > moved;
+    if (!changed) ASSERT_EQ(ref.clearance, before) << "update " << update << " changed nothing, the reference did";
+    std::vector<uint8_t> marked(m.cells.size(), 0);
+    for (const Costmap::Mark& k : cm.marks()) {
+      ASSERT_EQ(ref.point[ref.index(k.cell)].x, k.point.x);
+      ASSERT_EQ(ref.point[ref.index(k.cell)].y, k.point.y);
+      marked[ref.index(k.cell)] = k.on_static ? 2 : 1;
+    }
+    ASSERT_EQ(marked, ref.marked) << "update " << update;
+    max_marks = std::max(max_marks, int(cm.marks().size()));
+    for (int y = 0; y < m.height; ++y)
+      for (int x = 0; x < m.width; ++x)
+        ASSERT_EQ(cm.clearance({x, y}), ref.clearance[ref.index({x, y})])
+            << "update " << update << ", cell " << x << "," << y;
+  }
+  // Not vacuous: marks came, moved and went, and returns moved with no change.
+  EXPECT_GT(changes, 100);
+  EXPECT_GT(ref.cleared, 100);
+  EXPECT_GT(ref.moved, 1000);
+  EXPECT_GT(max_marks, 40);
+  EXPECT_GT(moved_only, 20);
 }
 
 TEST(Planner, ShortestPathInTheOpen) {

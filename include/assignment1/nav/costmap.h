@@ -54,6 +54,9 @@ class Costmap {
   bool lethal(Cell c) const { return cost(c) >= kLethal; }
   /// Whether the robot could stand with its centre at p: inside the map and not lethal.
   bool freeAt(Vec2 p) const;
+  /// Within two cells of a small obstacle of the static layer (at most small_obstacle_cells
+  /// cells, 8-connected) and of no other: where returns near the robot refine the map.
+  bool nearSmallObstacle(Cell c) const { return near_small_[index(c)] != 0; }
 
   /// Obstacle layer from one scan in the map frame: each beam clears the marks it passes (within
   /// clear_tolerance of the return that made them) from `sensor` towards `ends[i]` (up to
@@ -63,30 +66,65 @@ class Costmap {
   /// `robot` (its chassis, seen by the outermost beams) are never marked; marks within
   /// robot_radius are cleared, as costmap_2d clears the footprint (no wider: an obstacle the
   /// robot passes close by must keep its near edge).
-  void updateFromScan(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& ends, const std::vector<bool>& is_hit);
+  /// Returns whether the obstacle layer changed, and with it the clearances: they then run to
+  /// every mark's latest return (a cell marked again, and nothing else, keeps its distances).
+  bool updateFromScan(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& ends, const std::vector<bool>& is_hit);
   /// The obstacle layer's marks off the static map's obstacles (those on them, near the robot,
   /// are not counted).
   int markedCells() const;
 
+  struct Mark {
+    Cell cell;
+    Vec2 point;      // the latest return in the cell
+    bool on_static;  // on one of the map's own (small) obstacles, near the robot
+  };
+  /// Every mark of the obstacle layer, in no particular order.
+  std::vector<Mark> marks() const;
+
  private:
   size_t index(Cell c) const { return size_t(c.y) * size_t(map_.width) + size_t(c.x); }
+  void mark(size_t k, uint8_t kind);
+  enum class Clearing { kNone, kSome, kAll };
+  Clearing clearingDirections(Vec2 sensor);
+  void clearAlong(Cell s, Vec2 sensor, Vec2 end, bool* changed);
   void recomputeClearance();
 
   Grid map_;
   CostmapConfig config_;
   std::vector<float> static_clearance_;  // from the static layer only, computed once
   std::vector<float> clearance_;         // static and obstacle layers
-  std::vector<uint8_t> marked_;          // obstacle layer
+  std::vector<uint8_t> marked_;          // obstacle layer: 0 none, 1 a mark, 2 a mark on a static obstacle
   std::vector<Vec2> mark_point_;         // where the latest return in each marked cell was
+  std::vector<size_t> marks_;            // every marked cell, and those unmarked since the last recompute
+  std::vector<uint8_t> listed_;          //   (which it drops): whether a cell is in marks_
   std::vector<size_t> static_marks_;     // exactly the cells marked 2 (on static obstacles, near the robot)
   std::vector<uint8_t> near_small_;      // within two cells of a small static obstacle only
+  // The recompute's own: per cell the squared distance to the nearest return whose reach covers
+  // it, and per row the columns [span_lo_, span_hi_] the marks reached (inf and empty elsewhere).
+  std::vector<double> mark_d2_;
+  std::vector<int> span_lo_, span_hi_;
+  std::vector<double> column_d2_;  // scratch: one mark's squared distances along x
+  // The directions from the sensor in which a beam can clear a mark (Clearing::kSome), as bins
+  // of the pseudo-angle.
+  std::vector<uint8_t> clearing_bins_;
 };
 
-/// A laser scan as beam end points in the map frame, for Costmap::updateFromScan, given the
-/// laser's pose in the map frame when it took the scan: a valid return (Scan::valid) is a hit;
-/// +inf (nothing in range) clears up to `clear_range`; NaN and -inf say nothing and are skipped.
-void scanToBeams(const Pose2D& laser, const Scan& scan, double clear_range, std::vector<Vec2>* ends,
-                 std::vector<bool>* is_hit);
+/// A laser scan as beam end points in the map frame, for Costmap::updateFromScan.
+class ScanBeams {
+ public:
+  /// From a scan, given the laser's pose in the map frame when it took it: a valid return
+  /// (Scan::valid) is a hit; +inf (nothing in range) clears up to `clear_range`; NaN and -inf
+  /// say nothing and are skipped. The bearings' cosines and sines are kept for the next scan.
+  void set(const Pose2D& laser, const Scan& scan, double clear_range);
+  const std::vector<Vec2>& ends() const { return ends_; }
+  const std::vector<bool>& isHit() const { return is_hit_; }
+
+ private:
+  std::vector<Vec2> ends_;
+  std::vector<bool> is_hit_;
+  double angle_min_ = 0.0, angle_increment_ = 0.0;
+  std::vector<Vec2> bearings_;  // (cos, sin) of each bearing of a scan with those angles
+};
 
 /// Exact Euclidean distance (in cells) from every cell to the nearest cell with `occupied`
 /// set (Felzenszwalb-Huttenlocher), +inf-like large values where there is none.
