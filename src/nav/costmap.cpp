@@ -87,8 +87,9 @@ Costmap::Costmap(const Grid& map, const CostmapConfig& config) : map_(map), conf
   mark_point_.assign(map_.cells.size(), Vec2{});
   listed_.assign(map_.cells.size(), 0);
   mark_d2_.assign(map_.cells.size(), std::numeric_limits<double>::infinity());
-  span_lo_.assign(size_t(map_.height), map_.width);
-  span_hi_.assign(size_t(map_.height), -1);
+  is_pending_.assign(map_.cells.size(), 0);
+  blocks_x_ = (map_.width + kBlock - 1) / kBlock, blocks_y_ = (map_.height + kBlock - 1) / kBlock;
+  block_dirty_.assign(size_t(blocks_x_) * size_t(blocks_y_), 0);
   // The cells within two of a small obstacle of the map (a post, a desk's leg: at most
   // small_obstacle_cells cells, 8-connected) and of no other: where returns refine the map.
   std::vector<int> component(occupied.size(), -1);
@@ -150,9 +151,17 @@ bool Costmap::freeAt(Vec2 p) const {
   return toCell(p, &c) && !lethal(c);
 }
 
-void Costmap::mark(size_t k, uint8_t kind) {
+void Costmap::mark(size_t k, uint8_t kind, Vec2 point) {
+  if (marked_[k] == kind && mark_point_[k].x == point.x && mark_point_[k].y == point.y) return;
   marked_[k] = kind;
+  mark_point_[k] = point;
   if (!listed_[k]) listed_[k] = 1, marks_.push_back(k);
+  if (!is_pending_[k]) is_pending_[k] = 1, pending_.push_back(k);
+}
+
+void Costmap::unmark(size_t k) {
+  marked_[k] = 0;
+  if (!is_pending_[k]) is_pending_[k] = 1, pending_.push_back(k);
 }
 
 namespace {
@@ -218,7 +227,7 @@ void Costmap::clearAlong(Cell s, Vec2 sensor, Vec2 end, bool* changed) {
     if (marked_[size_t(k)] == 1) {
       const Vec2 q = mark_point_[size_t(k)] - sensor;
       const double along = q.x * dir.x + q.y * dir.y, off = std::abs(q.x * dir.y - q.y * dir.x);
-      if (along < clear_len && off <= config_.clear_tolerance) marked_[size_t(k)] = 0, *changed = true;
+      if (along < clear_len && off <= config_.clear_tolerance) unmark(size_t(k)), *changed = true;
     }
     if (next_x < next_y) {
       t = next_x, next_x += delta_x;
@@ -262,8 +271,7 @@ bool Costmap::updateFromScan(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& e
     if (on_static && (!near_small_[index(c)] || norm(ends[i] - robot) > config_.static_refine_range)) continue;
     if (on_static && marked_[index(c)] == 0) static_marks_.push_back(index(c));
     changed |= marked_[index(c)] == 0;
-    mark(index(c), on_static ? 2 : 1);
-    mark_point_[index(c)] = ends[i];
+    mark(index(c), on_static ? 2 : 1, ends[i]);
   }
   // static_marks_ holds exactly the cells marked 2: they go only here.
   for (size_t k = 0; k < static_marks_.size();) {
@@ -272,7 +280,7 @@ bool Costmap::updateFromScan(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& e
       ++k;
       continue;
     }
-    marked_[i] = 0, changed = true;
+    unmark(i), changed = true;
     static_marks_[k] = static_marks_.back();
     static_marks_.pop_back();
   }
@@ -284,7 +292,7 @@ bool Costmap::updateFromScan(Vec2 sensor, Vec2 robot, const std::vector<Vec2>& e
     for (int dx = -reach; dx <= reach; ++dx) {
       const Cell c{rc.x + dx, rc.y + dy};
       if (contains(c) && norm(toWorld(c) - robot) <= config_.robot_radius && marked_[index(c)] == 1)
-        marked_[index(c)] = 0, changed = true;
+        unmark(index(c)), changed = true;
     }
   if (changed) recomputeClearance();
   return changed;
@@ -303,14 +311,36 @@ std::vector<Costmap::Mark> Costmap::marks() const {
 void Costmap::recomputeClearance() {
   const size_t w = size_t(map_.width);
   const double inf = std::numeric_limits<double>::infinity();
-  // Back to the static layer wherever the marks reached the last time.
-  for (size_t y = 0; y < span_lo_.size(); ++y) {
-    if (span_lo_[y] > span_hi_[y]) continue;
-    const size_t a = y * w + size_t(span_lo_[y]), b = y * w + size_t(span_hi_[y]) + 1;
-    std::copy(static_clearance_.begin() + ptrdiff_t(a), static_clearance_.begin() + ptrdiff_t(b),
-              clearance_.begin() + ptrdiff_t(a));
-    std::fill(mark_d2_.begin() + ptrdiff_t(a), mark_d2_.begin() + ptrdiff_t(b), inf);
-    span_lo_[y] = map_.width, span_hi_[y] = -1;
+  const int full_reach = int(std::ceil((config_.inflation_radius + map_.resolution) / map_.resolution));
+  // A mark on a static cell only corrects the static layer where it could make a cell lethal:
+  // the inflation beyond is the static layer's already.
+  const int static_reach = std::min(int(std::ceil(config_.robot_radius / map_.resolution)) + 2, full_reach);
+  // Only the cells a changed mark reaches (before or after the change) can change: the blocks
+  // that hold them go back to the static layer, and every mark that reaches into them is
+  // applied there again; elsewhere each cell keeps what the same marks gave it.
+  for (size_t k : pending_) {
+    is_pending_[k] = 0;
+    const int x = int(k % w), y = int(k / w);
+    const int bx0 = std::max(x - full_reach, 0) / kBlock, bx1 = std::min(x + full_reach, map_.width - 1) / kBlock;
+    const int by0 = std::max(y - full_reach, 0) / kBlock, by1 = std::min(y + full_reach, map_.height - 1) / kBlock;
+    for (int by = by0; by <= by1; ++by)
+      for (int bx = bx0; bx <= bx1; ++bx) {
+        const size_t b = size_t(by) * size_t(blocks_x_) + size_t(bx);
+        if (!block_dirty_[b]) block_dirty_[b] = 1, dirty_blocks_.push_back(b);
+      }
+  }
+  pending_.clear();
+  const auto cells_of = [&](size_t b, int* x0, int* x1, int* y0, int* y1) {
+    *x0 = int(b % size_t(blocks_x_)) * kBlock, *x1 = std::min(*x0 + kBlock, map_.width) - 1;
+    *y0 = int(b / size_t(blocks_x_)) * kBlock, *y1 = std::min(*y0 + kBlock, map_.height) - 1;
+  };
+  for (size_t b : dirty_blocks_) {
+    int x0, x1, y0, y1;
+    cells_of(b, &x0, &x1, &y0, &y1);
+    for (int y = y0; y <= y1; ++y) {
+      const ptrdiff_t a = ptrdiff_t(size_t(y) * w) + x0, e = ptrdiff_t(size_t(y) * w) + x1 + 1;
+      std::fill(mark_d2_.begin() + a, mark_d2_.begin() + e, inf);
+    }
   }
   size_t kept = 0;
   for (size_t k : marks_)
@@ -320,10 +350,6 @@ void Costmap::recomputeClearance() {
       listed_[k] = 0;
   marks_.resize(kept);
 
-  const int full_reach = int(std::ceil((config_.inflation_radius + map_.resolution) / map_.resolution));
-  // A mark on a static cell only corrects the static layer where it could make a cell lethal:
-  // the inflation beyond is the static layer's already.
-  const int static_reach = int(std::ceil(config_.robot_radius / map_.resolution)) + 2;
   // A mark's distances run to the return that made it, not to its cell's centre: the return
   // can lie anywhere in the cell, and the robot passing beside it must know where. Each cell
   // keeps the least squared distance (a sum of the mark's squared distances along x and along y),
@@ -332,29 +358,44 @@ void Costmap::recomputeClearance() {
   const double res = map_.resolution;
   column_d2_.resize(size_t(2 * full_reach + 1));
   for (size_t i : marks_) {
-    const int reach = marked_[i] == 2 ? std::min(static_reach, full_reach) : full_reach;
+    const int reach = marked_[i] == 2 ? static_reach : full_reach;
     const int x = int(i % w), y = int(i / w);
-    const double px = (mark_point_[i].x - map_.origin.x) / res - 0.5;
-    const double py = (mark_point_[i].y - map_.origin.y) / res - 0.5;
     const int x0 = std::max(x - reach, 0), x1 = std::min(x + reach, map_.width - 1);
     const int y0 = std::max(y - reach, 0), y1 = std::min(y + reach, map_.height - 1);
-    for (int nx = x0; nx <= x1; ++nx) {
-      const double ex = (nx - px) * res;
-      column_d2_[size_t(nx - x0)] = ex * ex;
-    }
-    for (int ny = y0; ny <= y1; ++ny) {
-      const double ey = (ny - py) * res, ey2 = ey * ey;
-      double* row = &mark_d2_[size_t(ny) * w + size_t(x0)];
-      for (int j = 0; j <= x1 - x0; ++j) row[j] = std::min(row[j], column_d2_[size_t(j)] + ey2);
-      span_lo_[size_t(ny)] = std::min(span_lo_[size_t(ny)], x0);
-      span_hi_[size_t(ny)] = std::max(span_hi_[size_t(ny)], x1);
-    }
+    bool columns = false;
+    for (int by = y0 / kBlock; by <= y1 / kBlock; ++by)
+      for (int bx = x0 / kBlock; bx <= x1 / kBlock; ++bx) {
+        if (!block_dirty_[size_t(by) * size_t(blocks_x_) + size_t(bx)]) continue;
+        const double px = (mark_point_[i].x - map_.origin.x) / res - 0.5;
+        if (!columns) {
+          for (int nx = x0; nx <= x1; ++nx) {
+            const double ex = (nx - px) * res;
+            column_d2_[size_t(nx - x0)] = ex * ex;
+          }
+          columns = true;
+        }
+        const double py = (mark_point_[i].y - map_.origin.y) / res - 0.5;
+        const int cx0 = std::max(x0, bx * kBlock), cx1 = std::min(x1, bx * kBlock + kBlock - 1);
+        const int cy0 = std::max(y0, by * kBlock), cy1 = std::min(y1, by * kBlock + kBlock - 1);
+        const double* column = &column_d2_[size_t(cx0 - x0)];
+        for (int ny = cy0; ny <= cy1; ++ny) {
+          const double ey = (ny - py) * res, ey2 = ey * ey;
+          double* row = &mark_d2_[size_t(ny) * w + size_t(cx0)];
+          for (int j = 0; j <= cx1 - cx0; ++j) row[j] = std::min(row[j], column[j] + ey2);
+        }
+      }
   }
-  for (size_t y = 0; y < span_lo_.size(); ++y)
-    for (int x = span_lo_[y]; x <= span_hi_[y]; ++x) {
-      const size_t k = y * w + size_t(x);
-      clearance_[k] = std::min(static_clearance_[k], float(std::sqrt(mark_d2_[k])));
-    }
+  for (size_t b : dirty_blocks_) {
+    block_dirty_[b] = 0;
+    int x0, x1, y0, y1;
+    cells_of(b, &x0, &x1, &y0, &y1);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const size_t k = size_t(y) * w + size_t(x);
+        clearance_[k] = std::min(static_clearance_[k], float(std::sqrt(mark_d2_[k])));
+      }
+  }
+  dirty_blocks_.clear();
 }
 
 }  // namespace assignment1::nav

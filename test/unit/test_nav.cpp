@@ -343,7 +343,9 @@ TEST(Costmap, UpdatesEqualTheFullRecomputeOnRandomScans) {
     ref.update(sensor, robot, ends, hits);
     changes += changed;
     moved_only += !changed && ref.moved > moved;
-    if (!changed) ASSERT_EQ(ref.clearance, before) << "update " << update << " changed nothing, the reference did";
+    if (!changed) {
+      ASSERT_EQ(ref.clearance, before) << "update " << update << " changed nothing, the reference did";
+    }
     std::vector<uint8_t> marked(m.cells.size(), 0);
     for (const Costmap::Mark& k : cm.marks()) {
       ASSERT_EQ(ref.point[ref.index(k.cell)].x, k.point.x);

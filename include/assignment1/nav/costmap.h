@@ -83,7 +83,8 @@ class Costmap {
 
  private:
   size_t index(Cell c) const { return size_t(c.y) * size_t(map_.width) + size_t(c.x); }
-  void mark(size_t k, uint8_t kind);
+  void mark(size_t k, uint8_t kind, Vec2 point);
+  void unmark(size_t k);
   enum class Clearing { kNone, kSome, kAll };
   Clearing clearingDirections(Vec2 sensor);
   void clearAlong(Cell s, Vec2 sensor, Vec2 end, bool* changed);
@@ -100,9 +101,15 @@ class Costmap {
   std::vector<size_t> static_marks_;     // exactly the cells marked 2 (on static obstacles, near the robot)
   std::vector<uint8_t> near_small_;      // within two cells of a small static obstacle only
   // The recompute's own: per cell the squared distance to the nearest return whose reach covers
-  // it, and per row the columns [span_lo_, span_hi_] the marks reached (inf and empty elsewhere).
+  // it (inf where none does); the cells whose mark or return changed since (pending_), and the
+  // blocks of kBlock x kBlock cells their reach touches, which the next recompute redoes.
+  static constexpr int kBlock = 16;
   std::vector<double> mark_d2_;
-  std::vector<int> span_lo_, span_hi_;
+  std::vector<size_t> pending_;
+  std::vector<uint8_t> is_pending_;
+  int blocks_x_ = 0, blocks_y_ = 0;
+  std::vector<uint8_t> block_dirty_;
+  std::vector<size_t> dirty_blocks_;
   std::vector<double> column_d2_;  // scratch: one mark's squared distances along x
   // The directions from the sensor in which a beam can clear a mark (Clearing::kSome), as bins
   // of the pseudo-angle.
