@@ -33,6 +33,7 @@ generate_dynamic_reconfigure_options(cfg/ServerTuning.cfg)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES assignment1_sim assignment1_nav assignment1_mission assignment1_ros_conversions
+    assignment1_ros_mission_conversions
   CATKIN_DEPENDS message_runtime actionlib actionlib_msgs std_msgs std_srvs geometry_msgs
     sensor_msgs nav_msgs rosgraph_msgs move_base_msgs visualization_msgs roscpp rospy
     tf2 tf2_msgs tf2_ros tf2_geometry_msgs cv_bridge dynamic_reconfigure
@@ -64,15 +65,21 @@ target_link_libraries(assignment1_eval PUBLIC assignment1_mission assignment1_na
 # ---- nodes: translate messages and parameters ----
 include_directories(include ${catkin_INCLUDE_DIRS})
 
-# The one place where core value types become messages and back.
+# The one place where core value types become messages and back; the mission's own types
+# apart, so that a node without the mission (the simulator) links neither it nor OpenCV.
 add_library(assignment1_ros_conversions src/ros/conversions.cpp)
-target_link_libraries(assignment1_ros_conversions assignment1_mission ${catkin_LIBRARIES} opencv_core)
-add_dependencies(assignment1_ros_conversions ${PROJECT_NAME}_generate_messages_cpp)
+target_link_libraries(assignment1_ros_conversions ${roscpp_LIBRARIES} ${tf2_LIBRARIES})
+add_library(assignment1_ros_mission_conversions src/ros/mission_conversions.cpp)
+target_link_libraries(assignment1_ros_mission_conversions assignment1_ros_conversions assignment1_mission
+  ${cv_bridge_LIBRARIES} opencv_core)
+add_dependencies(assignment1_ros_mission_conversions ${PROJECT_NAME}_generate_messages_cpp)
 
-# Each node's ROS side as a library, so that sim_stack can host several in one process.
+# Each node's ROS side as a library, so that sim_stack can host several in one process. The
+# simulator's links only what it uses: its memory is the libraries' it loads, mostly.
 add_library(assignment1_simulator_node src/nodes/simulator_ros.cpp src/nodes/simulator_lockstep.cpp
   src/ros/simulator_config.cpp)
-target_link_libraries(assignment1_simulator_node assignment1_sim assignment1_ros_conversions ${catkin_LIBRARIES})
+target_link_libraries(assignment1_simulator_node assignment1_sim assignment1_ros_conversions ${roscpp_LIBRARIES}
+  ${roslib_LIBRARIES})
 add_dependencies(assignment1_simulator_node ${PROJECT_NAME}_generate_messages_cpp)
 
 add_library(assignment1_lockstep_participant src/ros/lockstep_participant.cpp)
@@ -88,7 +95,7 @@ add_dependencies(assignment1_move_base_lite_node ${PROJECT_NAME}_generate_messag
 add_library(assignment1_server_node src/nodes/mission_server.cpp src/nodes/mission_server_pictures.cpp
   src/ros/server_config.cpp src/ros/server_tuning.cpp src/ros/mission_events.cpp)
 target_link_libraries(assignment1_server_node assignment1_lockstep_participant assignment1_mission
-  assignment1_ros_conversions opencv_imgcodecs ${catkin_LIBRARIES})
+  assignment1_ros_mission_conversions opencv_imgcodecs ${catkin_LIBRARIES})
 add_dependencies(assignment1_server_node ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
 
 add_executable(simulator src/nodes/simulator_node.cpp)
@@ -117,6 +124,7 @@ catkin_install_python(PROGRAMS scripts/client scripts/assignment1_client scripts
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS assignment1_sim assignment1_nav assignment1_mission assignment1_ros_conversions
+  assignment1_ros_mission_conversions
   assignment1_simulator_node assignment1_lockstep_participant assignment1_move_base_lite_node assignment1_server_node
   simulator move_base_lite server assignment1_server sim_stack scan_self_filter
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -164,7 +172,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_self_filter PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
   catkin_add_gtest(test_conversions test/unit/test_conversions.cpp test/unit/test_mission_events.cpp
     src/ros/mission_events.cpp test/unit/main.cpp)
-  target_link_libraries(test_conversions assignment1_ros_conversions)
+  target_link_libraries(test_conversions assignment1_ros_mission_conversions)
   # Live tuning: the .cfg's defaults are the C++ ones (no master needed).
   catkin_add_gtest(test_tuning test/unit/test_tuning.cpp src/ros/server_tuning.cpp test/unit/main.cpp)
   target_link_libraries(test_tuning assignment1_mission ${catkin_LIBRARIES})

@@ -9,6 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "assignment1/ros/conversions.h"
+#include "assignment1/ros/mission_conversions.h"
 #include "assignment1/ros/server_tuning.h"
 #include "assignment1/ros/sim_clock_stall.h"
 

@@ -3,6 +3,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "assignment1/ros/conversions.h"
+#include "assignment1/ros/mission_conversions.h"
 #include "mission_server.h"
 
 namespace assignment1 {

@@ -72,6 +72,7 @@ SimulatorNode::SimulatorNode(SimulatorConfig config, std::unique_ptr<sim::Simula
   odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", queue);
   truth_pub_ = nh_.advertise<nav_msgs::Odometry>("base_pose_ground_truth", queue);
   tf_pub_ = nh_.advertise<tf2_msgs::TFMessage>("/tf", sim::publisherQueue(cfg_.lockstep, 100));
+  static_tf_pub_ = nh_.advertise<tf2_msgs::TFMessage>("/tf_static", 100, /*latch=*/true);
   map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, /*latch=*/true);
   collisions_pub_ =
       pnh_.advertise<std_msgs::UInt32>("collisions", sim::publisherQueue(cfg_.lockstep, 1), /*latch=*/true);
@@ -241,10 +242,11 @@ void SimulatorNode::setOwnTime() {
 
 void SimulatorNode::publishStatic() {
   const sim::LaserConfig& l = sim_->config().laser;
-  static_tf_.sendTransform(
-      {transform(cfg_.frames.base_footprint, cfg_.frames.base_link, {}, cfg_.base_link_height, now()),
-       transform(cfg_.frames.base_link, cfg_.frames.laser, {l.mount_x, l.mount_y, 0.0},
-                 l.height - cfg_.base_link_height, now())});
+  tf2_msgs::TFMessage m;
+  m.transforms = {transform(cfg_.frames.base_footprint, cfg_.frames.base_link, {}, cfg_.base_link_height, now()),
+                  transform(cfg_.frames.base_link, cfg_.frames.laser, {l.mount_x, l.mount_y, 0.0},
+                            l.height - cfg_.base_link_height, now())};
+  static_tf_pub_.publish(m);
   published("/tf_static");
 }
 

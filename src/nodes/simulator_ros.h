@@ -8,7 +8,6 @@
 #include <ros/ros.h>
 #include <std_srvs/Empty.h>
 #include <tf2_msgs/TFMessage.h>
-#include <tf2_ros/static_transform_broadcaster.h>
 
 #include <cmath>
 #include <cstdint>
@@ -90,7 +89,7 @@ class SimulatorNode {
   std::vector<ros::Subscriber> cmd_subs_;            // one per velocity input, in twist_mux_'s order
   ros::Subscriber report_sub_;
   ros::ServiceServer reset_srv_, set_pose_srv_;
-  tf2_ros::StaticTransformBroadcaster static_tf_;
+  ros::Publisher static_tf_pub_;  // /tf_static, latched (as tf2_ros's static broadcaster)
   int64_t odom_every_ = 1;
   ros::Time last_odom_stamp_;  // the stamp of the last odometry and tf sent,
   bool odom_sent_ = false;     //   if any

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "assignment1/ros/conversions.h"
+#include "assignment1/ros/mission_conversions.h"
 
 namespace assignment1::ros_conversions {
 namespace {

@@ -1,5 +1,6 @@
 // The core's plain value types to and from ROS messages: the one place where the nodes
-// translate. Rotations go through tf2's own conversions.
+// translate (the mission's own types: mission_conversions.h). Rotations go through tf2's own
+// conversions.
 #pragma once
 
 #include <geometry_msgs/Pose.h>
@@ -9,23 +10,15 @@
 #include <move_base_msgs/MoveBaseAction.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Path.h>
-#include <sensor_msgs/Image.h>
 #include <sensor_msgs/LaserScan.h>
 #include <std_msgs/Header.h>
 #include <tf2/buffer_core.h>
-#include <visualization_msgs/MarkerArray.h>
 
-#include <opencv2/core.hpp>
-
-#include "assignment1/CorridorLawTerms.h"
-#include "assignment1/InfoAction.h"
 #include "assignment1/common/geometry.h"
 #include "assignment1/common/grid.h"
 #include "assignment1/common/scan.h"
 #include "assignment1/common/scan_check.h"
 #include "assignment1/common/twist.h"
-#include "assignment1/mission/corridor_law.h"
-#include "assignment1/mission/mission.h"
 
 namespace assignment1::ros_conversions {
 
@@ -42,10 +35,6 @@ geometry_msgs::Transform toTransformMsg(const Pose2D& p);
 Twist toTwist(const geometry_msgs::Twist& t);
 geometry_msgs::Twist toTwistMsg(const Twist& t);
 
-/// The corridor law's terms on one scan (the server's ~corridor_law_terms); `mode` the law's.
-CorridorLawTerms toLawTermsMsg(const mission::CorridorCommand& c, mission::CorridorLawConfig::Mode mode,
-                               const std_msgs::Header& header);
-
 /// The scan's geometry and ranges; the stamp in seconds of its clock.
 Scan toScan(const sensor_msgs::LaserScan& m);
 /// Why the scan must be dropped ("" when usable): its geometry or its ranges (scan_check.h).
@@ -59,22 +48,6 @@ sensor_msgs::LaserScan toLaserScanMsg(const Scan& s);
 Grid toGrid(const nav_msgs::OccupancyGrid& m);
 /// Fills info (but map_load_time) and data; the header is the caller's.
 nav_msgs::OccupancyGrid toOccupancyGridMsg(const Grid& g);
-
-/// A BGR picture (CV_8UC3) as a bgr8 image message, through cv_bridge.
-sensor_msgs::ImagePtr toImageMsg(const cv::Mat& bgr, const std_msgs::Header& header);
-
-/// The tables as RViz markers: a DELETEALL, then per table a cylinder (0.8 m tall, its fitted
-/// radius, `default_radius` without one) and its number above it, each at `to_frame` applied to
-/// its position, in `header`'s frame.
-visualization_msgs::MarkerArray toTableMarkers(const std::vector<mission::Table>& tables, const Pose2D& to_frame,
-                                               const std_msgs::Header& header, double default_radius);
-
-/// Info's goal as the seed's client sends it and its server reads it: Pose_B's yaw in degrees,
-/// the law as an int8 flag, 0 or 1 (anything else is refused, not taken as true). Returns why the
-/// goal is refused ("" when it is taken), with the mission's own checks.
-std::string toMissionGoal(const InfoGoal& goal, mission::MissionGoal* g);
-/// The tables' positions, in the order found, as Info's result.
-InfoResult toInfoResult(const std::vector<mission::Table>& tables);
 
 /// A plan's positions into `plan`; or, with `plan` left empty, why it cannot be used: another
 /// frame than `frame` (an empty plan may be in any), or a position that is not finite.
