@@ -119,4 +119,6 @@ plan_topic: move_base/plan move_base/NavfnROS/plan move_base/GlobalPlanner/plan
 lockstep: auto               # take part in the simulator's lockstep (doc/lockstep.md): true,
                              #   false, or auto: when the simulator runs in lockstep
 lockstep_period: 0.25        # sim s between its turns while a goal runs, besides one per scan in
-                             #   the corridor and at detection, and one at move_base's result
+                             #   the corridor and at detection, and one at move_base's result;
+                             #   also the wall s a turn waits for move_base's action server to
+                             #   connect, while the mission waits for it

@@ -326,12 +326,23 @@ void MissionServer::execute(ActionServer* server, const InfoGoalConstPtr& goal) 
     else if (lockstep_.inTurn() || !lockstep_.enabled())
       over = apply(mission.tick(now(), move_base_->isServerConnected()));
     if (!over && lockstep_.inTurn()) {
+      // Connecting to move_base takes wall time, which sim time in lockstep does not wait for:
+      // while the mission waits for its action server, a turn holds sim time for up to a
+      // period of wall time, so that move_base_timeout is as many wall seconds at least.
+      if (mission.stage() == mission::Mission::Stage::kWaitingForMoveBase)
+        holdForMoveBase(ros::WallDuration(cfg_.lockstep_period));
       wake();
       endTurn(lockstep_.turnTime() + cfg_.lockstep_period);
     }
   }
   endTurn(0.0);
   events_.close();
+}
+
+void MissionServer::holdForMoveBase(ros::WallDuration most) {
+  const ros::WallTime until = ros::WallTime::now() + most;
+  while (!move_base_->isServerConnected() && ros::WallTime::now() < until && ros::ok())
+    ros::WallDuration(0.005).sleep();
 }
 
 bool MissionServer::dispatch(std::deque<MissionEvent> events, mission::Mission& mission) {

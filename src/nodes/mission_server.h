@@ -71,6 +71,8 @@ class MissionServer {
   bool locateLaser(const std::string& frame, double stamp, Pose2D* laser, std::string* why);
   /// Lockstep: ends the goal thread's turn, if it is in one, asking for the next at >= `next`.
   void endTurn(double next);
+  // In a turn: until move_base's action server is connected, for at most `most` of wall time.
+  void holdForMoveBase(ros::WallDuration most);
   /// Hands one turn's (or, paced, one wait's) events to `mission`; true when the goal is over.
   bool dispatch(std::deque<MissionEvent> events, mission::Mission& mission);
 
