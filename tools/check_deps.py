@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Checks that package.xml declares every third-party Python module the package imports.
 
 Each module imported by a Python file under src/, scripts/, test/ or tools/ (the standard

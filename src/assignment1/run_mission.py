@@ -97,9 +97,11 @@ def main(argv):
                 break
             # A client that ended before the listener was added (roslaunch adds listeners once
             # every node is started) is only in the monitor's list of the dead.
-            gone = [d for d in list(parent.pm.dead_list) if d.name.startswith("client-")]
-            if gone and listener.code is None:
-                listener.process_died(gone[0].name, gone[0].exit_code)
+            gone = [d for d in list(parent.pm.dead_list) if d.name.startswith("client-") or
+                    (listener.viewer and d.name.startswith("rviz-"))]
+            for d in gone:  # the client's first: its code is the run's
+                if not listener.done.is_set() and (listener.code is None or d.name.startswith("rviz-")):
+                    listener.process_died(d.name, d.exit_code)
     except roslaunch.core.RLException as e:
         err.write("run_mission: %s\n" % e)
         return 2
